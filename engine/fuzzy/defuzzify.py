@@ -1,0 +1,230 @@
+"""Aggregating the implied fuzzy sets of an output and turning them into numbers, vectorised.
+
+An output's fuzzy set for each sample is ``AGG_r IMP(a_r, T_r(x))`` over its sample
+points ``x``: ``a_r`` the activation of a contribution, ``T_r`` its consequent shape.
+
+Defuzzifiers (per sample):
+
+``sampled_centroid``
+    ``Σ μ(x_j) x_j / Σ μ(x_j)`` over the sample points (the MATLAB / fuzzylite
+    convention). It differs from ``centroid`` by the trapezoid rule's end effects and,
+    with min implication, by the clip corners that fall between sample points: at most
+    about one sample spacing, typically a few hundredths of it.
+``centroid``
+    The exact centroid of the piecewise-linear function through the sample points and
+    through the points where a clipped term meets its clip level (scikit-fuzzy's
+    convention, to which it agrees to 1e-6).
+``bisector``, ``mom``, ``som``, ``lom``
+    Bisector of area, mean / smallest / largest of the maximising points, on the same
+    upsampled points as ``centroid``.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .compiled import OutputPlan
+
+EPS = np.finfo(float).eps
+METHODS = ("centroid", "sampled_centroid", "bisector", "mom", "som", "lom")
+
+
+def reduce_contributions(plan: OutputPlan, acts: list[np.ndarray]) -> list[tuple[np.ndarray, int, str]]:
+    """Merge contributions that aggregation lets us merge before sampling.
+
+    ``acts[k]`` is the activation of ``plan.contributions[k]``. With max aggregation,
+    contributions of one shape and implication merge by max; with sum aggregation and
+    product implication, by sum (``Σ a_r T(x) = (Σ a_r) T(x)``).
+    """
+    merge = {"max": np.maximum, "sum": np.add}.get(plan.aggregation)
+    if merge is None or (plan.aggregation == "sum" and any(c[2] != "product" for c in plan.contributions)):
+        return [(a, s, imp) for a, (_, s, imp) in zip(acts, plan.contributions)]
+    merged: dict[tuple[int, str], np.ndarray] = {}
+    for a, (_, s, imp) in zip(acts, plan.contributions):
+        key = (s, imp)
+        merged[key] = a.copy() if key not in merged else merge(merged[key], a, out=merged[key])
+    return [(a, s, imp) for (s, imp), a in merged.items()]
+
+
+def _combine(acc: np.ndarray, c: np.ndarray, aggregation: str) -> None:
+    if aggregation == "max":
+        np.maximum(acc, c, out=acc)
+    elif aggregation == "sum":
+        acc += c
+    else:  # probor: acc + c - acc c
+        acc += c * (1.0 - acc)
+
+
+def grid_membership(plan: OutputPlan, entries, n: int) -> np.ndarray:
+    """The aggregated set on the sample points, shape (n, R)."""
+    M = np.zeros((n, plan.x.size))
+    for act, s, imp in entries:
+        shape = plan.shapes[s]
+        T = shape.table[shape.support]
+        if T.size == 0:
+            continue
+        a = act[:, None]
+        c = np.minimum(a, T) if imp == "min" else a * T
+        _combine(M[:, shape.support], c, plan.aggregation)
+    if plan.aggregation == "sum":
+        np.minimum(M, 1.0, out=M)
+    return M
+
+
+def point_membership(plan: OutputPlan, entries, P: np.ndarray) -> np.ndarray:
+    """The aggregated set at arbitrary points ``P`` (n, C), terms interpolated linearly."""
+    Y = np.zeros_like(P)
+    for act, s, imp in entries:
+        T = np.interp(P, plan.x, plan.shapes[s].table, left=0.0, right=0.0)
+        a = act[:, None]
+        _combine(Y, np.minimum(a, T) if imp == "min" else a * T, plan.aggregation)
+    if plan.aggregation == "sum":
+        np.minimum(Y, 1.0, out=Y)
+    return Y
+
+
+def clip_points(plan: OutputPlan, entries) -> np.ndarray:
+    """Where each min-implied (clipped) shape meets its clip level: (n, C), NaN where none.
+
+    Within a monotone run of the sampled term the crossing is found by binary search
+    and placed by linear interpolation, as scikit-fuzzy's universe upsampling does.
+    """
+    x = plan.x
+    cols = []
+    for act, s, imp in entries:
+        if imp != "min":
+            continue
+        T = plan.shapes[s].table
+        for a, b, rising in plan.shapes[s].runs:
+            if b == a:
+                continue
+            seg = T[a:b + 1]
+            zero = act == 0
+            if rising:
+                i = np.where(zero, np.searchsorted(seg, 0.0, "right"), np.searchsorted(seg, act, "left"))
+                ok = (i > 0) & (i <= b - a)
+                j = a + np.clip(i - 1, 0, b - a - 1)
+            else:
+                k = np.where(zero, np.searchsorted(-seg, 0.0, "left"), np.searchsorted(-seg, -act, "right"))
+                ok = (k >= 1) & (k <= b - a)
+                j = a + np.clip(k - 1, 0, max(b - a - 1, 0))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                p = x[j] + (act - T[j]) * (x[j + 1] - x[j]) / (T[j + 1] - T[j])
+            cols.append(np.where(ok, p, np.nan))
+    if not cols:
+        return np.empty((entries[0][0].shape[0] if entries else 0, 0))
+    return np.stack(cols, axis=1)
+
+
+def _piece(xl, yl, xr, yr):
+    """Area and first moment of the linear piece from (xl, yl) to (xr, yr)."""
+    w = xr - xl
+    return 0.5 * w * (yl + yr), w / 6.0 * (yl * (2 * xl + xr) + yr * (xl + 2 * xr))
+
+
+def exact_centroid(plan: OutputPlan, entries, M: np.ndarray) -> np.ndarray:
+    x = plan.x
+    dx = np.diff(x)
+    wa = np.zeros_like(x)
+    wa[:-1] += dx / 2
+    wa[1:] += dx / 2
+    wm = np.zeros_like(x)
+    wm[:-1] += dx / 6 * (2 * x[:-1] + x[1:])
+    wm[1:] += dx / 6 * (x[:-1] + 2 * x[1:])
+    area = M @ wa
+    moment = M @ wm
+    P = clip_points(plan, entries)
+    if P.shape[1]:
+        P = np.sort(P, axis=1)
+        valid = ~np.isnan(P)
+        Pz = np.where(valid, P, x[0])
+        Yp = point_membership(plan, entries, Pz)
+        seg = np.clip(np.searchsorted(x, Pz, "right") - 1, 0, x.size - 2)
+        y0 = np.take_along_axis(M, seg, 1)
+        y1 = np.take_along_axis(M, seg + 1, 1)
+        x0, x1 = x[seg], x[seg + 1]
+        C = P.shape[1]
+        for c in range(C):
+            v = valid[:, c]
+            if not v.any():
+                continue
+            same_prev = np.zeros_like(v) if c == 0 else valid[:, c - 1] & (seg[:, c - 1] == seg[:, c])
+            xl = np.where(same_prev, Pz[:, c - 1] if c else x0[:, c], x0[:, c])
+            yl = np.where(same_prev, Yp[:, c - 1] if c else y0[:, c], y0[:, c])
+            a, m = _piece(xl, yl, Pz[:, c], Yp[:, c])
+            last = np.ones_like(v) if c == C - 1 else ~(valid[:, c + 1] & (seg[:, c + 1] == seg[:, c]))
+            a2, m2 = _piece(Pz[:, c], Yp[:, c], x1[:, c], y1[:, c])
+            a3, m3 = _piece(x0[:, c], y0[:, c], x1[:, c], y1[:, c])
+            area += np.where(v, a + np.where(last, a2 - a3, 0.0), 0.0)
+            moment += np.where(v, m + np.where(last, m2 - m3, 0.0), 0.0)
+    return moment / np.fmax(area, EPS)
+
+
+def upsampled(plan: OutputPlan, entries, M: np.ndarray):
+    """Sample points plus clip points, sorted per row, with the set's values and a first-occurrence mask."""
+    n, R = M.shape
+    P = clip_points(plan, entries)
+    P = np.where(np.isnan(P), plan.x[0], P)
+    U = np.concatenate([np.broadcast_to(plan.x, (n, R)), P], axis=1)
+    Y = np.concatenate([M, point_membership(plan, entries, P)], axis=1)
+    order = np.argsort(U, axis=1, kind="stable")
+    U = np.take_along_axis(U, order, 1)
+    Y = np.take_along_axis(Y, order, 1)
+    first = np.ones_like(U, dtype=bool)
+    first[:, 1:] = U[:, 1:] != U[:, :-1]
+    return U, Y, first
+
+
+def of_maximum(U, Y, first, method: str) -> np.ndarray:
+    top = Y.max(axis=1, keepdims=True)
+    sel = (Y == top) & first
+    if method == "mom":
+        return (U * sel).sum(axis=1) / sel.sum(axis=1)
+    if method == "som":
+        return np.where(sel, U, np.inf).min(axis=1)
+    return np.where(sel, U, -np.inf).max(axis=1)
+
+
+def bisector(U, Y) -> np.ndarray:
+    w = np.diff(U, axis=1)
+    y1, y2 = Y[:, :-1], Y[:, 1:]
+    areas = 0.5 * w * (y1 + y2)
+    cum = np.cumsum(areas, axis=1)
+    half = cum[:, -1:] / 2
+    idx = np.argmax(cum >= half, axis=1)[:, None]
+    before = np.where(idx > 0, np.take_along_axis(cum, np.maximum(idx - 1, 0), 1), 0.0)
+    sub = (half - before)[:, 0]
+    x1 = np.take_along_axis(U, idx, 1)[:, 0]
+    x2 = np.take_along_axis(U, idx + 1, 1)[:, 0]
+    a = np.take_along_axis(Y, idx, 1)[:, 0]
+    b = np.take_along_axis(Y, idx + 1, 1)[:, 0]
+    width = x2 - x1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rect = sub / a + x1
+        rise = x1 + np.sqrt(2.0 * sub * width / b)
+        fall = x2 - np.sqrt(np.maximum(width * width - 2.0 * sub * width / a, 0.0))
+        m = (b - a) / width
+        ramp = x1 - (a - np.sqrt(np.maximum(a * a + 2.0 * m * sub, 0.0))) / m
+    return np.where(a == b, rect, np.where(a == 0, rise, np.where(b == 0, fall, ramp)))
+
+
+def defuzzify(plan: OutputPlan, entries, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Crisp values (n,) and the mask of samples where some contribution is active."""
+    fired = np.zeros(n, dtype=bool)
+    for act, _, _ in entries:
+        fired |= act > 0
+    out = np.full(n, plan.variable.default, dtype=np.float64)
+    if not fired.any():
+        return out, fired
+    if not fired.all():
+        entries = [(a[fired], s, imp) for a, s, imp in entries]
+    m = int(fired.sum())
+    M = grid_membership(plan, entries, m)
+    if plan.method == "sampled_centroid":
+        value = (M @ plan.x) / np.fmax(M.sum(axis=1), EPS)
+    elif plan.method == "centroid":
+        value = exact_centroid(plan, entries, M)
+    else:
+        U, Y, first = upsampled(plan, entries, M)
+        value = bisector(U, Y) if plan.method == "bisector" else of_maximum(U, Y, first, plan.method)
+    out[fired] = value
+    return out, fired

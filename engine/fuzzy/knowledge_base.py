@@ -1,0 +1,245 @@
+"""The public face of the fuzzy core: load a knowledge base, infer on arrays of percepts.
+
+>>> kb = load_knowledge([shipped_knowledge()])
+>>> result = kb.infer({"value": value_image, "coi_distance": distance_image})
+>>> result.outputs["edge_hardness"].shape == value_image.shape
+True
+"""
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Iterator, Sequence
+
+import numpy as np
+
+from ..errors import KbpaintError, Problem, ProblemLog
+from .compiled import Compiled
+from .defuzzify import defuzzify, reduce_contributions
+from .loader import Reader, knowledge_files
+from .model import Knowledge, Rule, Variable
+from .resolve import never_firing, resolve
+
+#: Bytes of scratch memory one chunk of samples may use (the aggregated sets dominate).
+CHUNK_BYTES = 48 * 2**20
+
+
+def shipped_knowledge() -> Path:
+    """The directory of the knowledge base that ships with kbpaint."""
+    return Path(str(resources.files("kbpaint.knowledge")))
+
+
+def _read(paths, style, params) -> tuple[Knowledge, ProblemLog, Compiled | None]:
+    log = ProblemLog()
+    reader = Reader(log)
+    paths = [Path(p) for p in ([paths] if isinstance(paths, (str, os.PathLike)) else paths)]
+    for p in paths:
+        reader.read_path(p)
+    if style:
+        reader.read_style(style, [p for p in paths if p.is_dir()] or [shipped_knowledge()])
+    kb = reader.kb
+    resolve(kb, log, params)
+    compiled = None
+    if not log.has_errors:
+        compiled = Compiled(kb)
+        never_firing(kb, compiled.strength_of_rule, log)
+    return kb, log, compiled
+
+
+def check_knowledge(paths, *, style: str | None = None, params: Mapping[str, float] | None = None) -> list[Problem]:
+    """Every problem of a knowledge base (errors and warnings), without raising."""
+    return _read(paths, style, params)[1].problems
+
+
+def load_knowledge(paths, *, style: str | None = None, params: Mapping[str, float] | None = None
+                   ) -> "KnowledgeBase":
+    """Load, check and compile a knowledge base.
+
+    Parameters
+    ----------
+    paths : path or sequence of paths
+        Knowledge files and directories, in order (e.g. ``[shipped_knowledge(), my_dir]``
+        to extend the shipped knowledge, ``[my_dir]`` to replace it).
+    style : str, optional
+        A style name (from the ``styles/`` folders of the given directories) or a style file.
+    params : mapping, optional
+        Parameter values that override the files and the style.
+
+    Raises
+    ------
+    KbpaintError
+        With every problem found, each located at file:line:column.
+    """
+    kb, log, compiled = _read(paths, style, params)
+    log.raise_if_errors()
+    return KnowledgeBase(kb, compiled, [p for p in log.problems if p.severity != "error"])
+
+
+@dataclass
+class InputReport:
+    """What happened to one percept on its way in."""
+
+    name: str
+    clipped_low: int = 0
+    clipped_high: int = 0
+
+
+class KnowledgeBase:
+    """A compiled knowledge base. Evaluate it with :meth:`infer`."""
+
+    def __init__(self, knowledge: Knowledge, compiled: Compiled, warnings: list[Problem]):
+        self.knowledge = knowledge
+        self.compiled = compiled
+        self.warnings = warnings
+
+    @property
+    def rules(self) -> list[Rule]:
+        """The enabled rules, in evaluation order."""
+        return self.compiled.rules
+
+    @property
+    def inputs(self) -> list[Variable]:
+        """The input variables the enabled rules read."""
+        return [self.knowledge.variables[n] for n in self.compiled.inputs]
+
+    @property
+    def outputs(self) -> list[Variable]:
+        return [p.variable for p in self.compiled.outputs.values()]
+
+    @property
+    def parameters(self) -> dict[str, float]:
+        return dict(self.knowledge.values)
+
+    def infer(self, percepts: Mapping[str, np.ndarray], *, workers: int | None = None) -> "Inference":
+        """Evaluate every output on arrays of percepts (any shape, all the same).
+
+        Inputs outside a variable's range are clipped and counted; a NaN is an error.
+        Where no rule fires an output takes its ``default`` (counted in ``unfired``).
+        """
+        x, shape, reports = self._inputs(percepts)
+        n = int(np.prod(shape)) if shape else 1
+        outputs = {name: np.empty(n) for name in self.compiled.outputs}
+        unfired = {name: 0 for name in self.compiled.outputs}
+        chunk = self.chunk_size()
+        starts = list(range(0, n, chunk))
+
+        def run(start):
+            sl = slice(start, min(start + chunk, n))
+            return sl, self._chunk({k: v[sl] for k, v in x.items()}, sl.stop - sl.start)
+
+        workers = workers or min(os.cpu_count() or 1, max(len(starts), 1))
+        if workers > 1 and len(starts) > 1:
+            with ThreadPoolExecutor(workers) as pool:
+                results = pool.map(run, starts)
+                self._collect(results, outputs, unfired)
+        else:
+            self._collect(map(run, starts), outputs, unfired)
+        return Inference(self, {k: v.reshape(shape) for k, v in outputs.items()}, x, shape, reports, unfired)
+
+    @staticmethod
+    def _collect(results, outputs, unfired):
+        for sl, (vals, fired) in results:
+            for name, v in vals.items():
+                outputs[name][sl] = v
+                unfired[name] += int(fired[name].size - np.count_nonzero(fired[name]))
+
+    def chunk_size(self) -> int:
+        widest = max((p.x.size for p in self.compiled.outputs.values()), default=1)
+        per_sample = 8 * (4 * widest + 2 * len(self.compiled.rules) + 64)
+        return int(np.clip(CHUNK_BYTES // per_sample, 1024, 262144))
+
+    def _inputs(self, percepts: Mapping[str, np.ndarray]):
+        missing = [n for n in self.compiled.inputs if n not in percepts]
+        if missing:
+            raise KbpaintError(f"missing percept(s): {', '.join(missing)}",
+                               hint=f"the rules read: {', '.join(self.compiled.inputs)}")
+        shape = None
+        x, reports = {}, []
+        for name in self.compiled.inputs:
+            a = np.asarray(percepts[name])
+            if not np.issubdtype(a.dtype, np.number) or np.iscomplexobj(a):
+                raise KbpaintError(f"percept '{name}' must be real numbers, got dtype {a.dtype}")
+            if shape is None:
+                shape = a.shape
+            elif a.shape != shape:
+                raise KbpaintError(f"percept '{name}' has shape {a.shape}, others have {shape}",
+                                   hint="all percepts describe the same pixels")
+            a = a.astype(np.float64).ravel()
+            nan = int(np.count_nonzero(np.isnan(a)))
+            if nan:
+                raise KbpaintError(f"percept '{name}' has {nan} NaN value(s) (first at flat index "
+                                   f"{int(np.flatnonzero(np.isnan(a))[0])})", hint="fill or mask them before inference")
+            lo, hi = self.knowledge.variables[name].range
+            rep = InputReport(name, int(np.count_nonzero(a < lo)), int(np.count_nonzero(a > hi)))
+            if rep.clipped_low or rep.clipped_high:
+                a = np.clip(a, lo, hi)
+            x[name] = a
+            reports.append(rep)
+        if shape is None:  # no rule reads anything: constant conditions
+            shape = np.asarray(next(iter(percepts.values()))).shape if percepts else ()
+        return x, shape, reports
+
+    def _chunk(self, x: dict[str, np.ndarray], n: int):
+        memo: dict = {}
+        if not x:
+            x = {"": np.zeros(n)}
+        strengths = [np.asarray(self.compiled.strength(i, x, memo), dtype=np.float64)
+                     for i in range(len(self.compiled.rules))]
+        values, fired = {}, {}
+        for name, plan in self.compiled.outputs.items():
+            acts = [np.broadcast_to(strengths[r], (n,)) for r, _, _ in plan.contributions]
+            values[name], fired[name] = defuzzify(plan, reduce_contributions(plan, acts), n)
+        return values, fired
+
+
+class Firing(Mapping):
+    """Rule id -> activation array, computed on access (each access recomputes it)."""
+
+    def __init__(self, inference: "Inference"):
+        self._inf = inference
+
+    def __getitem__(self, rule_id: str) -> np.ndarray:
+        comp = self._inf.knowledge_base.compiled
+        if rule_id not in comp.rule_index:
+            raise KeyError(rule_id)
+        x = self._inf.inputs or {"": np.zeros(int(np.prod(self._inf.shape)))}
+        s = comp.strength(comp.rule_index[rule_id], x)
+        n = int(np.prod(self._inf.shape)) if self._inf.shape else 1
+        return np.broadcast_to(s, (n,)).reshape(self._inf.shape).astype(np.float64)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._inf.knowledge_base.compiled.rule_index)
+
+    def __len__(self) -> int:
+        return len(self._inf.knowledge_base.compiled.rule_index)
+
+
+@dataclass
+class Inference:
+    """The result of :meth:`KnowledgeBase.infer`.
+
+    ``outputs[name]`` is each output's crisp value per sample, in the percepts' shape;
+    ``firing[rule_id]`` each rule's activation (condition strength times weight);
+    ``inputs`` the clipped, flattened inputs; ``clipped`` what was clipped, per input;
+    ``unfired[name]`` how many samples took the output's default because no rule fired.
+    """
+
+    knowledge_base: KnowledgeBase
+    outputs: dict[str, np.ndarray]
+    inputs: dict[str, np.ndarray]
+    shape: tuple
+    clipped: list[InputReport]
+    unfired: dict[str, int]
+    firing: Firing = field(init=False)
+
+    def __post_init__(self):
+        self.firing = Firing(self)
+
+
+def files_of(paths: Sequence) -> list[Path]:
+    """The knowledge files that ``paths`` stand for (directories expanded)."""
+    return [f for p in paths for f in knowledge_files(Path(p))]
