@@ -8,6 +8,7 @@ the CLI prints them and exits with status 2. Tracebacks are for bugs only.
 from __future__ import annotations
 
 import difflib
+import linecache
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
@@ -42,9 +43,11 @@ class Problem:
     severity: str = "error"
 
     def format(self, *, source_line: str | None = None) -> str:
-        """``file:line:col: error: message`` with the offending line, a caret and the hint."""
+        """``file:line:col: error: message``, then the offending line with a caret, then the hint."""
         head = f"{self.location}: " if self.location else ""
         lines = [f"{head}{self.severity}: {self.message}"]
+        if source_line is None and self.location and self.location.line:
+            source_line = linecache.getline(self.location.file, self.location.line) or None
         if source_line is not None and self.location and self.location.column:
             lines.append(f"    {source_line.rstrip()}")
             lines.append("    " + " " * (self.location.column - 1) + "^")
@@ -62,7 +65,8 @@ class KbpaintError(Exception):
         elif isinstance(problems, Problem):
             problems = [problems]
         self.problems: list[Problem] = list(problems)
-        super().__init__("\n".join(p.format() for p in self.problems))
+        super().__init__("\n".join(f"{p.location}: {p.message}" if p.location else p.message
+                                   for p in self.problems))
 
     @property
     def errors(self) -> list[Problem]:

@@ -25,6 +25,7 @@ class Shape:
 
     label: str
     table: np.ndarray
+    slopes: np.ndarray                     # per segment, as numpy.interp computes them
     support: slice                         # sample indices where the table is > 0 (padded by one)
     runs: list[tuple[int, int, bool]]      # monotone runs (first, last point, rising)
 
@@ -37,6 +38,15 @@ class OutputPlan:
     aggregation: str
     shapes: list[Shape] = field(default_factory=list)
     contributions: list[tuple[int, int, str]] = field(default_factory=list)  # (rule, shape, implication)
+
+    def __post_init__(self):
+        dx = np.diff(self.x)
+        self.area_weights = np.zeros_like(self.x)       # trapezoid rule: area = w . mu
+        self.area_weights[:-1] += dx / 2
+        self.area_weights[1:] += dx / 2
+        self.moment_weights = np.zeros_like(self.x)     # and first moment = w . mu
+        self.moment_weights[:-1] += dx / 6 * (2 * self.x[:-1] + self.x[1:])
+        self.moment_weights[1:] += dx / 6 * (self.x[:-1] + 2 * self.x[1:])
 
     @property
     def name(self) -> str:
@@ -94,7 +104,8 @@ class Compiled:
                     lo, hi = (max(nz[0] - 1, 0), min(nz[-1] + 2, len(table))) if nz.size else (0, 0)
                     label = " ".join([h.text for h in clause.hedges] + [clause.term.text])
                     shape_ids[key] = len(plan.shapes)
-                    plan.shapes.append(Shape(label, table, slice(lo, hi), monotone_runs(table)))
+                    slopes = np.diff(table) / np.diff(plan.x)
+                    plan.shapes.append(Shape(label, table, slopes, slice(lo, hi), monotone_runs(table)))
                 plan.contributions.append((i, shape_ids[key], ops["implication"]))
 
     # -- conditions ----------------------------------------------------------

@@ -55,26 +55,34 @@ def _combine(acc: np.ndarray, c: np.ndarray, aggregation: str) -> None:
 
 
 def grid_membership(plan: OutputPlan, entries, n: int) -> np.ndarray:
-    """The aggregated set on the sample points, shape (n, R)."""
-    M = np.zeros((n, plan.x.size))
+    """The aggregated set on the sample points, shape (R, n): one contiguous row per point."""
+    M = np.zeros((plan.x.size, n))
     for act, s, imp in entries:
         shape = plan.shapes[s]
-        T = shape.table[shape.support]
+        T = shape.table[shape.support, None]
         if T.size == 0:
             continue
-        a = act[:, None]
-        c = np.minimum(a, T) if imp == "min" else a * T
-        _combine(M[:, shape.support], c, plan.aggregation)
+        c = np.minimum(act, T) if imp == "min" else act * T
+        _combine(M[shape.support], c, plan.aggregation)
     if plan.aggregation == "sum":
         np.minimum(M, 1.0, out=M)
     return M
 
 
 def point_membership(plan: OutputPlan, entries, P: np.ndarray) -> np.ndarray:
-    """The aggregated set at arbitrary points ``P`` (n, C), terms interpolated linearly."""
+    """The aggregated set at points ``P`` (n, C) on the range, terms interpolated linearly.
+
+    Interpolation follows ``numpy.interp`` operation for operation (slope times offset
+    plus left value), so that values at clip points are bit-identical to scikit-fuzzy's.
+    """
+    x = plan.x
+    j = np.clip(np.searchsorted(x, P, "right") - 1, 0, x.size - 2)
+    off = P - x[j]
+    at_end = P >= x[-1]
     Y = np.zeros_like(P)
     for act, s, imp in entries:
-        T = np.interp(P, plan.x, plan.shapes[s].table, left=0.0, right=0.0)
+        shape = plan.shapes[s]
+        T = np.where(at_end, shape.table[-1], shape.slopes[j] * off + shape.table[j])
         a = act[:, None]
         _combine(Y, np.minimum(a, T) if imp == "min" else a * T, plan.aggregation)
     if plan.aggregation == "sum":
@@ -94,11 +102,11 @@ def clip_points(plan: OutputPlan, entries) -> np.ndarray:
         if imp != "min":
             continue
         T = plan.shapes[s].table
+        zero = act == 0
         for a, b, rising in plan.shapes[s].runs:
             if b == a:
                 continue
             seg = T[a:b + 1]
-            zero = act == 0
             if rising:
                 i = np.where(zero, np.searchsorted(seg, 0.0, "right"), np.searchsorted(seg, act, "left"))
                 ok = (i > 0) & (i <= b - a)
@@ -106,7 +114,7 @@ def clip_points(plan: OutputPlan, entries) -> np.ndarray:
             else:
                 k = np.where(zero, np.searchsorted(-seg, 0.0, "left"), np.searchsorted(-seg, -act, "right"))
                 ok = (k >= 1) & (k <= b - a)
-                j = a + np.clip(k - 1, 0, max(b - a - 1, 0))
+                j = a + np.clip(k - 1, 0, b - a - 1)
             with np.errstate(divide="ignore", invalid="ignore"):
                 p = x[j] + (act - T[j]) * (x[j + 1] - x[j]) / (T[j + 1] - T[j])
             cols.append(np.where(ok, p, np.nan))
@@ -122,50 +130,45 @@ def _piece(xl, yl, xr, yr):
 
 
 def exact_centroid(plan: OutputPlan, entries, M: np.ndarray) -> np.ndarray:
+    """Centroid of the polyline through the sample points and the clip points.
+
+    The integral over the sample points is two dot products; each segment that holds
+    clip points then swaps its chord for the polyline through them.
+    """
     x = plan.x
-    dx = np.diff(x)
-    wa = np.zeros_like(x)
-    wa[:-1] += dx / 2
-    wa[1:] += dx / 2
-    wm = np.zeros_like(x)
-    wm[:-1] += dx / 6 * (2 * x[:-1] + x[1:])
-    wm[1:] += dx / 6 * (x[:-1] + 2 * x[1:])
-    area = M @ wa
-    moment = M @ wm
+    area = plan.area_weights @ M
+    moment = plan.moment_weights @ M
     P = clip_points(plan, entries)
     if P.shape[1]:
         P = np.sort(P, axis=1)
         valid = ~np.isnan(P)
-        Pz = np.where(valid, P, x[0])
-        Yp = point_membership(plan, entries, Pz)
-        seg = np.clip(np.searchsorted(x, Pz, "right") - 1, 0, x.size - 2)
-        y0 = np.take_along_axis(M, seg, 1)
-        y1 = np.take_along_axis(M, seg + 1, 1)
-        x0, x1 = x[seg], x[seg + 1]
-        C = P.shape[1]
-        for c in range(C):
-            v = valid[:, c]
-            if not v.any():
-                continue
-            same_prev = np.zeros_like(v) if c == 0 else valid[:, c - 1] & (seg[:, c - 1] == seg[:, c])
-            xl = np.where(same_prev, Pz[:, c - 1] if c else x0[:, c], x0[:, c])
-            yl = np.where(same_prev, Yp[:, c - 1] if c else y0[:, c], y0[:, c])
-            a, m = _piece(xl, yl, Pz[:, c], Yp[:, c])
-            last = np.ones_like(v) if c == C - 1 else ~(valid[:, c + 1] & (seg[:, c + 1] == seg[:, c]))
-            a2, m2 = _piece(Pz[:, c], Yp[:, c], x1[:, c], y1[:, c])
-            a3, m3 = _piece(x0[:, c], y0[:, c], x1[:, c], y1[:, c])
-            area += np.where(v, a + np.where(last, a2 - a3, 0.0), 0.0)
-            moment += np.where(v, m + np.where(last, m2 - m3, 0.0), 0.0)
+        P = np.where(valid, P, x[0])
+        Y = point_membership(plan, entries, P)
+        seg = np.clip(np.searchsorted(x, P, "right") - 1, 0, x.size - 2)
+        cols = np.arange(M.shape[1])[:, None]
+        x0, x1, y0, y1 = x[seg], x[seg + 1], M[seg, cols], M[seg + 1, cols]
+        same_prev = np.zeros_like(valid)
+        same_prev[:, 1:] = valid[:, :-1] & (seg[:, :-1] == seg[:, 1:])
+        last = np.ones_like(valid)
+        last[:, :-1] = ~(valid[:, 1:] & (seg[:, 1:] == seg[:, :-1]))
+        xl = np.where(same_prev, np.roll(P, 1, axis=1), x0)
+        yl = np.where(same_prev, np.roll(Y, 1, axis=1), y0)
+        a, m = _piece(xl, yl, P, Y)
+        a2, m2 = _piece(P, Y, x1, y1)
+        a3, m3 = _piece(x0, y0, x1, y1)
+        close = last & valid
+        area += np.where(valid, a, 0).sum(axis=1) + np.where(close, a2 - a3, 0).sum(axis=1)
+        moment += np.where(valid, m, 0).sum(axis=1) + np.where(close, m2 - m3, 0).sum(axis=1)
     return moment / np.fmax(area, EPS)
 
 
 def upsampled(plan: OutputPlan, entries, M: np.ndarray):
     """Sample points plus clip points, sorted per row, with the set's values and a first-occurrence mask."""
-    n, R = M.shape
+    R, n = M.shape
     P = clip_points(plan, entries)
     P = np.where(np.isnan(P), plan.x[0], P)
     U = np.concatenate([np.broadcast_to(plan.x, (n, R)), P], axis=1)
-    Y = np.concatenate([M, point_membership(plan, entries, P)], axis=1)
+    Y = np.concatenate([M.T, point_membership(plan, entries, P)], axis=1)
     order = np.argsort(U, axis=1, kind="stable")
     U = np.take_along_axis(U, order, 1)
     Y = np.take_along_axis(Y, order, 1)
@@ -220,7 +223,7 @@ def defuzzify(plan: OutputPlan, entries, n: int) -> tuple[np.ndarray, np.ndarray
     m = int(fired.sum())
     M = grid_membership(plan, entries, m)
     if plan.method == "sampled_centroid":
-        value = (M @ plan.x) / np.fmax(M.sum(axis=1), EPS)
+        value = (plan.x @ M) / np.fmax(M.sum(axis=0), EPS)
     elif plan.method == "centroid":
         value = exact_centroid(plan, entries, M)
     else:

@@ -13,19 +13,19 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Iterator, Sequence
+from typing import Iterator
 
 import numpy as np
 
 from ..errors import KbpaintError, Problem, ProblemLog
 from .compiled import Compiled
 from .defuzzify import defuzzify, reduce_contributions
-from .loader import Reader, knowledge_files
+from .loader import Reader
 from .model import Knowledge, Rule, Variable
 from .resolve import never_firing, resolve
 
 #: Bytes of scratch memory one chunk of samples may use (the aggregated sets dominate).
-CHUNK_BYTES = 48 * 2**20
+CHUNK_BYTES = 16 * 2**20
 
 
 def shipped_knowledge() -> Path:
@@ -50,9 +50,23 @@ def _read(paths, style, params) -> tuple[Knowledge, ProblemLog, Compiled | None]
     return kb, log, compiled
 
 
-def check_knowledge(paths, *, style: str | None = None, params: Mapping[str, float] | None = None) -> list[Problem]:
-    """Every problem of a knowledge base (errors and warnings), without raising."""
-    return _read(paths, style, params)[1].problems
+@dataclass
+class Check:
+    """Every problem found in a knowledge base, and the knowledge base when it has no errors."""
+
+    problems: list[Problem]
+    knowledge_base: "KnowledgeBase | None"
+
+    @property
+    def errors(self) -> list[Problem]:
+        return [p for p in self.problems if p.severity == "error"]
+
+
+def check_knowledge(paths, *, style: str | None = None, params: Mapping[str, float] | None = None) -> Check:
+    """Load a knowledge base like :func:`load_knowledge`, reporting problems instead of raising."""
+    kb, log, compiled = _read(paths, style, params)
+    warnings = [p for p in log.problems if p.severity != "error"]
+    return Check(log.problems, None if log.has_errors else KnowledgeBase(kb, compiled, warnings))
 
 
 def load_knowledge(paths, *, style: str | None = None, params: Mapping[str, float] | None = None
@@ -74,9 +88,10 @@ def load_knowledge(paths, *, style: str | None = None, params: Mapping[str, floa
     KbpaintError
         With every problem found, each located at file:line:column.
     """
-    kb, log, compiled = _read(paths, style, params)
-    log.raise_if_errors()
-    return KnowledgeBase(kb, compiled, [p for p in log.problems if p.severity != "error"])
+    check = check_knowledge(paths, style=style, params=params)
+    if check.knowledge_base is None:
+        raise KbpaintError(check.problems)
+    return check.knowledge_base
 
 
 @dataclass
@@ -239,7 +254,3 @@ class Inference:
     def __post_init__(self):
         self.firing = Firing(self)
 
-
-def files_of(paths: Sequence) -> list[Path]:
-    """The knowledge files that ``paths`` stand for (directories expanded)."""
-    return [f for p in paths for f in knowledge_files(Path(p))]

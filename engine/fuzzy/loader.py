@@ -84,17 +84,20 @@ class Reader:
                            Location(name, 1, 1))
             return None
         bad = {_item(p) for p in validate(data, smap, self.log)}
-        self._read_data(data, smap, real, stack + (real,), bad)
+        self._read_data(data, smap, file, stack + (real,), bad)
         return data
 
     # -- sections ----------------------------------------------------------
-    def _read_data(self, data: dict, smap: SourceMap, real: Path, stack, bad: set) -> None:
-        for i, inc in enumerate(data.get("include") or []):
-            if ("include", i) in bad or not isinstance(inc, str):
-                continue
-            self.read_path((real.parent / inc), stack, smap.at(("include", i)))
-        for name, spec in _mapping(data, "variables", bad):
-            self._variable(name, spec, Src(smap, ("variables", name)), bad)
+    def _read_data(self, data: dict, smap: SourceMap, file: Path, stack, bad: set) -> None:
+        for i, inc in enumerate(data.get("include") or [] if ("include",) not in bad else []):
+            if ("include", i) not in bad:
+                self.read_path(file.parent / inc, stack, smap.at(("include", i)))
+        variables = data.get("variables") if ("variables",) not in bad else None
+        for name, spec in (variables.items() if isinstance(variables, dict) else []):
+            if ("variables", name) in bad:
+                self.kb.broken_variables.add(name)
+            else:
+                self._variable(name, spec, Src(smap, ("variables", name)), bad)
         for name, spec in _mapping(data, "parameters", bad):
             self._parameter(name, spec, Src(smap, ("parameters", name)))
         blocks = data.get("blocks") if ("blocks",) not in bad else None
@@ -102,7 +105,7 @@ class Reader:
             if ("blocks", i) not in bad:
                 self._block(spec, Src(smap, ("blocks", i)), bad)
         for name, value in _mapping(data, "set", bad):
-            self.kb.settings.append(Setting(name, float(value), smap.at(("set", name))))
+            self.kb.settings.append(Setting(name, float(value), smap.at(("set", name), key=True)))
         for i, rid in enumerate(data.get("disable") or [] if ("disable",) not in bad else []):
             if isinstance(rid, str):
                 self.kb.disabled.append((rid, smap.at(("disable", i))))
@@ -134,12 +137,17 @@ class Reader:
         for tname, tspec in spec["terms"].items():
             fns = [k for k in tspec if k != "doc"]
             tsrc = Src(src.smap, src.path + ("terms", tname))
+            if tsrc.path in bad:
+                self.kb.broken_terms.add((name, tname))
+                continue
             if len(fns) != 1:
                 self.log.error(f"term '{tname}' needs exactly one membership function, got {len(fns)}",
                                tsrc.at(), "e.g. {trimf: [0, 0.5, 1]}")
+                self.kb.broken_terms.add((name, tname))
                 continue
             raw = [self._number(v, tsrc, fns[0], i) for i, v in enumerate(tspec[fns[0]])]
             if None in raw:
+                self.kb.broken_terms.add((name, tname))
                 continue
             terms[tname] = Term(tname, fns[0], raw, tsrc, tspec.get("doc"))
         var = Variable(name, spec["kind"], (lo, hi), terms, src, spec.get("resolution"),
@@ -176,10 +184,13 @@ class Reader:
             self.log.error(f"block '{name}' was declared with other operators at {block.src.at('name')}",
                            src.at("operators"), "set operators once, or override them in a style's 'operators'")
         for j, rspec in enumerate(spec["rules"]):
+            rule = None
             if src.path + ("rules", j) not in bad:
                 rule = self._rule(rspec, Src(src.smap, src.path + ("rules", j)), name)
-                if rule is not None:
-                    block.rules.append(rule)
+            if rule is None:
+                self.kb.failed_rules += 1
+            else:
+                block.rules.append(rule)
 
     def _rule(self, spec: dict, src: Src, block: str) -> Rule | None:
         rid = spec["id"]
@@ -250,7 +261,7 @@ def _mapping(data: dict, key: str, bad: set):
 
 
 def _item(path: tuple) -> tuple:
-    """The item a schema error disqualifies: a rule, a block, a variable, a parameter."""
-    if len(path) >= 4 and path[0] == "blocks" and path[2] == "rules":
+    """The item a schema error disqualifies: a rule, a block, a term, a variable, a parameter."""
+    if len(path) >= 4 and (path[0], path[2]) in (("blocks", "rules"), ("variables", "terms")):
         return path[:4]
     return path[:2]

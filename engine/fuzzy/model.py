@@ -131,7 +131,9 @@ class Knowledge:
     operator_overrides: list[tuple[str, dict, Location]] = field(default_factory=list)
     files: list[str] = field(default_factory=list)
     style: str | None = None
-    broken_variables: set[str] = field(default_factory=set)
+    broken_variables: set[str] = field(default_factory=set)        # not read: problems reported
+    broken_terms: set[tuple[str, str]] = field(default_factory=set)
+    failed_rules: int = 0
     values: dict[str, float] = field(default_factory=dict)
 
     @property

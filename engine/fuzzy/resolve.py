@@ -107,14 +107,12 @@ def _numbers(kb: Knowledge, log: ProblemLog) -> None:
         lo, hi = var.range
         for term in list(var.terms.values()):
             values = [_evaluate(r, kb, log, term.src, term.function, i) for i, r in enumerate(term.raw)]
-            if None in values:
-                del var.terms[term.name]
-                continue
-            problems = parameter_problems(term.function, values, lo, hi)
+            problems = [] if None in values else parameter_problems(term.function, values, lo, hi)
             for i, msg in problems:
                 log.error(f"term '{term.name}' of '{var.name}': {msg}", term.src.at(term.function, i))
-            if problems:
+            if None in values or problems:
                 del var.terms[term.name]
+                kb.broken_terms.add((var.name, term.name))
                 continue
             term.params = tuple(values)
             x = np.linspace(lo, hi, 1001)
@@ -122,6 +120,7 @@ def _numbers(kb: Knowledge, log: ProblemLog) -> None:
                 log.error(f"term '{term.name}' of '{var.name}' is zero everywhere on the range [{lo:g}, {hi:g}]",
                           term.src.at(), "move its parameters onto the range")
                 del var.terms[term.name]
+                kb.broken_terms.add((var.name, term.name))
         if var.raw_default is not None:
             value = _evaluate(var.raw_default, kb, log, var.src, "default")
             if value is not None and not lo <= value <= hi:
@@ -170,6 +169,8 @@ def _name_check(kb, log, rule: Rule, key: str, item, *, want_output: bool) -> bo
         elif h.text not in HEDGES:
             log.error(f"rule '{rule.id}': unknown hedge '{h.text}'", at(h), did_you_mean(h.text, HEDGES))
             ok = False
+    if (vname, item.term.text) in kb.broken_terms:
+        return False
     if item.term.text not in var.terms:
         if item.term.text in HEDGES:
             log.error(f"rule '{rule.id}': hedge '{item.term.text}' needs a term after it", at(item.term),
@@ -208,6 +209,8 @@ def _outputs(kb: Knowledge, log: ProblemLog) -> None:
                     concluded.setdefault(c.variable.text, []).append((block.name, block.operators["aggregation"]))
     for var in kb.outputs():
         if var.name not in concluded:
+            if kb.failed_rules or any(not r.enabled for r in kb.rules):
+                continue  # its rules may be among those with problems (reported) or disabled
             log.error(f"no rule concludes output '{var.name}'", var.src.at(key=True),
                       "add a rule 'then ... is ...' for it, or remove the variable")
             continue

@@ -70,7 +70,7 @@ def _report(err, smap: SourceMap, log: ProblemLog) -> None:
         allowed = list(err.schema.get("properties", {}))
         for key in inst:
             if key not in allowed:
-                where = " of a " + path_label(path) if path else ""
+                where = " in " + path_label(path) if path else ""
                 log.error(f"unknown key '{key}'{where}", smap.at(path + (key,), key=True),
                           did_you_mean(key, allowed))
         return

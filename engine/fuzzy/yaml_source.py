@@ -89,11 +89,23 @@ def load_yaml(text: str, file: str, log: ProblemLog) -> tuple[Any, SourceMap]:
     if node is None:
         return {}, smap
     constructor = yaml.SafeLoader("")
-    return _build(node, (), smap, constructor, log), smap
+    before = len(log.problems)
+    data = _build(node, (), smap, constructor, log, [0])
+    if len(log.problems) > before:  # a disallowed tag or node: the file is not read further
+        return None, smap
+    return data, smap
 
 
-def _build(node, path: Path, smap: SourceMap, constructor, log: ProblemLog):
+MAX_NODES = 1_000_000
+
+
+def _build(node, path: Path, smap: SourceMap, constructor, log: ProblemLog, count: list):
     loc = _loc(smap.file, node.start_mark)
+    count[0] += 1
+    if count[0] > MAX_NODES:
+        if count[0] == MAX_NODES + 1:
+            log.error(f"more than {MAX_NODES:,} YAML nodes (aliases expanding?)", loc)
+        return None
     if isinstance(node, yaml.ScalarNode):
         exact = node.style in (None, "'", '"') and node.start_mark.line == node.end_mark.line
         quote = 1 if node.style in ("'", '"') else 0
@@ -107,7 +119,7 @@ def _build(node, path: Path, smap: SourceMap, constructor, log: ProblemLog):
     if isinstance(node, yaml.SequenceNode):
         if node.tag != "tag:yaml.org,2002:seq":
             log.error(f"YAML tag '{node.tag}' is not allowed in knowledge files", loc)
-        return [_build(item, path + (i,), smap, constructor, log) for i, item in enumerate(node.value)]
+        return [_build(item, path + (i,), smap, constructor, log, count) for i, item in enumerate(node.value)]
     if isinstance(node, yaml.MappingNode):
         if node.tag != "tag:yaml.org,2002:map":
             log.error(f"YAML tag '{node.tag}' is not allowed in knowledge files", loc)
@@ -123,7 +135,7 @@ def _build(node, path: Path, smap: SourceMap, constructor, log: ProblemLog):
                 log.error(f"duplicate key '{key}' (first defined at line {first.line})", key_loc)
                 continue
             smap.keys[path + (key,)] = key_loc
-            out[key] = _build(value_node, path + (key,), smap, constructor, log)
+            out[key] = _build(value_node, path + (key,), smap, constructor, log, count)
         return out
     log.error("unsupported YAML node", loc)  # aliases resolve to the node types above
     return None

@@ -1,0 +1,1 @@
+"""The ``kbpaint`` command line: thin commands over the engine and renderer APIs."""

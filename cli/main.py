@@ -1,0 +1,42 @@
+"""Entry point of the ``kbpaint`` command: parse, dispatch, and turn user errors into exit 2."""
+from __future__ import annotations
+
+import argparse
+import sys
+from importlib.metadata import PackageNotFoundError, version
+
+from kbpaint.engine import KbpaintError
+
+from . import infer, rules
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="kbpaint", description="Knowledge-based painterly portraits.")
+    try:
+        v = version("kbpaint")
+    except PackageNotFoundError:
+        v = "unknown"
+    p.add_argument("--version", action="version", version=f"kbpaint {v}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    rules.register(sub)
+    infer.register(sub)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except KbpaintError as exc:
+        for problem in exc.problems:
+            print(problem.format(), file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

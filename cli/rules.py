@@ -1,0 +1,74 @@
+"""``kbpaint rules``: check a knowledge base, print its schema, list its rules."""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from kbpaint.engine import check_knowledge, load_knowledge, shipped_knowledge
+from kbpaint.engine.fuzzy.schema import schema_text
+
+
+def check(args) -> int:
+    paths = args.paths or [shipped_knowledge()]
+    result = check_knowledge(paths, style=args.style, params=dict(args.set))
+    problems, errors = result.problems, result.errors
+    if args.format == "json":
+        print(json.dumps([{"file": p.location.file if p.location else None,
+                           "line": p.location.line if p.location else None,
+                           "column": p.location.column if p.location else None,
+                           "severity": p.severity, "message": p.message, "hint": p.hint} for p in problems],
+                         indent=2))
+    else:
+        for p in problems:
+            print(p.format())
+        if problems:
+            print(f"{len(errors)} error(s), {len(problems) - len(errors)} warning(s)")
+        if not errors:
+            kb = result.knowledge_base
+            k = kb.knowledge
+            print(f"{', '.join(str(p) for p in paths)}: {len(k.files)} file(s), {len(k.inputs())} inputs, "
+                  f"{len(k.outputs())} outputs, {len(kb.rules)} rules, {len(k.parameters)} parameters"
+                  + ("" if problems else ": no problems"))
+    return 2 if errors else 0
+
+
+def schema(args) -> int:
+    sys.stdout.write(schema_text())
+    return 0
+
+
+def show(args) -> int:
+    kb = load_knowledge(args.paths or [shipped_knowledge()], style=args.style, params=dict(args.set))
+    for block in kb.knowledge.blocks.values():
+        ops = ", ".join(f"{k}: {v}" for k, v in block.operators.items())
+        print(f"block {block.name} ({ops})")
+        for r in block.rules:
+            flag = "" if r.enabled else "  [disabled]"
+            weight = f" (weight {r.weight:g})" if r.weight != 1 else ""
+            src = f"  [{r.source}]" if r.source else ""
+            print(f"  {r.id}: {r.text}{weight}{src}{flag}")
+    if kb.parameters:
+        print("parameters")
+        for name, value in sorted(kb.parameters.items()):
+            print(f"  {name} = {value:g}")
+    return 0
+
+
+def register(sub) -> None:
+    from .options import setting
+
+    p = sub.add_parser("rules", help="check, show or describe knowledge files")
+    rs = p.add_subparsers(dest="rules_command", required=True, metavar="{check,show,schema}")
+    for name, fn, text in (("check", check, "load the knowledge and report every problem (exit 2 on errors)"),
+                           ("show", show, "print the rules back as text, by block, with parameter values")):
+        c = rs.add_parser(name, help=text, description=text)
+        c.add_argument("paths", nargs="*", type=Path, metavar="PATH",
+                       help="knowledge files or directories (default: the shipped knowledge)")
+        c.add_argument("--style", help="also load this style")
+        c.add_argument("--set", metavar="NAME=VALUE", action="append", type=setting, default=[])
+        if name == "check":
+            c.add_argument("--format", choices=["text", "json"], default="text")
+        c.set_defaults(func=fn)
+    s = rs.add_parser("schema", help="print the JSON Schema of the knowledge language")
+    s.set_defaults(func=schema)
