@@ -9,16 +9,22 @@ OPS_OR = {"max": np.fmax, "probor": lambda a, b: a + b - a * b}
 
 
 def random_terms(rng, universe, count):
-    """trimf / trapmf terms whose breakpoints lie on the universe's sample points."""
+    """trimf / trapmf terms whose breakpoints lie on the universe's sample points.
+
+    Breakpoints are distinct except for shoulders at the ends of the range: a step
+    inside the range is not piecewise linear, and interpolating it is not exact.
+    """
     terms = {}
+    last = len(universe) - 1
     for k in range(count):
         kind = str(rng.choice(["trimf", "trapmf"]))
         n = 3 if kind == "trimf" else 4
-        idx = np.sort(rng.choice(len(universe), size=n, replace=True))
-        if idx[-1] == idx[0]:
-            idx[-1] = min(idx[0] + 2, len(universe) - 1)
-            idx[0] = idx[-1] - 2
-            idx = np.sort(idx)
+        idx = np.sort(rng.choice(len(universe), size=n, replace=False))
+        shoulder = rng.random()
+        if shoulder < 0.2:
+            idx[:2] = 0
+        elif shoulder < 0.4:
+            idx[-2:] = last
         terms[f"t{k}"] = (kind, [float(universe[i]) for i in idx])
     return terms
 

@@ -200,14 +200,12 @@ def bisector(U, Y) -> np.ndarray:
     x2 = np.take_along_axis(U, idx + 1, 1)[:, 0]
     a = np.take_along_axis(Y, idx, 1)[:, 0]
     b = np.take_along_axis(Y, idx + 1, 1)[:, 0]
-    width = x2 - x1
+    slope = (b - a) / (x2 - x1)
+    # solve a*t + slope*t^2/2 = sub for t in the rationalised form, stable for any slope
+    root = np.sqrt(np.maximum(a * a + 2.0 * slope * sub, 0.0))
     with np.errstate(divide="ignore", invalid="ignore"):
-        rect = sub / a + x1
-        rise = x1 + np.sqrt(2.0 * sub * width / b)
-        fall = x2 - np.sqrt(np.maximum(width * width - 2.0 * sub * width / a, 0.0))
-        m = (b - a) / width
-        ramp = x1 - (a - np.sqrt(np.maximum(a * a + 2.0 * m * sub, 0.0))) / m
-    return np.where(a == b, rect, np.where(a == 0, rise, np.where(b == 0, fall, ramp)))
+        t = np.where(a + root > 0, 2.0 * sub / (a + root), 0.0)
+    return x1 + t
 
 
 def defuzzify(plan: OutputPlan, entries, n: int) -> tuple[np.ndarray, np.ndarray]:

@@ -123,7 +123,7 @@ class Reader:
 
     def _variable(self, name: str, spec: dict, src: Src, bad: set) -> None:
         if name in self.kb.variables:
-            first = self.kb.variables[name].src.at()
+            first = self.kb.variables[name].src.at(key=True)
             self.log.error(f"variable '{name}' is already defined at {first}", src.at(key=True),
                            "give it another name, or change the first definition")
             return
@@ -164,7 +164,7 @@ class Reader:
 
     def _parameter(self, name: str, spec: dict, src: Src) -> None:
         if name in self.kb.parameters:
-            first = self.kb.parameters[name].src.at()
+            first = self.kb.parameters[name].src.at(key=True)
             self.log.error(f"parameter '{name}' is already defined at {first}", src.at(key=True))
             return
         rng = tuple(float(v) for v in spec["range"]) if "range" in spec else None

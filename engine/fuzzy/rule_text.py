@@ -142,7 +142,7 @@ class _Parser:
             inner = self.antecedent()
             kind, tok, off2 = self.peek()
             if (kind, tok) != ("punct", ")"):
-                raise RuleSyntaxError("missing ')'", off2, f"to close the '(' at column offset {off + 1}")
+                raise RuleSyntaxError("missing ')'", off2, f"to close the '(' at character {off + 1} of the rule")
             self.take()
             return inner
         var = self.name("a variable name")
