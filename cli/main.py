@@ -10,8 +10,15 @@ from kbpaint.engine import KbpaintError
 from . import infer, rules
 
 
+class _Parser(argparse.ArgumentParser):
+    """Reports a bad option in two lines (the error and where to find help), exit status 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message}\n(see '{self.prog} --help')\n")
+
+
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="kbpaint", description="Knowledge-based painterly portraits.")
+    p = _Parser(prog="kbpaint", description="Knowledge-based painterly portraits.")
     try:
         v = version("kbpaint")
     except PackageNotFoundError:

@@ -19,7 +19,7 @@ variables:
     kind: output
     range: [0, 1]
     resolution: 101
-    defuzzify: centroid
+    defuzzify: sampled_centroid
     default: 0.5
     doc: How sharply a stroke meets its neighbour, 0 lost .. 1 hard.
     terms:

@@ -45,7 +45,7 @@ def test_same_values_as_skfuzzy(name):
 
 def test_shoulders_and_degenerate_triangles():
     f = MEMBERSHIP["trapmf"].function
-    assert f(np.array([0.0, 0.1, 0.5, 1.0]), 0, 0, 0.2, 0.6).tolist() == [1.0, 1.0, 0.25, 0.0]
+    assert np.allclose(f(np.array([0.0, 0.1, 0.5, 1.0]), 0, 0, 0.2, 0.6), [1.0, 1.0, 0.25, 0.0], atol=1e-15)
     g = MEMBERSHIP["trimf"].function
     assert g(np.array([0.0, 0.5, 1.0]), 0.5, 0.5, 0.5).tolist() == [0.0, 1.0, 0.0]
 

@@ -45,6 +45,12 @@ def reduce_contributions(plan: OutputPlan, acts: list[np.ndarray]) -> list[tuple
     return [(a, s, imp) for (s, imp), a in merged.items()]
 
 
+def _dot(w: np.ndarray, M: np.ndarray) -> np.ndarray:
+    """``w @ M`` summed in a fixed order per column, so a sample's value never depends on
+    which other samples share its chunk (BLAS kernels vary with the column count)."""
+    return np.einsum("i,ij->j", w, M, optimize=False)
+
+
 def _combine(acc: np.ndarray, c: np.ndarray, aggregation: str) -> None:
     if aggregation == "max":
         np.maximum(acc, c, out=acc)
@@ -136,8 +142,8 @@ def exact_centroid(plan: OutputPlan, entries, M: np.ndarray) -> np.ndarray:
     clip points then swaps its chord for the polyline through them.
     """
     x = plan.x
-    area = plan.area_weights @ M
-    moment = plan.moment_weights @ M
+    area = _dot(plan.area_weights, M)
+    moment = _dot(plan.moment_weights, M)
     P = clip_points(plan, entries)
     if P.shape[1]:
         P = np.sort(P, axis=1)
@@ -221,7 +227,7 @@ def defuzzify(plan: OutputPlan, entries, n: int) -> tuple[np.ndarray, np.ndarray
     m = int(fired.sum())
     M = grid_membership(plan, entries, m)
     if plan.method == "sampled_centroid":
-        value = (plan.x @ M) / np.fmax(M.sum(axis=0), EPS)
+        value = _dot(plan.x, M) / np.fmax(M.sum(axis=0), EPS)
     elif plan.method == "centroid":
         value = exact_centroid(plan, entries, M)
     else:
