@@ -9,13 +9,16 @@ from kbpaint.engine.files import colour_map, load_arrays, save_arrays, write_png
 from kbpaint.engine.fuzzy import explain
 
 from .options import add_knowledge_options, knowledge_paths, point
+from .perceive import add_photo_options, perceive
 
 
 def run(args) -> int:
     if not (args.output or args.explain or args.at or args.maps):
         raise KbpaintError("nothing to do", hint="give -o FILE.npz, --explain, --at X,Y or --maps DIR")
     kb = load_knowledge(knowledge_paths(args), style=args.style, params=dict(args.set))
-    percepts = load_arrays(args.percepts)
+    if args.percepts and (args.photo or args.bracket or args.demo):
+        raise KbpaintError("give a photo or --percepts, not both")
+    percepts = load_arrays(args.percepts) if args.percepts else perceive(args).percepts
     result = kb.infer(percepts)
     report = {}
     if args.output:
@@ -53,10 +56,11 @@ def run(args) -> int:
 
 def register(sub) -> None:
     p = sub.add_parser("infer", help="run the knowledge base on percepts and explain what fired",
-                       description="Run the knowledge base on percepts (an .npz of named arrays); "
-                                   "write the annotations and explain which rules fired where.")
-    p.add_argument("--percepts", type=Path, required=True, metavar="FILE.npz",
-                   help="percept arrays by name, all of one shape")
+                       description="Run the knowledge base on a photo (through perception) or on saved "
+                                   "percepts; write the annotations and explain which rules fired where.")
+    add_photo_options(p, photo_required=False)
+    p.add_argument("--percepts", type=Path, metavar="FILE.npz",
+                   help="percept arrays by name, all of one shape (instead of a photo)")
     p.add_argument("-o", "--output", type=Path, metavar="FILE.npz", help="write the annotations (float32)")
     p.add_argument("--explain", action="store_true",
                    help="per rule: share fired, mean and max activation, where; per output: distribution")

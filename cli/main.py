@@ -7,7 +7,7 @@ from importlib.metadata import PackageNotFoundError, version
 
 from kbpaint.engine import KbpaintError
 
-from . import infer, rules
+from . import analyze, infer, rules
 
 
 class _Parser(argparse.ArgumentParser):
@@ -26,6 +26,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"kbpaint {v}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     rules.register(sub)
+    analyze.register(sub)
     infer.register(sub)
     return p
 

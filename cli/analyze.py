@@ -1,0 +1,40 @@
+"""``kbpaint analyze``: perception of a portrait photo, with its maps as pictures."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from kbpaint.engine.files import save_arrays, write_png
+from kbpaint.engine.perception.plan import write_plan
+from kbpaint.engine.perception.views import contact_sheet, views
+
+from .perceive import add_photo_options, perceive
+
+
+def run(args) -> int:
+    a = perceive(args)
+    out: Path = args.output
+    out.mkdir(parents=True, exist_ok=True)
+    save_arrays(out / "percepts.npz", a.percepts)
+    write_plan(out / "plan.yaml", a.plan)
+    pictures = views(a)
+    for name, img in pictures.items():
+        write_png(out / f"{name}.png", img)
+    write_png(out / "contact-sheet.png", contact_sheet(pictures))
+    vp = a.plan["value_plan"]
+    print(f"{out}/: percepts.npz ({len(a.percepts)} percepts, {a.rgb.shape[1]}x{a.rgb.shape[0]}), plan.yaml, "
+          f"{len(pictures) + 1} pictures")
+    print(f"  masses: shadow {vp['shares']['shadow']:.0%}, halftone {vp['shares']['halftone']:.0%}, "
+          f"light {vp['shares']['light']:.0%} of the figure; key {vp['key']}, dominant {vp['dominant']}; "
+          f"light {a.plan['colour']['light_temperature']}, centre of interest: {a.plan['centre_of_interest']['how']}")
+    for note in a.notes:
+        print(f"  note: {note}")
+    return 0
+
+
+def register(sub) -> None:
+    p = sub.add_parser("analyze", help="read a portrait photo into percepts, a plan and maps",
+                       description="Perception: the painter's maps of a photo (gross and fine tone, objects, "
+                                   "centre of interest, tone types, orientation, palette) and the percepts.")
+    add_photo_options(p, photo_required=False)
+    p.add_argument("-o", "--output", type=Path, required=True, metavar="DIR", help="folder for the results")
+    p.set_defaults(func=run)

@@ -1,0 +1,169 @@
+"""The whole perception stage: a photo in, named percepts, maps and a plan out."""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from . import coi as coi_mod
+from . import features, objects, tone
+from .photo import Photo, working_copy
+from .plan import make_plan
+
+#: The percepts, with their ranges (the knowledge's input variables name these).
+PERCEPTS = {
+    "value": ((0, 1), "lightness (CIE L*/100) after the value-clumping correction"),
+    "squinted_value": ((0, 1), "value as seen squinting: smoothed within masses"),
+    "gross_tone": ((0, 2), "gross mass: 0 shadow, 1 halftone, 2 light"),
+    "fine_tone": ((0, 8), "fine value class, 3 x gross mass + 0..2 within it"),
+    "class_value": ((0, 1), "the value of the pixel's fine class, inside its mass's band"),
+    "tone_light": ((0, 1), "membership: body tone / light"),
+    "tone_halftone": ((0, 1), "membership: halftone"),
+    "tone_shadow": ((0, 1), "membership: body shadow"),
+    "tone_cast_shadow": ((0, 1), "membership: cast shadow (shadow near a hard edge against light)"),
+    "tone_reflected_light": ((0, 1), "membership: reflected light (locally lighter inside shadow)"),
+    "tone_highlight": ((0, 1), "membership: highlight (small near-white low-chroma spot)"),
+    "object": ((0, 5), "object class: 0 background, 1 skin, 2 hair, 3 clothes, 4 eyes, 5 lips"),
+    "skin": ((0, 1), "1 on skin, eyes and lips"),
+    "background": ((0, 1), "1 on the background"),
+    "coi_distance": ((0, 1), "distance to the centre of interest, 1 = farthest point of the image"),
+    "importance": ((0, 1), "importance: 1 at the centre of interest"),
+    "contrast": ((0, 1), "local value contrast at the mass scale"),
+    "edge_strength": ((0, 1), "value gradient at a fine scale"),
+    "edge_value_difference": ((0, 1), "value difference across the local edge"),
+    "orientation": ((-np.pi / 2, np.pi / 2), "direction along the image structure, radians (0 = horizontal)"),
+    "coherence": ((0, 1), "how clearly the structure has one direction"),
+    "chroma": ((0, 1), "CIE C*/100"),
+    "temperature": ((-1, 1), "hue temperature: -1 cool .. +1 warm, 0 for greys"),
+    "form_turn": ((0, 1), "how abruptly value turns from light to shadow (0 gradual, 1 sharp)"),
+    "busyness": ((0, 1), "fine detail of the background around the pixel"),
+}
+
+
+@dataclass
+class Options:
+    long_side: int = 1024          # working resolution for analysis
+    mass_size: float = 0.03        # squint: mass size as a fraction of the long side
+    fine_size: float = 0.008       # scale of the fine values
+    clumping: float = 0.3          # value-clumping correction strength, 0 off
+    detail_side: str = "darks"     # recover detail in the darks or the lights, never both
+    face_index: int = 0
+    seed: int = 0
+
+
+@dataclass
+class Analysis:
+    rgb: np.ndarray                                  # working copy, float32 sRGB
+    percepts: dict[str, np.ndarray]
+    plan: dict
+    faces: list = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndarray | None = None,
+            coi: coi_mod.CentreOfInterest | Callable | str | None = None, overrides: dict | None = None,
+            progress: Callable[[str, float], None] | None = None) -> Analysis:
+    """Run perception on a photo.
+
+    ``object_map`` is a hand-made map at the photo's size (see :mod:`.objects`), else one
+    is computed. ``coi`` is ``'auto'`` / ``'eyes'`` / ``'mouth'`` / None (automatic), or a
+    callable taking the working shape and returning a :class:`CentreOfInterest`.
+    ``overrides`` holds the editable parts of a plan file (see :func:`.plan.read_plan`).
+    """
+    opt = options or Options()
+    overrides = overrides or {}
+    timings: dict[str, float] = {}
+    clock = [time.perf_counter()]
+
+    def step(name):
+        now = time.perf_counter()
+        timings[name] = now - clock[0]
+        clock[0] = now
+        if progress:
+            progress(name, timings[name])
+
+    rgb = working_copy(photo.rgb, opt.long_side)
+    shape = rgb.shape[:2]
+    notes: list[str] = []
+    faces: list = []
+    if object_map is None:
+        objs, faces = objects.automatic_object_map(rgb, greyscale=photo.greyscale, face_index=opt.face_index)
+        if not faces:
+            notes.append("no face found: object map from the central figure, centre of interest from saliency")
+    else:
+        import cv2
+
+        objs = cv2.resize(object_map, (shape[1], shape[0]), interpolation=cv2.INTER_NEAREST)
+        grey = cv2.cvtColor(np.round(rgb * 255).astype(np.uint8), cv2.COLOR_RGB2GRAY)
+        faces = objects.detect_faces(grey)
+    step("objects")
+    figure = objs != objects.BACKGROUND
+    skin = np.isin(objs, (objects.SKIN, objects.EYES, objects.LIPS))
+
+    value = tone.lightness(rgb)
+    if opt.clumping > 0:
+        value = tone.correct_clumping(value, strength=opt.clumping, detail_side=opt.detail_side, mask=figure)
+    squinted = tone.squint(value, opt.mass_size)
+    vp = tone.value_plan(squinted, figure, thresholds=overrides.get("thresholds"))
+    gross = tone.gross_masses(squinted, vp, mass_size=opt.mass_size)
+    fine_v = tone.squint(value, opt.fine_size)
+    fine_map, _ = tone.fine_values(fine_v, gross)
+    chroma, _, temperature = features.colour(rgb)
+    tones = tone.tone_types(value, squinted, chroma, vp, mass_size=opt.mass_size,
+                            surface=skin.astype(np.float32) if skin.any() else None)
+    step("tone")
+
+    c = _centre(coi, rgb, shape, faces, opt)
+    if c.how == "saliency" and faces:
+        notes.append("centre of interest from saliency")
+    step("centre of interest")
+
+    strength, diff = features.edges(value)
+    orientation, coherence = features.structure(value)
+    percepts = {
+        "value": value, "squinted_value": squinted, "gross_tone": gross.astype(np.float32),
+        "fine_tone": fine_map.astype(np.float32), "class_value": tone.class_values(fine_v, fine_map, vp),
+        **{f"tone_{k}": v for k, v in tones.items()},
+        "object": objs.astype(np.float32), "skin": skin.astype(np.float32),
+        "background": (~figure).astype(np.float32),
+        "coi_distance": c.distance, "importance": c.importance,
+        "contrast": features.local_contrast(value, opt.mass_size),
+        "edge_strength": strength, "edge_value_difference": diff,
+        "orientation": orientation, "coherence": coherence,
+        "chroma": chroma, "temperature": temperature,
+        "form_turn": features.form_turn(squinted, vp.thresholds, opt.mass_size),
+        "busyness": features.busyness(value, ~figure, opt.mass_size),
+    }
+    percepts = {k: np.ascontiguousarray(v, dtype=np.float32) for k, v in percepts.items()}
+    step("percepts")
+
+    coi_info = {"x": round(c.point[0] / max(shape[1] - 1, 1), 4), "y": round(c.point[1] / max(shape[0] - 1, 1), 4),
+                "how": c.how}
+    plan = make_plan(vp, rgb, gross, figure, skin if skin.any() else figure, temperature, tones, squinted,
+                     photo.greyscale, coi_info, notes, seed=opt.seed)
+    if "light_temperature" in overrides:
+        lt = overrides["light_temperature"]
+        plan["colour"]["light_temperature"] = lt
+        plan["colour"]["shadow_temperature"] = {"warm": "cool", "cool": "warm", "neutral": "neutral"}[lt]
+    if "edge_gain" in overrides:
+        plan["edge_plan"]["gain"] = overrides["edge_gain"]
+    if "palette" in overrides:
+        plan["palette"] = overrides["palette"]
+    step("plan")
+    return Analysis(rgb, percepts, plan, faces, notes, timings)
+
+
+def _centre(spec, rgb, shape, faces, opt) -> coi_mod.CentreOfInterest:
+    if callable(spec):
+        return spec(shape)
+    if isinstance(spec, coi_mod.CentreOfInterest):
+        return spec
+    face = faces[opt.face_index] if len(faces) > opt.face_index else None
+    if face is not None and spec in (None, "auto", "eyes"):
+        return coi_mod.from_point(face.eye_point, shape, "eyes" if face.eyes else "face")
+    if face is not None and spec == "mouth":
+        return coi_mod.from_point(face.mouth_point, shape, "mouth")
+    return coi_mod.from_point(coi_mod.saliency_point(rgb), shape, "saliency")

@@ -1,0 +1,196 @@
+"""The object map: background, skin, hair, clothes, eyes and lips, hand-made or automatic.
+
+Hand-made maps are 8-bit greyscale PNGs, the size of the photo, whose grey level is
+40 x the class code (0 background, 40 skin, 80 hair, 120 clothes, 160 eyes, 200 lips;
+the nearest code is taken). The automatic map needs only OpenCV: Haar cascades find
+the face (frontal, then profile) and the eyes; GrabCut, seeded from the face, separates
+the figure; a skin-colour model from the middle of the face finds the skin; what is
+neither is hair above the chin and clothes below. Its limits: one face (the largest),
+no face found in heavy shadow or extreme angles (then the figure is GrabCut from the
+central region and skin a generic range), and hair or clothes of skin colour read as skin.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from ..errors import KbpaintError
+
+BACKGROUND, SKIN, HAIR, CLOTHES, EYES, LIPS = range(6)
+NAMES = ("background", "skin", "hair", "clothes", "eyes", "lips")
+LEVEL = 40
+
+
+@dataclass
+class Face:
+    box: tuple[int, int, int, int]                 # x, y, w, h in working pixels
+    eyes: list[tuple[float, float]] = field(default_factory=list)
+    profile: bool = False
+
+    @property
+    def eye_point(self) -> tuple[float, float]:
+        x, y, w, h = self.box
+        if len(self.eyes) >= 2:
+            return (float(np.mean([e[0] for e in self.eyes[:2]])), float(np.mean([e[1] for e in self.eyes[:2]])))
+        return (x + w / 2, y + 0.4 * h)
+
+    @property
+    def mouth_point(self) -> tuple[float, float]:
+        x, y, w, h = self.box
+        return (x + w / 2, y + 0.78 * h)
+
+
+def read_object_map(path: str | Path, shape: tuple[int, int]) -> np.ndarray:
+    """A hand-made object map, checked against the photo's size (height, width)."""
+    path = Path(path)
+    img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE | cv2.IMREAD_IGNORE_ORIENTATION)
+    if img is None:
+        raise KbpaintError(f"{path}: not a readable PNG object map")
+    if img.shape != tuple(shape):
+        raise KbpaintError(f"{path}: object map is {img.shape[1]}x{img.shape[0]}, the photo {shape[1]}x{shape[0]}",
+                           hint="draw the map on the photo at its full size")
+    return np.clip(np.round(img / LEVEL), 0, len(NAMES) - 1).astype(np.uint8)
+
+
+def encode_object_map(objects: np.ndarray) -> np.ndarray:
+    """The PNG encoding of an object map (grey level = 40 x code)."""
+    return (objects.astype(np.uint8) * LEVEL).astype(np.uint8)
+
+
+def _cascade(name: str) -> cv2.CascadeClassifier:
+    c = cv2.CascadeClassifier(str(Path(cv2.data.haarcascades) / name))
+    if c.empty():
+        raise KbpaintError(f"OpenCV's {name} is missing from this installation")
+    return c
+
+
+DETECT_SIDE = 480  # faces are found on a copy this size (long side), then scaled back
+GRABCUT_SIDE = 256  # the figure is separated on a copy this size
+
+
+def detect_faces(grey: np.ndarray) -> list[Face]:
+    """Faces, largest first: frontal, else profile (both ways); eyes within each."""
+    s = min(1.0, DETECT_SIDE / max(grey.shape))
+    small = cv2.resize(grey, (max(1, round(grey.shape[1] * s)), max(1, round(grey.shape[0] * s))),
+                       interpolation=cv2.INTER_AREA) if s < 1 else grey
+    faces = _detect(cv2.equalizeHist(small))
+    for f in faces:
+        f.box = tuple(int(round(v / s)) for v in f.box)
+        f.eyes = [(ex / s, ey / s) for ex, ey in f.eyes]
+    return faces
+
+
+def _detect(g: np.ndarray) -> list[Face]:
+    min_size = max(24, int(0.06 * max(g.shape)))
+    found = [Face(tuple(int(v) for v in b)) for b in
+             _cascade("haarcascade_frontalface_default.xml").detectMultiScale(g, 1.1, 5, minSize=(min_size, min_size))]
+    if not found:
+        prof = _cascade("haarcascade_profileface.xml")
+        for flipped in (False, True):
+            img = g[:, ::-1] if flipped else g
+            for x, y, w, h in prof.detectMultiScale(np.ascontiguousarray(img), 1.1, 4, minSize=(min_size, min_size)):
+                x = g.shape[1] - x - w if flipped else x
+                found.append(Face((int(x), int(y), int(w), int(h)), profile=True))
+    found.sort(key=lambda f: -f.box[2] * f.box[3])
+    eyes_c = _cascade("haarcascade_eye_tree_eyeglasses.xml")
+    for f in found:
+        x, y, w, h = f.box
+        roi = g[y:y + h // 2 + h // 8, x:x + w]
+        eyes = eyes_c.detectMultiScale(roi, 1.1, 4, minSize=(max(8, w // 10), max(8, w // 10)))
+        f.eyes = sorted([(x + ex + ew / 2, y + ey + eh / 2) for ex, ey, ew, eh in eyes], key=lambda e: e[0])[:2]
+    return found
+
+
+def _figure(rgb8: np.ndarray, face: Face | None) -> np.ndarray:
+    """GrabCut of the figure, seeded from the face (or the central region), on a copy of
+    :data:`GRABCUT_SIDE` pixels; the mask is brought back to full size along the photo's
+    own edges (a guided filter)."""
+    h, w = rgb8.shape[:2]
+    s = min(1.0, GRABCUT_SIDE / max(h, w))
+    small = cv2.resize(rgb8, (max(1, round(w * s)), max(1, round(h * s))), interpolation=cv2.INTER_AREA)
+    sh, sw = small.shape[:2]
+    mask = np.full((sh, sw), cv2.GC_PR_BGD, np.uint8)
+    if face is not None:
+        x, y, fw, fh = (v * s for v in face.box)
+        x0, x1 = int(max(0, x - 1.3 * fw)), int(min(sw, x + 2.3 * fw))
+        y0 = int(max(0, y - 0.7 * fh))
+        mask[y0:, x0:x1] = cv2.GC_PR_FGD
+        cx0, cx1 = int(x + 0.25 * fw), int(x + 0.75 * fw)
+        mask[int(y + 0.2 * fh):int(y + 0.9 * fh), cx0:cx1] = cv2.GC_FGD
+    else:
+        mask[int(0.15 * sh):, int(0.2 * sw):int(0.8 * sw)] = cv2.GC_PR_FGD
+        mask[int(0.4 * sh):int(0.8 * sh), int(0.4 * sw):int(0.6 * sw)] = cv2.GC_FGD
+    b = max(1, int(0.02 * max(sh, sw)))
+    mask[:b, :] = mask[:, :b] = mask[:, -b:] = cv2.GC_BGD
+    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
+    cv2.setRNGSeed(0)
+    cv2.grabCut(cv2.cvtColor(small, cv2.COLOR_RGB2BGR), mask, None, bgd, fgd, 3, cv2.GC_INIT_WITH_MASK)
+    fig = np.isin(mask, (cv2.GC_FGD, cv2.GC_PR_FGD)).astype(np.float32)
+    up = cv2.resize(fig, (w, h), interpolation=cv2.INTER_LINEAR)
+    r = max(2, int(round(1.5 / s)))
+    return cv2.ximgproc.guidedFilter(rgb8, up, r, 1e-2 * 255 * 255 / 64) > 0.5
+
+
+def _skin(rgb8: np.ndarray, face: Face | None, greyscale: bool) -> np.ndarray:
+    ycc = cv2.cvtColor(rgb8, cv2.COLOR_RGB2YCrCb).astype(np.float32)
+    h, w = rgb8.shape[:2]
+    if face is None:
+        cr, cb = ycc[..., 1], ycc[..., 2]
+        return (cr > 135) & (cr < 180) & (cb > 85) & (cb < 135)
+    x, y, fw, fh = face.box
+    core = ycc[y + int(0.45 * fh):y + int(0.7 * fh), x + int(0.3 * fw):x + int(0.7 * fw)].reshape(-1, 3)
+    if greyscale:  # no colour: skin is the face's own range of values, near the face
+        lo, hi = np.percentile(core[:, 0], [5, 95])
+        return _face_ellipse((h, w), face, 1.6) & (ycc[..., 0] >= lo - 10) & (ycc[..., 0] <= hi + 10)
+    feats = core[:, 1:]
+    mean = feats.mean(axis=0)
+    cov = np.cov(feats.T) + np.eye(2) * 2.0
+    inv = np.linalg.inv(cov)
+    d = ycc[..., 1:] - mean
+    maha = np.einsum("...i,ij,...j->...", d, inv, d)
+    # shadowed skin is greyer: a looser colour match inside the face's own ellipse
+    return (maha < 6.0) | (_face_ellipse((h, w), face) & (maha < 30.0) & (ycc[..., 0] > 20))
+
+
+def _face_ellipse(shape, face: Face, grow: float = 1.0) -> np.ndarray:
+    """The face's ellipse (cheeks, forehead and chin), ``grow`` times the detected box."""
+    h, w = shape
+    x, y, fw, fh = face.box
+    yy, xx = np.mgrid[0:h, 0:w]
+    return ((xx - (x + fw / 2)) / (0.5 * grow * fw)) ** 2 + ((yy - (y + 0.55 * fh)) / (0.62 * grow * fh)) ** 2 < 1
+
+
+def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index: int = 0
+                         ) -> tuple[np.ndarray, list[Face]]:
+    """Object map of a portrait from OpenCV alone, and the faces found (largest first)."""
+    rgb8 = np.round(np.clip(rgb, 0, 1) * 255).astype(np.uint8)
+    grey = cv2.cvtColor(rgb8, cv2.COLOR_RGB2GRAY)
+    faces = detect_faces(grey)
+    face = faces[face_index] if len(faces) > face_index else None
+    figure = _figure(rgb8, face)
+    skin = _skin(rgb8, face, greyscale) & figure
+    k = max(3, int(0.01 * max(rgb.shape[:2])) | 1)
+    skin = cv2.morphologyEx(skin.astype(np.uint8), cv2.MORPH_OPEN, np.ones((k, k), np.uint8)).astype(bool)
+    out = np.zeros(rgb.shape[:2], np.uint8)
+    out[figure] = CLOTHES
+    if face is not None:
+        x, y, fw, fh = face.box
+        chin = y + 1.05 * fh
+        yy = np.arange(rgb.shape[0])[:, None]
+        out[figure & (yy < chin)] = HAIR
+        out[skin] = SKIN
+        for ex, ey in face.eyes:
+            cv2.ellipse(out, (int(ex), int(ey)), (max(2, fw // 12), max(1, fh // 24)), 0, 0, 360, EYES, -1)
+        lab = cv2.cvtColor(rgb8, cv2.COLOR_RGB2Lab).astype(np.float32)
+        mx0, mx1, my0, my1 = x + int(0.3 * fw), x + int(0.7 * fw), y + int(0.68 * fh), y + int(0.9 * fh)
+        region = lab[my0:my1, mx0:mx1, 1]
+        if region.size and not greyscale:
+            ref = np.median(lab[y + int(0.45 * fh):y + int(0.62 * fh), mx0:mx1, 1])
+            lips = region > ref + 6
+            out[my0:my1, mx0:mx1][lips & (out[my0:my1, mx0:mx1] == SKIN)] = LIPS
+    else:
+        out[skin] = SKIN
+    return out, faces

@@ -1,0 +1,190 @@
+"""Reading photographs: formats, bit depths, orientation, colour profiles, alpha, limits.
+
+Pixels are returned as float32 sRGB in [0, 1], shape (H, W, 3), upright (EXIF
+orientation applied), converted to sRGB through any embedded ICC profile, alpha
+composited on :data:`GROUND`. Files that cannot be read, and images larger than
+:data:`MAX_PIXELS`, are refused with a :class:`KbpaintError` before decoding.
+"""
+from __future__ import annotations
+
+import io
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import KbpaintError
+
+#: Largest image accepted, in pixels (a decompression-bomb guard as well).
+MAX_PIXELS = 80_000_000
+#: The colour transparent pixels are composited on: the white of a primed canvas.
+GROUND = (1.0, 1.0, 1.0)
+# EXIF orientation -> how to make the stored pixels upright (as PIL's ImageOps.exif_transpose)
+_ORIENT = {
+    2: lambda a: a[:, ::-1],
+    3: lambda a: a[::-1, ::-1],
+    4: lambda a: a[::-1],
+    5: lambda a: a.swapaxes(0, 1),
+    6: lambda a: np.rot90(a, -1),
+    7: lambda a: np.rot90(a, 2).swapaxes(0, 1),
+    8: lambda a: np.rot90(a, 1),
+}
+
+
+@dataclass
+class Photo:
+    rgb: np.ndarray          # float32 (H, W, 3), sRGB-encoded, in [0, 1]
+    source: str
+    bit_depth: int           # 8 or 16
+    greyscale: bool          # the file carried no colour (or its channels are equal)
+    had_alpha: bool
+    icc_converted: bool
+
+
+def read_photo(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> Photo:
+    """Read a JPEG, PNG or TIFF (8- or 16-bit; grey, RGB or with alpha)."""
+    from PIL import Image, UnidentifiedImageError
+
+    path = Path(path)
+    if not path.is_file():
+        raise KbpaintError(f"{path}: no such photo")
+    data = path.read_bytes()
+    if not data:
+        raise KbpaintError(f"{path}: the file is empty")
+    try:
+        with warnings.catch_warnings():  # Pillow's own bomb warning: the size check below decides
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+            im = Image.open(io.BytesIO(data))
+        with im:
+            w, h = im.size
+            if w * h > max_pixels:
+                raise KbpaintError(f"{path}: {w}x{h} is {w * h / 1e6:.0f} megapixels, more than the "
+                                   f"{max_pixels / 1e6:.0f} allowed", hint="scale the photo down first")
+            fmt = im.format
+            orientation = im.getexif().get(0x0112, 1)
+            icc = im.info.get("icc_profile")
+            mode = im.mode
+    except UnidentifiedImageError:
+        raise KbpaintError(f"{path}: not a readable image (JPEG, PNG or TIFF)") from None
+    except (OSError, ValueError, Image.DecompressionBombError) as exc:
+        raise KbpaintError(f"{path}: cannot read the image header ({exc})") from None
+    if fmt not in ("JPEG", "PNG", "TIFF", "MPO"):
+        raise KbpaintError(f"{path}: {fmt} images are not supported", hint="use JPEG, PNG or TIFF")
+    pixels = _decode(data, path, mode)
+    pixels = _orient(pixels, orientation)
+    return _to_rgb(pixels, path, icc)
+
+
+def _decode(data: bytes, path: Path, mode: str) -> np.ndarray:
+    import cv2
+
+    if mode == "CMYK":  # OpenCV decodes CMYK JPEGs to BGR itself
+        flags = cv2.IMREAD_COLOR | cv2.IMREAD_IGNORE_ORIENTATION
+    else:
+        flags = cv2.IMREAD_UNCHANGED | cv2.IMREAD_IGNORE_ORIENTATION
+    img = cv2.imdecode(np.frombuffer(data, np.uint8), flags)
+    if img is None:
+        raise KbpaintError(f"{path}: the image data is corrupt or truncated")
+    if img.ndim == 3 and img.shape[2] == 3:
+        img = img[:, :, ::-1]
+    elif img.ndim == 3 and img.shape[2] == 4:
+        img = img[:, :, [2, 1, 0, 3]]
+    return img
+
+
+def _orient(img: np.ndarray, orientation: int) -> np.ndarray:
+    if orientation not in _ORIENT:
+        return img
+    return np.ascontiguousarray(_ORIENT[orientation](img))
+
+
+def _to_rgb(img: np.ndarray, path: Path, icc: bytes | None) -> Photo:
+    if img.dtype == np.uint8:
+        depth, scale = 8, 255.0
+    elif img.dtype == np.uint16:
+        depth, scale = 16, 65535.0
+    elif img.dtype in (np.float32, np.float64):
+        depth, scale = 16, 1.0
+    else:
+        raise KbpaintError(f"{path}: pixel type {img.dtype} is not supported")
+    x = img.astype(np.float32) / scale
+    if x.ndim == 2:
+        x = x[:, :, None]
+    alpha = None
+    if x.shape[2] in (2, 4):
+        alpha, x = x[:, :, -1:], x[:, :, :-1]
+    grey_file = x.shape[2] == 1
+    if grey_file:
+        x = np.repeat(x, 3, axis=2)
+    converted = False
+    if icc and not grey_file:
+        x, converted = _icc_to_srgb(x, icc)
+    if alpha is not None:
+        x = x * alpha + np.asarray(GROUND, np.float32) * (1 - alpha)
+    x = np.clip(x, 0, 1)
+    spread = float(np.abs(x - x.mean(axis=2, keepdims=True)).max()) if x.size else 0.0
+    return Photo(np.ascontiguousarray(x, dtype=np.float32), str(path), depth, grey_file or spread < 2 / 255,
+                 alpha is not None, converted)
+
+
+def _icc_to_srgb(x: np.ndarray, icc: bytes) -> tuple[np.ndarray, bool]:
+    """Convert through an embedded profile, via a 33^3 lookup table built with LittleCMS."""
+    from PIL import Image, ImageCms
+    from scipy.ndimage import map_coordinates
+
+    try:
+        src = ImageCms.ImageCmsProfile(io.BytesIO(icc))
+        if "sRGB" in (ImageCms.getProfileDescription(src) or ""):
+            return x, False
+        n = 33
+        g = np.round(np.linspace(0, 255, n)).astype(np.uint8)
+        cube = np.stack(np.meshgrid(g, g, g, indexing="ij"), axis=-1).reshape(n * n, n, 3)
+        out = ImageCms.profileToProfile(Image.fromarray(cube, "RGB"), src, ImageCms.createProfile("sRGB"),
+                                        outputMode="RGB")
+    except (ImageCms.PyCMSError, OSError, ValueError):
+        return x, False  # an unusable profile: the pixels are taken as sRGB
+    lut = np.asarray(out, np.float32).reshape(n, n, n, 3) / 255.0
+    coords = np.moveaxis(x, 2, 0).reshape(3, -1) * (n - 1)
+    res = np.stack([map_coordinates(lut[..., c], coords, order=1, mode="nearest") for c in range(3)], axis=-1)
+    return res.reshape(x.shape).astype(np.float32), True
+
+
+def working_copy(rgb: np.ndarray, long_side: int) -> np.ndarray:
+    """The photo scaled (area-averaged) so that its long side is ``long_side`` pixels (never enlarged)."""
+    import cv2
+
+    h, w = rgb.shape[:2]
+    s = long_side / max(h, w)
+    if s >= 1:
+        return rgb
+    return cv2.resize(rgb, (max(1, round(w * s)), max(1, round(h * s))), interpolation=cv2.INTER_AREA)
+
+
+def fuse_bracket(photos: list[Photo]) -> Photo:
+    """Bracketed exposures aligned (median-threshold bitmaps) and merged by exposure fusion
+    (Mertens): well-exposed, saturated, contrasty parts of each exposure win."""
+    import cv2
+
+    if len(photos) < 2:
+        raise KbpaintError("--bracket needs two or more exposures")
+    shape = photos[0].rgb.shape
+    for p in photos[1:]:
+        if p.rgb.shape != shape:
+            raise KbpaintError(f"{p.source}: {p.rgb.shape[1]}x{p.rgb.shape[0]} differs from "
+                               f"{photos[0].source}: {shape[1]}x{shape[0]}", hint="bracketed exposures share one size")
+    imgs = [np.round(p.rgb[:, :, ::-1] * 255).astype(np.uint8) for p in photos]
+    cv2.createAlignMTB().process(imgs, imgs)
+    fused = cv2.createMergeMertens().process(imgs)[:, :, ::-1]
+    # the pyramid blend over- and undershoots [0, 1] near strong edges: bring it back linearly
+    lo = min(0.0, float(np.percentile(fused, 0.01)))
+    hi = max(1.0, float(np.percentile(fused, 99.99)))
+    rgb = np.clip((fused - lo) / (hi - lo), 0, 1).astype(np.float32)
+    return Photo(np.ascontiguousarray(rgb), " + ".join(p.source for p in photos), 8,
+                 all(p.greyscale for p in photos), False, any(p.icc_converted for p in photos))
+
+
+def clipped_share(rgb: np.ndarray) -> float:
+    """Share of pixels whose luma is clipped (<= 2 or >= 253 of 255)."""
+    luma = np.round((0.299 * rgb[..., 0] + 0.587 * rgb[..., 1] + 0.114 * rgb[..., 2]) * 255)
+    return float(np.mean((luma <= 2) | (luma >= 253)))

@@ -1,0 +1,114 @@
+"""The pre-analysis plan: dominant value and colour, the colour-temperature plan, palettes
+per mass and the edge plan — a readable YAML file the user may edit and pass back."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+import yaml
+
+from ..errors import KbpaintError
+from ..files import write_atomic
+from .tone import MASS_NAMES, ValuePlan
+
+EDITABLE = ("value_plan.thresholds", "colour.light_temperature", "edge_plan.gain", "palette")
+
+
+def palette(rgb: np.ndarray, mask: np.ndarray, k: int, *, seed: int = 0, max_samples: int = 20000) -> list[dict]:
+    """``k`` colours sampled from the masked pixels by k-means in CIELAB, largest share first."""
+    pix = rgb[mask]
+    if len(pix) == 0:
+        return []
+    rng = np.random.default_rng(seed)
+    if len(pix) > max_samples:
+        pix = pix[rng.choice(len(pix), max_samples, replace=False)]
+    lab = cv2.cvtColor(pix.reshape(-1, 1, 3).astype(np.float32), cv2.COLOR_RGB2Lab).reshape(-1, 3)
+    k = int(min(k, len(np.unique(np.round(lab), axis=0))))
+    cv2.setRNGSeed(seed)
+    crit = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 30, 0.1)
+    _, labels, centres = cv2.kmeans(lab, k, None, crit, 3, cv2.KMEANS_PP_CENTERS)
+    shares = np.bincount(labels.ravel(), minlength=k) / len(labels)
+    rgb_c = cv2.cvtColor(centres.reshape(-1, 1, 3).astype(np.float32), cv2.COLOR_Lab2RGB).reshape(-1, 3)
+    out = []
+    for i in np.argsort(-shares):
+        r, g, b = (int(round(float(np.clip(c, 0, 1)) * 255)) for c in rgb_c[i])
+        out.append({"srgb": f"#{r:02x}{g:02x}{b:02x}", "lab": [round(float(v), 1) for v in centres[i]],
+                    "share": round(float(shares[i]), 3)})
+    return out
+
+
+def temperature_plan(temperature: np.ndarray, tones: dict[str, np.ndarray], mask: np.ndarray,
+                     greyscale: bool) -> dict:
+    """Is the light warm or cool (hence the shadows the other)? From the lit surface's hue."""
+    w_light = tones["light"] * mask
+    w_shadow = tones["shadow"] * mask
+    light = float((temperature * w_light).sum() / max(w_light.sum(), 1e-6))
+    shadow = float((temperature * w_shadow).sum() / max(w_shadow.sum(), 1e-6))
+    if greyscale:
+        kind = "neutral"
+    else:
+        kind = "warm" if light > shadow + 0.02 or light > 0.15 else "cool" if light < shadow - 0.02 else "neutral"
+    opposite = {"warm": "cool", "cool": "warm", "neutral": "neutral"}[kind]
+    return {"light_temperature": kind, "shadow_temperature": opposite,
+            "light_mean": round(light, 3), "shadow_mean": round(shadow, 3)}
+
+
+def make_plan(vp: ValuePlan, rgb: np.ndarray, gross: np.ndarray, figure: np.ndarray, surface: np.ndarray,
+              temperature: np.ndarray, tones: dict[str, np.ndarray], squinted: np.ndarray, greyscale: bool,
+              coi: dict, notes: list[str], seed: int = 0) -> dict:
+    fig_vals = squinted[figure] if figure.any() else squinted.ravel()
+    contrast = float(np.std(fig_vals))
+    overall = palette(rgb, figure if figure.any() else np.ones(figure.shape, bool), 5, seed=seed)
+    return {
+        "value_plan": {"thresholds": [round(t, 4) for t in vp.thresholds], "key": vp.key,
+                       "dominant": vp.dominant, "shares": {k: round(v, 3) for k, v in vp.shares.items()}},
+        "colour": {"dominant": overall[0]["srgb"] if overall else None,
+                   **temperature_plan(temperature, tones, surface, greyscale)},
+        "palette": {"overall": overall,
+                    **{name: palette(rgb, (gross == m) & figure, 4, seed=seed) for m, name in enumerate(MASS_NAMES)}},
+        "edge_plan": {"contrast": round(contrast, 4), "gain": round(float(np.clip(contrast / 0.2, 0.5, 1.5)), 3)},
+        "centre_of_interest": coi,
+        "notes": notes,
+    }
+
+
+def write_plan(path: str | Path, plan: dict) -> None:
+    head = ("# kbpaint analysis plan. Edit and pass back with --plan; read back: "
+            + ", ".join(EDITABLE) + ".\n")
+    write_atomic(path, (head + yaml.safe_dump(plan, sort_keys=False, allow_unicode=True, default_flow_style=None)).encode())
+
+
+def read_plan(path: str | Path) -> dict:
+    """The editable parts of a plan file, checked."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text("utf-8"))
+    except OSError as exc:
+        raise KbpaintError(f"{path}: cannot read the plan ({exc.strerror})") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f":{mark.line + 1}:{mark.column + 1}" if mark else ""
+        raise KbpaintError(f"{path}{where}: not a valid YAML plan ({getattr(exc, 'problem', exc)})") from None
+    if not isinstance(data, dict):
+        raise KbpaintError(f"{path}: a plan is a mapping (as 'kbpaint analyze' writes it)")
+    out = {}
+    t = (data.get("value_plan") or {}).get("thresholds")
+    if t is not None:
+        if not (isinstance(t, list) and len(t) == 2 and all(isinstance(v, (int, float)) for v in t)
+                and 0 < t[0] < t[1] < 1):
+            raise KbpaintError(f"{path}: value_plan.thresholds must be two increasing values in (0, 1), got {t}")
+        out["thresholds"] = (float(t[0]), float(t[1]))
+    lt = (data.get("colour") or {}).get("light_temperature")
+    if lt is not None:
+        if lt not in ("warm", "cool", "neutral"):
+            raise KbpaintError(f"{path}: colour.light_temperature is warm, cool or neutral, got {lt!r}")
+        out["light_temperature"] = lt
+    gain = (data.get("edge_plan") or {}).get("gain")
+    if gain is not None:
+        if not isinstance(gain, (int, float)) or not 0 < gain <= 3:
+            raise KbpaintError(f"{path}: edge_plan.gain must be a number in (0, 3], got {gain!r}")
+        out["edge_gain"] = float(gain)
+    if "palette" in data:
+        out["palette"] = data["palette"]
+    return out

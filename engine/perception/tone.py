@@ -1,0 +1,183 @@
+"""Tone: lightness, the value-clumping correction, the three gross masses, the nine fine
+values nested in them, the value plan and the six tone types.
+
+All functions are pure functions of arrays; sizes are fractions of the image's long
+side, so the same settings give the same maps at any resolution.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+from skimage.filters import threshold_multiotsu
+
+SHADOW, HALFTONE, LIGHT = 0, 1, 2
+MASS_NAMES = ("shadow", "halftone", "light")
+
+
+def lightness(rgb: np.ndarray) -> np.ndarray:
+    """CIE L* of sRGB pixels, scaled to [0, 1]."""
+    lab = cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
+    return np.clip(lab[..., 0] / 100.0, 0, 1)
+
+
+def squint(value: np.ndarray, mass_size: float) -> np.ndarray:
+    """What a squinting painter sees: value smoothed within masses of ``mass_size`` (fraction
+    of the long side), their boundaries kept (a guided filter guided by the value itself)."""
+    r = max(1, int(round(mass_size * max(value.shape))))
+    v = value.astype(np.float32)
+    return np.clip(cv2.ximgproc.guidedFilter(v, v, r, 1e-3), 0, 1)
+
+
+def correct_clumping(value: np.ndarray, *, strength: float = 0.3, detail_side: str = "darks",
+                     mask: np.ndarray | None = None) -> np.ndarray:
+    """Stretch values the camera clumped, and recover detail on one side only.
+
+    The value moves ``strength`` of the way to its rank among the figure's values
+    (histogram equalisation spreads what piles up at the extremes into the middle);
+    then local detail (value minus its surroundings) is amplified by ``strength`` in the
+    darks (``detail_side='darks'``) or the lights, never both.
+    """
+    if not 0 <= strength <= 1:
+        raise ValueError("strength must lie in [0, 1]")
+    if detail_side not in ("darks", "lights"):
+        raise ValueError("detail_side is 'darks' or 'lights'")
+    sample = value[mask] if mask is not None and mask.any() else value.ravel()
+    hist, edges = np.histogram(sample, bins=256, range=(0, 1))
+    cdf = np.cumsum(hist) / max(hist.sum(), 1)
+    ranked = np.interp(value, edges[1:], cdf)
+    out = (1 - strength) * value + strength * ranked
+    sigma = max(1.0, 0.01 * max(value.shape))
+    detail = value - cv2.GaussianBlur(value.astype(np.float32), (0, 0), sigma)
+    side = 1 - _smoothstep(0.3, 0.5, value) if detail_side == "darks" else _smoothstep(0.5, 0.7, value)
+    return np.clip(out + strength * detail * side, 0, 1).astype(np.float32)
+
+
+def _smoothstep(a: float, b: float, x: np.ndarray) -> np.ndarray:
+    t = np.clip((x - a) / (b - a), 0, 1)
+    return t * t * (3 - 2 * t)
+
+
+def _three_levels(values: np.ndarray) -> tuple[float, float]:
+    """Two thresholds splitting ``values`` into three classes (multi-Otsu; terciles if degenerate)."""
+    if values.size >= 16 and np.ptp(values) > 1e-3:
+        try:
+            t = threshold_multiotsu(values, classes=3, nbins=128)
+            if t[1] > t[0]:
+                return float(t[0]), float(t[1])
+        except ValueError:
+            pass
+    q = np.quantile(values, [1 / 3, 2 / 3]) if values.size else np.array([1 / 3, 2 / 3])
+    return float(q[0]), float(q[1]) if q[1] > q[0] else float(q[0]) + 1e-3
+
+
+@dataclass
+class ValuePlan:
+    """How the source's tones divide into masses (editable in the plan file)."""
+
+    thresholds: tuple[float, float]            # squinted value splitting shadow | halftone | light
+    key: str                                   # high | middle | low
+    dominant: str                              # dark | middle | light: the largest mass of the figure
+    shares: dict[str, float]                   # area share of each mass in the figure
+
+    @property
+    def bands(self) -> dict[str, tuple[float, float]]:
+        """Value range of each mass: adjacent, never overlapping (light and shadow do not borrow)."""
+        t1, t2 = self.thresholds
+        return {"shadow": (0.0, t1), "halftone": (t1, t2), "light": (t2, 1.0)}
+
+
+def value_plan(squinted: np.ndarray, figure: np.ndarray | None = None,
+               *, thresholds: tuple[float, float] | None = None) -> ValuePlan:
+    """Thresholds of the three masses (multi-Otsu on the figure's squinted values unless
+    given), the key (median figure value above 0.62 high, below 0.38 low) and the
+    dominant value (the mass with the largest share of the figure)."""
+    fig = squinted[figure] if figure is not None and figure.any() else squinted.ravel()
+    t1, t2 = thresholds if thresholds is not None else _three_levels(fig)
+    masses = np.digitize(fig, [t1, t2])
+    shares = {name: float(np.mean(masses == i)) for i, name in enumerate(MASS_NAMES)}
+    median = float(np.median(fig))
+    key = "high" if median > 0.62 else "low" if median < 0.38 else "middle"
+    dominant = ("dark", "middle", "light")[int(np.argmax([shares[n] for n in MASS_NAMES]))]
+    return ValuePlan((float(t1), float(t2)), key, dominant, shares)
+
+
+def gross_masses(squinted: np.ndarray, plan: ValuePlan, *, mass_size: float) -> np.ndarray:
+    """The three gross masses (0 shadow, 1 halftone, 2 light), islands below the mass size merged."""
+    labels = np.digitize(squinted, plan.thresholds).astype(np.uint8)
+    k = int(round(mass_size * max(squinted.shape))) | 1
+    return cv2.medianBlur(labels, min(max(k, 3), 255)) if k >= 3 else labels
+
+
+def fine_values(fine: np.ndarray, gross: np.ndarray) -> tuple[np.ndarray, dict[int, tuple[float, float]]]:
+    """Nine values nested in the gross masses: 3 x mass + (0, 1, 2) by the finer value within the mass."""
+    out = np.zeros(gross.shape, np.uint8)
+    cuts = {}
+    for m in (SHADOW, HALFTONE, LIGHT):
+        inside = gross == m
+        t = _three_levels(fine[inside]) if inside.any() else (0.0, 1.0)
+        out[inside] = 3 * m + np.digitize(fine[inside], t)
+        cuts[m] = t
+    return out, cuts
+
+
+def class_values(fine: np.ndarray, fine_map: np.ndarray, plan: ValuePlan) -> np.ndarray:
+    """The value of each of the nine classes, as a per-pixel map.
+
+    A class's value is the mean fine value of its pixels, clamped into its mass's band
+    and kept in order within the mass, so that no class of the light mass is darker
+    than one of the halftone or the shadow mass.
+    """
+    table = np.zeros(9, np.float32)
+    for m, name in enumerate(MASS_NAMES):
+        lo, hi = plan.bands[name]
+        prev = lo
+        for s in range(3):
+            sel = fine_map == 3 * m + s
+            v = float(fine[sel].mean()) if sel.any() else lo + (s + 0.5) * (hi - lo) / 3
+            prev = table[3 * m + s] = float(np.clip(v, max(lo, prev), hi))
+    return table[fine_map]
+
+
+def tone_types(value: np.ndarray, squinted: np.ndarray, chroma: np.ndarray, plan: ValuePlan,
+               *, mass_size: float, surface: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """Memberships in [0, 1] of the six tone types.
+
+    light / halftone / shadow: soft versions of the gross masses (transition width 0.04
+    in value around each threshold). cast_shadow: shadow within a mass size of a *hard*
+    shadow-to-light boundary (light and shadow values both within a small radius, and a
+    steep fine-scale gradient between them). reflected_light: shadow that is locally
+    lighter than the shadow around it. highlight: small, near-white, low-chroma spots
+    (a white top-hat of the value).
+    """
+    t1, t2 = plan.thresholds
+    d = 0.04
+    shadow = 1 - _smoothstep(t1 - d, t1 + d, squinted)
+    light = _smoothstep(t2 - d, t2 + d, squinted)
+    halftone = np.clip(1 - shadow - light, 0, 1)
+    size = max(value.shape)
+    r = max(1, int(round(0.006 * size)))
+    disk = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+    near_light = cv2.dilate(squinted, disk) > t2
+    near_shadow = cv2.erode(squinted, disk) < t1
+    gx = cv2.Sobel(value, cv2.CV_32F, 1, 0, ksize=3)
+    gy = cv2.Sobel(value, cv2.CV_32F, 0, 1, ksize=3)
+    steep = np.hypot(gx, gy) / 8 * r > 0.5 * (t2 - t1)
+    hard = (near_light & near_shadow & steep).astype(np.uint8)
+    reach = max(1.0, mass_size * size)
+    dist = cv2.distanceTransform(1 - hard, cv2.DIST_L2, 5)
+    cast = shadow * np.exp(-dist / reach) * (hard.any())
+    if surface is not None:
+        cast = cast * surface
+    sigma = max(1.0, mass_size * size)
+    w = cv2.GaussianBlur(shadow, (0, 0), sigma)
+    local = cv2.GaussianBlur(value * shadow, (0, 0), sigma) / np.maximum(w, 1e-3)
+    reflected = shadow * np.clip((value - local) / 0.08, 0, 1)
+    rh = max(1, int(round(0.004 * size)))
+    small = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * rh + 1, 2 * rh + 1))
+    tophat = value - cv2.morphologyEx(value, cv2.MORPH_OPEN, small)
+    highlight = np.clip((tophat - 0.04) / 0.08, 0, 1) * _smoothstep(0.72, 0.88, value) * (1 - np.clip(chroma / 0.3, 0, 1))
+    return {k: v.astype(np.float32) for k, v in (("light", light), ("halftone", halftone), ("shadow", shadow),
+                                                  ("cast_shadow", cast), ("reflected_light", reflected),
+                                                  ("highlight", highlight))}

@@ -1,0 +1,223 @@
+"""Perception: reading photos, the painter's maps and percepts, on synthetic images,
+scikit-image's astronaut and the shared photos (skipped when ../shared is absent)."""
+from __future__ import annotations
+
+import io
+
+import cv2
+import numpy as np
+import pytest
+from PIL import Image, ImageOps
+from skimage import data
+
+from kbpaint.cli.main import main
+from kbpaint.engine import KbpaintError
+from kbpaint.engine.perception import coi, objects, tone
+from kbpaint.engine.perception.analysis import PERCEPTS, analyze
+from kbpaint.engine.perception.photo import Photo, clipped_share, fuse_bracket, read_photo
+from kbpaint.engine.perception.plan import read_plan, write_plan
+
+from conftest import SHARED_PHOTOS
+
+needs_photos = pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+
+
+@pytest.fixture(scope="module")
+def astronaut():
+    rgb = data.astronaut().astype(np.float32) / 255
+    return analyze(Photo(rgb, "astronaut", 8, False, False, False))
+
+
+@pytest.mark.parametrize("orientation", range(1, 9))
+def test_exif_orientation_as_pil(orientation, tmp_path):
+    a = (np.random.default_rng(0).random((20, 30, 3)) * 255).astype(np.uint8)
+    im = Image.fromarray(a)
+    exif = im.getexif()
+    exif[0x0112] = orientation
+    path = tmp_path / "o.png"
+    im.save(path, exif=exif.tobytes())
+    ref = np.asarray(ImageOps.exif_transpose(Image.open(path)))
+    assert np.array_equal(np.round(read_photo(path).rgb * 255).astype(np.uint8), ref)
+
+
+def test_sixteen_bit_grey_and_alpha(tmp_path):
+    ramp = np.tile(np.linspace(0, 65535, 64).astype(np.uint16), (8, 1))
+    cv2.imwrite(str(tmp_path / "g16.png"), ramp)
+    p = read_photo(tmp_path / "g16.png")
+    assert p.bit_depth == 16 and p.greyscale and p.rgb.shape == (8, 64, 3)
+    assert np.allclose(p.rgb[0, :, 0], ramp[0] / 65535, atol=1e-7)  # all 16 bits kept
+    rgba = np.zeros((4, 4, 4), np.uint8)
+    rgba[..., 0] = 255
+    rgba[:2, :, 3] = 255  # top half opaque red, bottom half transparent
+    Image.fromarray(rgba, "RGBA").save(tmp_path / "a.png")
+    q = read_photo(tmp_path / "a.png")
+    assert q.had_alpha and q.rgb[0, 0].tolist() == [1, 0, 0] and q.rgb[3, 0].tolist() == [1, 1, 1]
+
+
+@pytest.mark.parametrize("case", ["corrupt", "empty", "truncated", "huge", "missing", "gif"])
+def test_bad_photos_are_refused_clearly(case, tmp_path):
+    path = tmp_path / "x.png"
+    if case == "corrupt":
+        path.write_bytes(b"\x89PNG\r\n\x1a\nnot really")
+    elif case == "empty":
+        path.write_bytes(b"")
+    elif case == "truncated":
+        buf = io.BytesIO()
+        Image.fromarray(np.zeros((64, 64, 3), np.uint8)).save(buf, "JPEG")
+        path = tmp_path / "x.jpg"
+        path.write_bytes(buf.getvalue()[:200])
+    elif case == "huge":
+        Image.new("1", (10000, 9000)).save(path)  # 90 MP, a few kB on disk
+    elif case == "gif":
+        path = tmp_path / "x.gif"
+        Image.new("P", (8, 8)).save(path)
+    with pytest.raises(KbpaintError):
+        read_photo(path)
+
+
+def test_object_map_round_trip_and_wrong_size(tmp_path):
+    om = np.zeros((30, 40), np.uint8)
+    om[5:20, 10:30] = objects.SKIN
+    om[:5] = objects.HAIR
+    om[25:] = objects.CLOTHES
+    om[10, 15] = objects.EYES
+    om[17, 20] = objects.LIPS
+    cv2.imwrite(str(tmp_path / "m.png"), objects.encode_object_map(om))
+    assert np.array_equal(objects.read_object_map(tmp_path / "m.png", (30, 40)), om)
+    with pytest.raises(KbpaintError, match="object map is 40x30, the photo 50x30"):
+        objects.read_object_map(tmp_path / "m.png", (30, 50))
+
+
+def test_astronaut_percepts_are_named_shaped_and_in_range(astronaut):
+    assert set(astronaut.percepts) == set(PERCEPTS)
+    for name, arr in astronaut.percepts.items():
+        (lo, hi), _ = PERCEPTS[name]
+        assert arr.shape == (512, 512) and arr.dtype == np.float32, name
+        assert lo - 1e-6 <= arr.min() and arr.max() <= hi + 1e-6, name
+
+
+def test_nine_values_nest_inside_the_gross_masses(astronaut):
+    g = astronaut.percepts["gross_tone"].astype(int)
+    f = astronaut.percepts["fine_tone"].astype(int)
+    v = astronaut.percepts["class_value"]
+    assert np.array_equal(f // 3, g)
+    assert len(np.unique(f)) == 9
+    # no borrowing: every class value of a lighter mass is at least every value of a darker one
+    for m in (0, 1):
+        assert v[g == m].max() <= v[g == m + 1].min()
+    sq = astronaut.percepts["squinted_value"]
+    assert sq[g == 0].mean() < sq[g == 1].mean() < sq[g == 2].mean()
+
+
+def test_astronaut_face_and_centre_of_interest(astronaut):
+    assert astronaut.faces, "the frontal face cascade finds the astronaut"
+    x, y, w, h = astronaut.faces[0].box
+    c = astronaut.plan["centre_of_interest"]
+    cx, cy = c["x"] * 511, c["y"] * 511
+    assert x <= cx <= x + w and y <= cy <= y + 0.6 * h  # at the eyes, in the face's upper part
+    d = astronaut.percepts["coi_distance"]
+    assert d[int(cy), int(cx)] < 0.01 and d.max() == pytest.approx(1, abs=1e-3)
+    skin = astronaut.percepts["skin"][y:y + h, x:x + w]
+    assert skin.mean() > 0.5
+
+
+def test_value_plan_dominance_and_temperature(astronaut):
+    vp = astronaut.plan["value_plan"]
+    assert sum(vp["shares"].values()) == pytest.approx(1, abs=1e-3)
+    assert vp["dominant"] == {"shadow": "dark", "halftone": "middle", "light": "light"}[
+        max(vp["shares"], key=vp["shares"].get)]
+    assert astronaut.plan["colour"]["light_temperature"] == "warm"  # warm skin under warm light
+    assert astronaut.plan["colour"]["shadow_temperature"] == "cool"
+
+
+def test_clumping_correction_stretches_without_detail_in_both():
+    rng = np.random.default_rng(0)
+    v = np.clip(np.concatenate([rng.normal(0.08, 0.03, 5000), rng.normal(0.92, 0.03, 5000)]), 0, 1)
+    img = v.reshape(100, 100).astype(np.float32)
+    out = tone.correct_clumping(img, strength=0.5)
+    assert np.mean((out > 0.25) & (out < 0.75)) > np.mean((img > 0.25) & (img < 0.75))
+    with pytest.raises(ValueError):
+        tone.correct_clumping(img, strength=2)
+
+
+def test_plan_round_trip_moves_the_masses(tmp_path, astronaut):
+    write_plan(tmp_path / "plan.yaml", astronaut.plan)
+    text = (tmp_path / "plan.yaml").read_text()
+    assert text.startswith("# kbpaint analysis plan")
+    edited = text.replace(str(astronaut.plan["value_plan"]["thresholds"][1]), "0.8", 1)
+    (tmp_path / "edited.yaml").write_text(edited)
+    over = read_plan(tmp_path / "edited.yaml")
+    assert over["thresholds"][1] == 0.8
+    rgb = data.astronaut().astype(np.float32) / 255
+    again = analyze(Photo(rgb, "astronaut", 8, False, False, False), overrides=over)
+    assert again.plan["value_plan"]["shares"]["light"] < astronaut.plan["value_plan"]["shares"]["light"]
+    (tmp_path / "bad.yaml").write_text("value_plan: {thresholds: [0.7, 0.2]}\n")
+    with pytest.raises(KbpaintError, match="two increasing values"):
+        read_plan(tmp_path / "bad.yaml")
+
+
+def test_coi_points_and_mattes(tmp_path):
+    assert coi.parse_point("0.5,0.25", (100, 200)) == (0.5 * 199, 0.25 * 99)
+    assert coi.parse_point("150,40", (100, 200)) == (150, 40)
+    with pytest.raises(KbpaintError):
+        coi.parse_point("500,40", (100, 200))
+    matte = np.zeros((100, 200), np.uint8)
+    matte[40:60, 140:160] = 255
+    cv2.imwrite(str(tmp_path / "m.png"), matte)
+    c = coi.from_matte(tmp_path / "m.png", (100, 200), (50, 100))
+    assert c.how == "matte" and abs(c.point[0] - 75) < 2 and abs(c.point[1] - 25) < 2
+    with pytest.raises(KbpaintError, match="matte is 200x100"):
+        coi.from_matte(tmp_path / "m.png", (100, 300), (50, 100))
+
+
+def test_analyze_command_writes_maps_and_percepts(tmp_path, capsys):
+    src = tmp_path / "astronaut.png"
+    cv2.imwrite(str(src), data.astronaut()[:, :, ::-1])
+    out = tmp_path / "out"
+    assert main(["analyze", str(src), "-o", str(out), "--coi", "0.5,0.3"]) == 0
+    names = {p.name for p in out.iterdir()}
+    assert {"percepts.npz", "plan.yaml", "contact-sheet.png", "gross-tone.png", "fine-tone.png", "objects.png",
+            "tone-types.png", "orientation.png", "palette.png"} <= names
+    sheet = cv2.imread(str(out / "contact-sheet.png"))
+    assert sheet is not None and sheet.shape[0] > 500
+    with np.load(out / "percepts.npz") as p:
+        assert p["coi_distance"][int(0.3 * 511), int(0.5 * 511)] < 0.01
+    assert main(["analyze", str(src), "-o", str(out), "--objects", str(out / "palette.png")]) == 2  # wrong size
+
+
+@needs_photos
+def test_bracket_fusion_clips_less_than_each_exposure():
+    shots = [read_photo(SHARED_PHOTOS / "bracket" / f"{n}.jpg") for n in ("under", "normal", "over")]
+    fused = fuse_bracket(shots)
+    assert all(clipped_share(fused.rgb) < clipped_share(s.rgb) for s in shots)
+
+
+@needs_photos
+def test_greyscale_photo_gives_a_neutral_plan():
+    a = analyze(read_photo(SHARED_PHOTOS / "grayscale-black-and-white.jpg"))
+    assert a.plan["colour"]["light_temperature"] == "neutral"
+    assert np.abs(a.percepts["temperature"]).max() < 0.05
+
+
+@needs_photos
+def test_side_lit_shadow_mass_lies_on_the_image_right_of_the_head():
+    a = analyze(read_photo(SHARED_PHOTOS / "side-lit-shadowed-cheek.jpg"))
+    x, y, w, h = a.faces[0].box
+    g = a.percepts["gross_tone"][y:y + h, x:x + w]
+    shadow = g == tone.SHADOW
+    right = shadow[:, w // 2:].sum()
+    assert right > 0.5 * shadow.sum()  # measured 54% (hair over the shadowed cheek is shadow mass too)
+    light = g == tone.LIGHT
+    assert light[:, :w // 2].sum() > 2 * light[:, w // 2:].sum()  # the lit side is image-left (75%)
+
+
+@needs_photos
+@pytest.mark.parametrize("name", ["studio-official-portrait.jpg", "frontal-glasses-even-light.jpg",
+                                  "smiling-outdoor-daylight.jpg", "warm-key-light-dark-background.jpg"])
+def test_frontal_faces_are_found_and_the_centre_of_interest_is_on_them(name):
+    a = analyze(read_photo(SHARED_PHOTOS / name))
+    assert a.faces and not a.notes
+    h, w = a.rgb.shape[:2]
+    x, y, fw, fh = a.faces[0].box
+    c = a.plan["centre_of_interest"]
+    assert x <= c["x"] * (w - 1) <= x + fw and y <= c["y"] * (h - 1) <= y + fh
