@@ -221,3 +221,10 @@ def test_frontal_faces_are_found_and_the_centre_of_interest_is_on_them(name):
     x, y, fw, fh = a.faces[0].box
     c = a.plan["centre_of_interest"]
     assert x <= c["x"] * (w - 1) <= x + fw and y <= c["y"] * (h - 1) <= y + fh
+
+
+def test_every_percept_is_documented():
+    from conftest import FIXTURES
+
+    doc = (FIXTURES.parents[1] / "docs" / "percepts.md").read_text()
+    assert all(f"`{name}`" in doc for name in PERCEPTS)

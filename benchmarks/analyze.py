@@ -1,0 +1,42 @@
+"""Perception time at three working sizes (512 / 1024 / 2048 px long side) on one photo,
+with the ratio of each to the 1024 px time and to the pixel-count ratio.
+
+Run: python benchmarks/analyze.py [PHOTO]   (default: scikit-image's astronaut, upscaled for 2048)
+"""
+from __future__ import annotations
+
+import resource
+import sys
+import time
+
+import cv2
+import numpy as np
+
+from kbpaint.engine.perception.analysis import Options, analyze
+from kbpaint.engine.perception.photo import Photo, read_photo
+
+
+def main() -> None:
+    if len(sys.argv) > 1:
+        photo = read_photo(sys.argv[1])
+    else:
+        from skimage import data
+
+        rgb = data.astronaut().astype(np.float32) / 255
+        photo = Photo(cv2.resize(rgb, (2048, 2048), interpolation=cv2.INTER_CUBIC).clip(0, 1), "astronaut", 8,
+                      False, False, False)
+    times = {}
+    for side in (512, 1024, 2048):
+        analyze(photo, options=Options(long_side=side))  # warm caches
+        t = time.perf_counter()
+        a = analyze(photo, options=Options(long_side=side))
+        times[side] = time.perf_counter() - t
+        steps = ", ".join(f"{k} {v:.2f}" for k, v in a.timings.items())
+        print(f"{side:5d} px: {times[side]:6.2f} s   ({steps})")
+    for side in (512, 2048):
+        print(f"time {side} / 1024 = {times[side] / times[1024]:.2f}   (pixels {(side / 1024) ** 2:.2f})")
+    print(f"peak RSS {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB")
+
+
+if __name__ == "__main__":
+    main()
