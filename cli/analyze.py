@@ -35,6 +35,6 @@ def register(sub) -> None:
     p = sub.add_parser("analyze", help="read a portrait photo into percepts, a plan and maps",
                        description="Perception: the painter's maps of a photo (gross and fine tone, objects, "
                                    "centre of interest, tone types, orientation, palette) and the percepts.")
-    add_photo_options(p, photo_required=False)
+    add_photo_options(p)
     p.add_argument("-o", "--output", type=Path, required=True, metavar="DIR", help="folder for the results")
     p.set_defaults(func=run)

@@ -58,7 +58,7 @@ def register(sub) -> None:
     p = sub.add_parser("infer", help="run the knowledge base on percepts and explain what fired",
                        description="Run the knowledge base on a photo (through perception) or on saved "
                                    "percepts; write the annotations and explain which rules fired where.")
-    add_photo_options(p, photo_required=False)
+    add_photo_options(p)
     p.add_argument("--percepts", type=Path, metavar="FILE.npz",
                    help="percept arrays by name, all of one shape (instead of a photo)")
     p.add_argument("-o", "--output", type=Path, metavar="FILE.npz", help="write the annotations (float32)")

@@ -13,9 +13,8 @@ from kbpaint.engine.perception.photo import Photo, fuse_bracket, read_photo
 from kbpaint.engine.perception.plan import read_plan
 
 
-def add_photo_options(p: argparse.ArgumentParser, *, photo_required: bool = True) -> None:
-    p.add_argument("photo", nargs="?" if not photo_required else None, type=Path, metavar="PHOTO",
-                   help="portrait photograph (JPEG, PNG or TIFF)")
+def add_photo_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("photo", nargs="?", type=Path, metavar="PHOTO", help="portrait photograph (JPEG, PNG or TIFF)")
     g = p.add_argument_group("perception")
     g.add_argument("--demo", action="store_true", help="use scikit-image's astronaut portrait as the photo")
     g.add_argument("--bracket", nargs="+", type=Path, metavar="EXPOSURE",
