@@ -1,7 +1,8 @@
-"""Perception time at three working sizes (512 / 1024 / 2048 px long side) on one photo,
-with the ratio of each to the 1024 px time and to the pixel-count ratio.
+"""Perception time at three working sizes (512 / 1024 / 2048 px long side) on one photo
+(first scaled to a 2048 px long side, so that every size is a real reduction), with
+the ratios of the times and of the pixel counts to 1024 px.
 
-Run: python benchmarks/analyze.py [PHOTO]   (default: scikit-image's astronaut, upscaled for 2048)
+Run: python benchmarks/analyze.py [PHOTO]   (default: scikit-image's astronaut)
 """
 from __future__ import annotations
 
@@ -22,9 +23,10 @@ def main() -> None:
     else:
         from skimage import data
 
-        rgb = data.astronaut().astype(np.float32) / 255
-        photo = Photo(cv2.resize(rgb, (2048, 2048), interpolation=cv2.INTER_CUBIC).clip(0, 1), "astronaut", 8,
-                      False, False, False)
+        photo = Photo(data.astronaut().astype(np.float32) / 255, "astronaut", 8, False, False, False)
+    h, w = photo.rgb.shape[:2]
+    s = 2048 / max(h, w)
+    photo.rgb = cv2.resize(photo.rgb, (round(w * s), round(h * s)), interpolation=cv2.INTER_CUBIC).clip(0, 1)
     times = {}
     for side in (512, 1024, 2048):
         analyze(photo, options=Options(long_side=side))  # warm caches

@@ -7,6 +7,8 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from .filters import blur
+
 
 def _sigma(shape, fraction: float) -> float:
     return max(0.8, fraction * max(shape))
@@ -15,8 +17,8 @@ def _sigma(shape, fraction: float) -> float:
 def local_contrast(value: np.ndarray, mass_size: float) -> np.ndarray:
     """Standard deviation of value within a mass, scaled so 0.25 (strong) maps to 1."""
     s = _sigma(value.shape, mass_size)
-    mean = cv2.GaussianBlur(value, (0, 0), s)
-    var = cv2.GaussianBlur(value * value, (0, 0), s) - mean * mean
+    mean = blur(value, s)
+    var = blur(value * value, s) - mean * mean
     return np.clip(np.sqrt(np.maximum(var, 0)) / 0.25, 0, 1).astype(np.float32)
 
 
@@ -25,7 +27,7 @@ def edges(value: np.ndarray, scale: float = 0.003) -> tuple[np.ndarray, np.ndarr
     over ~4 scale lengths) and the value difference across the edge (max minus min value
     within 2 scale lengths)."""
     s = _sigma(value.shape, scale)
-    v = cv2.GaussianBlur(value, (0, 0), s)
+    v = blur(value, s)
     gx = cv2.Sobel(v, cv2.CV_32F, 1, 0, ksize=3) / 8
     gy = cv2.Sobel(v, cv2.CV_32F, 0, 1, ksize=3) / 8
     strength = np.clip(np.hypot(gx, gy) * 4 * s, 0, 1)
@@ -38,13 +40,13 @@ def edges(value: np.ndarray, scale: float = 0.003) -> tuple[np.ndarray, np.ndarr
 def structure(value: np.ndarray, scale: float = 0.004, integration: float = 0.012) -> tuple[np.ndarray, np.ndarray]:
     """Orientation of the image structure (radians in [-pi/2, pi/2): the direction *along*
     edges and forms, where strokes go) and its coherence in [0, 1] (1: one clear direction)."""
-    v = cv2.GaussianBlur(value, (0, 0), _sigma(value.shape, scale))
+    v = blur(value, _sigma(value.shape, scale))
     gx = cv2.Sobel(v, cv2.CV_32F, 1, 0, ksize=3)
     gy = cv2.Sobel(v, cv2.CV_32F, 0, 1, ksize=3)
     s = _sigma(value.shape, integration)
-    jxx = cv2.GaussianBlur(gx * gx, (0, 0), s)
-    jyy = cv2.GaussianBlur(gy * gy, (0, 0), s)
-    jxy = cv2.GaussianBlur(gx * gy, (0, 0), s)
+    jxx = blur(gx * gx, s)
+    jyy = blur(gy * gy, s)
+    jxy = blur(gx * gy, s)
     gradient_angle = 0.5 * np.arctan2(2 * jxy, jxx - jyy)
     along = gradient_angle + np.pi / 2
     along = (along + np.pi / 2) % np.pi - np.pi / 2
@@ -86,6 +88,6 @@ def busyness(value: np.ndarray, background: np.ndarray, mass_size: float) -> np.
     strength, _ = edges(value, 0.002)
     s = _sigma(value.shape, mass_size)
     bg = background.astype(np.float32)
-    num = cv2.GaussianBlur(strength * bg, (0, 0), s)
-    den = cv2.GaussianBlur(bg, (0, 0), s)
+    num = blur(strength * bg, s)
+    den = blur(bg, s)
     return (np.clip(num / np.maximum(den, 1e-3) * 4, 0, 1) * bg).astype(np.float32)

@@ -68,7 +68,7 @@ def _cascade(name: str) -> cv2.CascadeClassifier:
 
 
 DETECT_SIDE = 480  # faces are found on a copy this size (long side), then scaled back
-GRABCUT_SIDE = 256  # the figure is separated on a copy this size
+GRABCUT_SIDE = 200  # the figure is separated on a copy this size
 
 
 def detect_faces(grey: np.ndarray) -> list[Face]:

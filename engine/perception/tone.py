@@ -10,7 +10,10 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+
 from skimage.filters import threshold_multiotsu
+
+from .filters import blur
 
 SHADOW, HALFTONE, LIGHT = 0, 1, 2
 MASS_NAMES = ("shadow", "halftone", "light")
@@ -49,7 +52,7 @@ def correct_clumping(value: np.ndarray, *, strength: float = 0.3, detail_side: s
     ranked = np.interp(value, edges[1:], cdf)
     out = (1 - strength) * value + strength * ranked
     sigma = max(1.0, 0.01 * max(value.shape))
-    detail = value - cv2.GaussianBlur(value.astype(np.float32), (0, 0), sigma)
+    detail = value - blur(value.astype(np.float32), sigma)
     side = 1 - _smoothstep(0.3, 0.5, value) if detail_side == "darks" else _smoothstep(0.5, 0.7, value)
     return np.clip(out + strength * detail * side, 0, 1).astype(np.float32)
 
@@ -104,10 +107,24 @@ def value_plan(squinted: np.ndarray, figure: np.ndarray | None = None,
 
 
 def gross_masses(squinted: np.ndarray, plan: ValuePlan, *, mass_size: float) -> np.ndarray:
-    """The three gross masses (0 shadow, 1 halftone, 2 light), islands below the mass size merged."""
+    """The three gross masses (0 shadow, 1 halftone, 2 light), islands below the mass size merged.
+
+    The merging (a median of the labels over a mass) is done on a copy reduced so that a
+    mass spans about 16 pixels, then brought back, keeping the cost linear in pixels.
+    """
     labels = np.digitize(squinted, plan.thresholds).astype(np.uint8)
-    k = int(round(mass_size * max(squinted.shape))) | 1
-    return cv2.medianBlur(labels, min(max(k, 3), 255)) if k >= 3 else labels
+    h, w = labels.shape
+    mass_px = mass_size * max(h, w)
+    f = max(1.0, mass_px / 16)
+    small = cv2.resize(labels, (max(1, round(w / f)), max(1, round(h / f))), interpolation=cv2.INTER_NEAREST)
+    k = int(round(mass_px / f)) | 1
+    if k >= 3:
+        small = cv2.medianBlur(small, min(k, 255))
+    if f == 1.0:
+        return small
+    # back to full size with smooth boundaries: each mass's indicator interpolated, the largest wins
+    ups = [cv2.resize((small == m).astype(np.float32), (w, h), interpolation=cv2.INTER_LINEAR) for m in range(3)]
+    return np.argmax(np.stack(ups), axis=0).astype(np.uint8)
 
 
 def fine_values(fine: np.ndarray, gross: np.ndarray) -> tuple[np.ndarray, dict[int, tuple[float, float]]]:
@@ -171,8 +188,8 @@ def tone_types(value: np.ndarray, squinted: np.ndarray, chroma: np.ndarray, plan
     if surface is not None:
         cast = cast * surface
     sigma = max(1.0, mass_size * size)
-    w = cv2.GaussianBlur(shadow, (0, 0), sigma)
-    local = cv2.GaussianBlur(value * shadow, (0, 0), sigma) / np.maximum(w, 1e-3)
+    w = blur(shadow, sigma)
+    local = blur(value * shadow, sigma) / np.maximum(w, 1e-3)
     reflected = shadow * np.clip((value - local) / 0.08, 0, 1)
     rh = max(1, int(round(0.004 * size)))
     small = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * rh + 1, 2 * rh + 1))
