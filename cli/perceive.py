@@ -9,7 +9,7 @@ from kbpaint.engine import KbpaintError
 from kbpaint.engine.perception import coi as coi_mod
 from kbpaint.engine.perception.analysis import Analysis, Options, analyze
 from kbpaint.engine.perception.objects import read_object_map
-from kbpaint.engine.perception.photo import Photo, fuse_bracket, read_photo
+from kbpaint.engine.perception.photo import Photo, crop, distort, fuse_bracket, read_photo
 from kbpaint.engine.perception.plan import read_plan
 
 
@@ -26,6 +26,10 @@ def add_photo_options(p: argparse.ArgumentParser) -> None:
                    help="centre of interest: a point (fractions 0..1 or photo pixels), a matte, or automatic")
     g.add_argument("--face", type=int, default=0, metavar="N", help="which face, largest first (default 0)")
     g.add_argument("--plan", type=Path, metavar="PLAN.yaml", help="an edited plan from 'kbpaint analyze'")
+    g.add_argument("--crop", type=_fractions(4), metavar="L,T,R,B",
+                   help="pre-crop to this box, as fractions 0..1 of the photo (left, top, right, bottom)")
+    g.add_argument("--distort", type=_fractions(3), metavar="SX,SY,SHEAR",
+                   help="small pre-distortion: horizontal and vertical scale and horizontal shear, e.g. 1,1.05,0")
     g.add_argument("--long-side", type=int, default=1024, metavar="PX", help="working resolution (default 1024)")
     g.add_argument("--mass-size", type=float, default=0.03, metavar="F",
                    help="squint: mass size as a fraction of the long side (default 0.03)")
@@ -54,6 +58,11 @@ def perceive(args) -> Analysis:
         photo = fuse_bracket([read_photo(p) for p in args.bracket])
     else:
         photo = read_photo(args.photo)
+    if args.crop:
+        photo.rgb = crop(photo.rgb, args.crop)
+    if args.distort:
+        sx, sy, sh = args.distort
+        photo.rgb = distort(photo.rgb, scale_x=sx, scale_y=sy, shear=sh)
     full = photo.rgb.shape[:2]
     objs = read_object_map(args.objects, full) if args.objects else None
     opts = Options(long_side=args.long_side, mass_size=args.mass_size, clumping=args.clumping,
@@ -62,6 +71,18 @@ def perceive(args) -> Analysis:
     coi = _coi(args.coi, full, scale)
     overrides = read_plan(args.plan) if args.plan else None
     return analyze(photo, options=opts, object_map=objs, coi=coi, overrides=overrides, progress=_progress)
+
+
+def _fractions(n: int):
+    def parse(text: str) -> tuple[float, ...]:
+        try:
+            values = tuple(float(v) for v in text.split(","))
+        except ValueError:
+            values = ()
+        if len(values) != n:
+            raise argparse.ArgumentTypeError(f"expected {n} numbers separated by commas, got '{text}'")
+        return values
+    return parse
 
 
 def _coi(spec: str, full, scale):

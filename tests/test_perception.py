@@ -228,3 +228,29 @@ def test_every_percept_is_documented():
 
     doc = (FIXTURES.parents[1] / "docs" / "percepts.md").read_text()
     assert all(f"`{name}`" in doc for name in PERCEPTS)
+
+
+def test_pre_crop_and_pre_distortion(tmp_path):
+    from kbpaint.engine.perception.photo import crop, distort
+
+    rgb = data.astronaut().astype(np.float32) / 255
+    c = crop(rgb, (0.25, 0.0, 0.75, 0.5))
+    assert c.shape == (256, 256, 3) and np.array_equal(c, rgb[:256, 128:384])
+    assert np.allclose(distort(rgb), rgb, atol=1e-6)  # identity
+    stretched = distort(rgb, scale_y=1.1)
+    assert stretched.shape == rgb.shape and not np.allclose(stretched, rgb)
+    with pytest.raises(KbpaintError):
+        crop(rgb, (0.5, 0.5, 0.4, 0.9))
+    src = tmp_path / "a.png"
+    cv2.imwrite(str(src), data.astronaut()[:, :, ::-1])
+    assert main(["analyze", str(src), "-o", str(tmp_path / "o"), "--crop", "0.2,0,0.8,0.6",
+                 "--distort", "1,1.05,0.02"]) == 0
+    with np.load(tmp_path / "o" / "percepts.npz") as p:
+        assert p["value"].shape == (307, 308)  # rows 0..307, columns 102..410 of 512
+
+
+def test_painted_range_rescales_the_class_values(astronaut):
+    rgb = data.astronaut().astype(np.float32) / 255
+    low = analyze(Photo(rgb, "astronaut", 8, False, False, False), overrides={"painted_range": (0.1, 0.6)})
+    v0, v1 = astronaut.percepts["class_value"], low.percepts["class_value"]
+    assert np.allclose(v1, 0.1 + 0.5 * v0, atol=1e-6)

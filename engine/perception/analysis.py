@@ -107,7 +107,8 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
     if opt.clumping > 0:
         value = tone.correct_clumping(value, strength=opt.clumping, detail_side=opt.detail_side, mask=figure)
     squinted = tone.squint(value, opt.mass_size)
-    vp = tone.value_plan(squinted, figure, thresholds=overrides.get("thresholds"))
+    vp = tone.value_plan(squinted, figure, thresholds=overrides.get("thresholds"),
+                         painted_range=overrides.get("painted_range", (0.0, 1.0)))
     gross = tone.gross_masses(squinted, vp, mass_size=opt.mass_size)
     fine_v = tone.squint(value, opt.fine_size)
     fine_map, _ = tone.fine_values(fine_v, gross)

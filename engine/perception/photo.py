@@ -188,3 +188,29 @@ def clipped_share(rgb: np.ndarray) -> float:
     """Share of pixels whose luma is clipped (<= 2 or >= 253 of 255)."""
     luma = np.round((0.299 * rgb[..., 0] + 0.587 * rgb[..., 1] + 0.114 * rgb[..., 2]) * 255)
     return float(np.mean((luma <= 2) | (luma >= 253)))
+
+
+def crop(rgb: np.ndarray, box: tuple[float, float, float, float]) -> np.ndarray:
+    """The part of the photo inside ``box`` = (left, top, right, bottom) as fractions 0..1."""
+    x0, y0, x1, y1 = box
+    if not (0 <= x0 < x1 <= 1 and 0 <= y0 < y1 <= 1):
+        raise KbpaintError(f"crop {box}: need 0 <= left < right <= 1 and 0 <= top < bottom <= 1")
+    h, w = rgb.shape[:2]
+    out = rgb[int(round(y0 * h)):int(round(y1 * h)), int(round(x0 * w)):int(round(x1 * w))]
+    if min(out.shape[:2]) < 16:
+        raise KbpaintError(f"crop {box} leaves only {out.shape[1]}x{out.shape[0]} pixels")
+    return np.ascontiguousarray(out)
+
+
+def distort(rgb: np.ndarray, *, scale_x: float = 1.0, scale_y: float = 1.0, shear: float = 0.0) -> np.ndarray:
+    """A small pre-distortion about the centre: horizontal and vertical scale, and a
+    horizontal shear (x moves by ``shear`` times y); the canvas keeps its size."""
+    import cv2
+
+    if not (0.5 <= scale_x <= 2 and 0.5 <= scale_y <= 2 and -0.5 <= shear <= 0.5):
+        raise KbpaintError("pre-distortion: scales must lie in 0.5..2 and the shear in -0.5..0.5")
+    h, w = rgb.shape[:2]
+    cx, cy = w / 2, h / 2
+    m = np.array([[scale_x, shear, 0], [0, scale_y, 0]], np.float64)
+    m[:, 2] = [cx - scale_x * cx - shear * cy, cy - scale_y * cy]
+    return cv2.warpAffine(rgb, m, (w, h), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REFLECT)

@@ -12,7 +12,8 @@ from ..errors import KbpaintError
 from ..files import write_atomic
 from .tone import MASS_NAMES, ValuePlan
 
-EDITABLE = ("value_plan.thresholds", "colour.light_temperature", "edge_plan.gain", "palette")
+EDITABLE = ("value_plan.thresholds", "value_plan.painted_range", "colour.light_temperature", "edge_plan.gain",
+            "palette")
 
 
 def palette(rgb: np.ndarray, mask: np.ndarray, k: int, *, seed: int = 0, max_samples: int = 20000) -> list[dict]:
@@ -61,7 +62,8 @@ def make_plan(vp: ValuePlan, rgb: np.ndarray, gross: np.ndarray, figure: np.ndar
     contrast = float(np.std(fig_vals))
     overall = palette(rgb, figure if figure.any() else np.ones(figure.shape, bool), 5, seed=seed)
     return {
-        "value_plan": {"thresholds": [round(t, 4) for t in vp.thresholds], "key": vp.key,
+        "value_plan": {"thresholds": [round(t, 4) for t in vp.thresholds],
+                       "painted_range": [round(v, 4) for v in vp.painted_range], "key": vp.key,
                        "dominant": vp.dominant, "shares": {k: round(v, 3) for k, v in vp.shares.items()}},
         "colour": {"dominant": overall[0]["srgb"] if overall else None,
                    **temperature_plan(temperature, tones, surface, greyscale)},
@@ -99,6 +101,12 @@ def read_plan(path: str | Path) -> dict:
                 and 0 < t[0] < t[1] < 1):
             raise KbpaintError(f"{path}: value_plan.thresholds must be two increasing values in (0, 1), got {t}")
         out["thresholds"] = (float(t[0]), float(t[1]))
+    pr = (data.get("value_plan") or {}).get("painted_range")
+    if pr is not None:
+        if not (isinstance(pr, list) and len(pr) == 2 and all(isinstance(v, (int, float)) for v in pr)
+                and 0 <= pr[0] < pr[1] <= 1):
+            raise KbpaintError(f"{path}: value_plan.painted_range must be two increasing values in [0, 1], got {pr}")
+        out["painted_range"] = (float(pr[0]), float(pr[1]))
     lt = (data.get("colour") or {}).get("light_temperature")
     if lt is not None:
         if lt not in ("warm", "cool", "neutral"):

@@ -83,6 +83,7 @@ class ValuePlan:
     key: str                                   # high | middle | low
     dominant: str                              # dark | middle | light: the largest mass of the figure
     shares: dict[str, float]                   # area share of each mass in the figure
+    painted_range: tuple[float, float] = (0.0, 1.0)  # where the source's 0..1 lands: re-centre / rescale
 
     @property
     def bands(self) -> dict[str, tuple[float, float]]:
@@ -92,7 +93,8 @@ class ValuePlan:
 
 
 def value_plan(squinted: np.ndarray, figure: np.ndarray | None = None,
-               *, thresholds: tuple[float, float] | None = None) -> ValuePlan:
+               *, thresholds: tuple[float, float] | None = None,
+               painted_range: tuple[float, float] = (0.0, 1.0)) -> ValuePlan:
     """Thresholds of the three masses (multi-Otsu on the figure's squinted values unless
     given), the key (median figure value above 0.62 high, below 0.38 low) and the
     dominant value (the mass with the largest share of the figure)."""
@@ -103,7 +105,7 @@ def value_plan(squinted: np.ndarray, figure: np.ndarray | None = None,
     median = float(np.median(fig))
     key = "high" if median > 0.62 else "low" if median < 0.38 else "middle"
     dominant = ("dark", "middle", "light")[int(np.argmax([shares[n] for n in MASS_NAMES]))]
-    return ValuePlan((float(t1), float(t2)), key, dominant, shares)
+    return ValuePlan((float(t1), float(t2)), key, dominant, shares, painted_range)
 
 
 def gross_masses(squinted: np.ndarray, plan: ValuePlan, *, mass_size: float) -> np.ndarray:
@@ -144,7 +146,8 @@ def class_values(fine: np.ndarray, fine_map: np.ndarray, plan: ValuePlan) -> np.
 
     A class's value is the mean fine value of its pixels, clamped into its mass's band
     and kept in order within the mass, so that no class of the light mass is darker
-    than one of the halftone or the shadow mass.
+    than one of the halftone or the shadow mass; then the plan's ``painted_range``
+    re-centres and rescales the tonal space (source 0 and 1 land on its two ends).
     """
     table = np.zeros(9, np.float32)
     for m, name in enumerate(MASS_NAMES):
@@ -154,7 +157,8 @@ def class_values(fine: np.ndarray, fine_map: np.ndarray, plan: ValuePlan) -> np.
             sel = fine_map == 3 * m + s
             v = float(fine[sel].mean()) if sel.any() else lo + (s + 0.5) * (hi - lo) / 3
             prev = table[3 * m + s] = float(np.clip(v, max(lo, prev), hi))
-    return table[fine_map]
+    lo, hi = plan.painted_range
+    return (lo + (hi - lo) * table)[fine_map]
 
 
 def tone_types(value: np.ndarray, squinted: np.ndarray, chroma: np.ndarray, plan: ValuePlan,
