@@ -1,44 +1,47 @@
-# Lost and found edges, steered by the centre of interest (KNOWLEDGE.md §4, §6).
-variables:
-  value:
-    kind: input
-    range: [0, 1]
-    doc: Painted value (lightness) of the region, 0 black .. 1 white.
-    terms:
-      dark:  {trapmf: [0, 0, 0.25, 0.45]}
-      mid:   {trimf: [0.25, 0.5, 0.75]}
-      light: {trapmf: [0.55, 0.75, 1, 1]}
-  coi_distance:
-    kind: input
-    range: [0, 1]
-    doc: Distance to the centre of interest, 0 at it .. 1 at the farthest corner.
-    terms:
-      near: {zmf: [0.1, 0.4]}
-      far:  {smf: [0.3, 0.7]}
-  edge_hardness:
-    kind: output
-    range: [0, 1]
-    resolution: 101
-    defuzzify: sampled_centroid
-    default: 0.5
-    doc: How sharply a stroke meets its neighbour, 0 lost .. 1 hard.
-    terms:
-      lost:  {trimf: [0, 0, 0.3]}
-      soft:  {trimf: [0.1, 0.35, 0.6]}
-      found: {trimf: [0.4, 0.65, 0.9]}
-      hard:  {trimf: [0.7, 1, 1]}
+# Lost and found edges, steered by the centre of interest (KNOWLEDGE.md §3, §4, §6).
 blocks:
   - name: edges
-    operators: {and: min, or: max, implication: min, aggregation: max}
+    doc: Where strokes meet sharply and where they melt.
     rules:
       - id: sharp-at-centre
-        if: coi_distance is near and value is not mid
-        then: edge_hardness is hard
+        if: coi_distance is near and edge_value_difference is different
+        then: edge_hardness is hard and pressure is pressed
         source: KNOWLEDGE.md §6
-        why: The sharpest edges belong at the centre of interest.
+        why: The sharpest edges belong at the centre of interest, best with a strong value shift.
+      - id: equal-values-lose-the-edge
+        if: edge_value_difference is equal
+        then: edge_hardness is lost and pressure is lifted
+        source: KNOWLEDGE.md §4
+        why: An edge is lost where the two shapes have the same value; the brush lifts off there.
+      - id: found-where-values-differ
+        if: edge_value_difference is different and not coi_distance is near
+        then: edge_hardness is found
+        weight: 0.7
+        source: KNOWLEDGE.md §4
+        why: Where the values differ the edge is found again, less sharply away from the centre.
       - id: soft-away-from-centre
         if: coi_distance is far
         then: edge_hardness is soft
         weight: 0.8
         source: KNOWLEDGE.md §6
-        why: Away from the centre of interest, edges soften.
+        why: Away from the centre of interest edges soften, so the eye glides over them.
+      - id: soft-shadow-edges
+        if: tone_shadow is high and form_turn is gradual
+        then: edge_hardness is soft
+        source: KNOWLEDGE.md §3
+        why: Form shadows have soft edges, the softer the more gradually the form turns.
+      - id: sharper-where-the-form-turns-abruptly
+        if: form_turn is abrupt and tone_halftone is high
+        then: edge_hardness is found
+        source: KNOWLEDGE.md §3
+        why: A form that turns sharply (the nose) has a sharper shadow edge than one that turns gently (the cheek).
+      - id: cast-shadows-are-hard
+        if: tone_cast_shadow is high
+        then: edge_hardness is hard
+        source: KNOWLEDGE.md §3
+        why: Cast shadows have hard edges nearest the form that casts them.
+      - id: background-edges-soften
+        if: background is present
+        then: edge_hardness is soft
+        source: KNOWLEDGE.md §8
+        why: The background is painted with the same strokes but softer edges, so that it recedes.

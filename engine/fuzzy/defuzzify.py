@@ -222,16 +222,21 @@ def defuzzify(plan: OutputPlan, entries, n: int) -> tuple[np.ndarray, np.ndarray
     out = np.full(n, plan.variable.default, dtype=np.float64)
     if not fired.any():
         return out, fired
-    if not fired.all():
+    mostly = fired.mean() > 0.8  # compute everywhere and mask after, rather than copy the samples out
+    if not mostly:
         entries = [(a[fired], s, imp) for a, s, imp in entries]
-    m = int(fired.sum())
+    m = n if mostly else int(fired.sum())
     M = grid_membership(plan, entries, m)
     if plan.method == "sampled_centroid":
-        value = _dot(plan.x, M) / np.fmax(M.sum(axis=0), EPS)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            value = _dot(plan.x, M) / M.sum(axis=0)
     elif plan.method == "centroid":
         value = exact_centroid(plan, entries, M)
     else:
         U, Y, first = upsampled(plan, entries, M)
         value = bisector(U, Y) if plan.method == "bisector" else of_maximum(U, Y, first, plan.method)
-    out[fired] = value
+    if mostly:
+        np.copyto(out, value, where=fired)
+    else:
+        out[fired] = value
     return out, fired

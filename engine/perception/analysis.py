@@ -39,6 +39,8 @@ PERCEPTS = {
     "temperature": ((-1, 1), "hue temperature: -1 cool .. +1 warm, 0 for greys"),
     "form_turn": ((0, 1), "how abruptly value turns from light to shadow (0 gradual, 1 sharp)"),
     "busyness": ((0, 1), "fine detail of the background around the pixel"),
+    "light_warmth": ((-1, 1), "the plan's light temperature, the same everywhere: +1 warm, -1 cool, 0 neutral"),
+    "key": ((0, 1), "the plan's key, the same everywhere: 0 low, 0.5 middle, 1 high"),
 }
 
 
@@ -153,6 +155,9 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
         plan["edge_plan"]["gain"] = overrides["edge_gain"]
     if "palette" in overrides:
         plan["palette"] = overrides["palette"]
+    warmth = {"warm": 1.0, "cool": -1.0, "neutral": 0.0}[plan["colour"]["light_temperature"]]
+    percepts["light_warmth"] = np.full(shape, warmth, np.float32)
+    percepts["key"] = np.full(shape, {"low": 0.0, "middle": 0.5, "high": 1.0}[vp.key], np.float32)
     step("plan")
     return Analysis(rgb, percepts, plan, faces, notes, timings)
 

@@ -1,0 +1,76 @@
+# Colour follows tone; temperature first; greying with the complement (KNOWLEDGE.md §2, §3).
+blocks:
+  - name: temperature
+    doc: Light gives its temperature; shadow takes the opposite.
+    rules:
+      - id: warm-light-warms-the-lights
+        if: light_warmth is warm and tone_light is high
+        then: temperature is warm
+        source: KNOWLEDGE.md §2
+        why: A warm light gives its warmth to what it touches.
+      - id: warm-light-cools-the-shadows
+        if: light_warmth is warm and tone_shadow is high
+        then: temperature is cool
+        source: KNOWLEDGE.md §2
+        why: Under a warm light the shadows take the opposite, cool temperature.
+      - id: cool-light-cools-the-lights
+        if: light_warmth is cool and tone_light is high
+        then: temperature is cool
+        source: KNOWLEDGE.md §2
+        why: A cool light cools what it touches.
+      - id: cool-light-warms-the-shadows
+        if: light_warmth is cool and tone_shadow is high
+        then: temperature is warm
+        source: KNOWLEDGE.md §2
+        why: Under a cool light the shadows turn warm.
+      - id: neutral-light-neutral-colour
+        if: light_warmth is neutral
+        then: temperature is neutral
+        source: KNOWLEDGE.md §2
+        why: Without a temperature in the light there is none to pass on or to oppose.
+      - id: halftone-between
+        if: tone_halftone is high and not light_warmth is neutral
+        then: temperature is neutral
+        weight: 0.6
+        source: KNOWLEDGE.md §2
+        why: Where light turns to shadow the temperature passes through neutral; warm and cool stay unequal.
+      - id: highlight-opposes-the-light
+        if: tone_highlight is high and light_warmth is warm
+        then: temperature is cool and highlight is spot
+        source: KNOWLEDGE.md §2
+        why: Highlights mirror the light source and take the temperature opposite to a warm light.
+      - id: highlight-opposes-a-cool-light
+        if: tone_highlight is high and light_warmth is cool
+        then: temperature is warm and highlight is spot
+        source: KNOWLEDGE.md §2
+        why: Under a cool light the highlight turns warm.
+      - id: no-highlight-elsewhere
+        if: tone_highlight is low
+        then: highlight is none
+        source: KNOWLEDGE.md §2
+        why: Highlights appear only where they really are, and sparingly.
+  - name: chroma
+    doc: Strong colour in the light and the core, greyed in the shadows and far away.
+    rules:
+      - id: grey-the-shadows
+        if: tone_shadow is high
+        then: chroma_scale is greyed
+        weight: colour.shadow_greying
+        source: KNOWLEDGE.md §3
+        why: No strong colour in the shadows; they are darkened with the complement, not with black.
+      - id: strongest-colour-in-the-core
+        if: tone_halftone is high and skin is present and form_turn is gradual
+        then: chroma_scale is intense
+        source: KNOWLEDGE.md §3
+        why: The core, where the form turns, shows the truest colour; painters put their strongest colour there.
+      - id: natural-colour-in-the-light
+        if: tone_light is high
+        then: chroma_scale is natural
+        source: KNOWLEDGE.md §2
+        why: In the light the colour follows its value without being pushed.
+      - id: quiet-colour-far-away
+        if: coi_distance is far and chroma is vivid
+        then: chroma_scale is greyed
+        weight: 0.7
+        source: KNOWLEDGE.md §6
+        why: Intense colour away from the centre of interest would pull the eye away from it.

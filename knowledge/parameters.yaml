@@ -1,0 +1,32 @@
+# Low-level parameters (the axes of the style space) and higher-level constructs made only of them.
+parameters:
+  value_plan.shadow_darkening:
+    default: 0.4
+    range: [0.1, 0.6]
+    doc: The shadow side is painted this much darker than it would be (KNOWLEDGE.md §1, about 40%).
+  coi.reach:
+    default: 0.35
+    range: [0.15, 0.6]
+    doc: Distance from the centre of interest within which it counts as near.
+  edges.equal_below:
+    default: 0.08
+    range: [0.04, 0.2]
+    doc: A value difference below this reads as equal values, and the edge is lost.
+  strokes.opposing:
+    default: 0.6
+    range: [0, 1]
+    doc: Weight of the rules that break stroke direction with opposing strokes.
+  colour.shadow_greying:
+    default: 0.9
+    range: [0, 1]
+    doc: Weight of the rule that greys the shadows with their complement.
+  drama:
+    default: 0
+    range: [-1, 1]
+    doc: Stronger light-shadow contrast and more broken strokes (a higher-level construct).
+    combines: {value_plan.shadow_darkening: 0.15, strokes.opposing: 0.3}
+  finish:
+    default: 0
+    range: [-1, 1]
+    doc: How far the centre of interest's detail reaches, and how finely equal values are told apart.
+    combines: {coi.reach: 0.15, edges.equal_below: -0.03}

@@ -1,0 +1,38 @@
+# Tone comes first: masses, the value plan, and corrections of the photograph (KNOWLEDGE.md §1, §5).
+blocks:
+  - name: tone
+    doc: Values of the masses, and where the camera's values are not the painter's.
+    rules:
+      - id: shadow-side-darker
+        if: tone_shadow is high and skin is present
+        then: value_scale is darker
+        source: KNOWLEDGE.md §1
+        why: The side of the face turned away from the light is painted clearly darker than the lit side, about forty percent.
+      - id: light-keeps-its-value
+        if: tone_light is high
+        then: value_scale is same
+        source: KNOWLEDGE.md §1
+        why: The body tone carries the light's value; the masses keep their own ranges and do not borrow.
+      - id: halftone-keeps-its-value
+        if: tone_halftone is high
+        then: value_scale is same
+        source: KNOWLEDGE.md §1
+        why: The halftone sits between light and shadow; its value stays between them.
+      - id: reflected-light-stays-dark
+        if: tone_reflected_light is high and tone_shadow is high
+        then: value_scale is same
+        weight: 0.7
+        source: KNOWLEDGE.md §3
+        why: Reflected light lifts a shadow only slightly; kept at the shadow's value it is not overdone.
+      - id: lift-crushed-darks-near-centre
+        if: value is dark and coi_distance is near and skin is present
+        then: value_scale is lighter
+        weight: 0.4
+        source: KNOWLEDGE.md §5
+        why: The camera crushes the darks; near the centre of interest the painter finds more in them.
+      - id: far-values-recede
+        if: coi_distance is far and value is light and background is present
+        then: value_scale is darker
+        weight: 0.3
+        source: KNOWLEDGE.md §6
+        why: Away from the centre of interest brightness is reduced so that the eye is not pulled away.
