@@ -7,7 +7,7 @@ from importlib.metadata import PackageNotFoundError, version
 
 from kbpaint.engine import KbpaintError
 
-from . import analyze, infer, rules
+from . import analyze, infer, paint, rules
 
 
 class _Parser(argparse.ArgumentParser):
@@ -28,6 +28,7 @@ def parser() -> argparse.ArgumentParser:
     rules.register(sub)
     analyze.register(sub)
     infer.register(sub)
+    paint.register(sub)
     return p
 
 

@@ -1,0 +1,92 @@
+"""``kbpaint paint`` (photo -> painting) and ``kbpaint render`` (stroke list -> picture)."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from kbpaint.engine import KbpaintError, load_knowledge
+from kbpaint.engine.files import write_atomic
+from kbpaint.renderer.model import StrokeList
+from kbpaint.renderer.planner import dominant_rules, plan_strokes
+from kbpaint.renderer.raster import encode_png, render
+from kbpaint.renderer.svg import to_svg
+
+from .options import add_knowledge_options, knowledge_paths
+from .perceive import add_photo_options, perceive
+
+
+def _size(args, default: int) -> int:
+    size = args.size or default
+    if not 64 <= size <= 16384:
+        raise KbpaintError(f"--size {size} must lie in 64..16384 pixels")
+    return size
+
+
+def _check_output(path: Path, suffix: str, option: str) -> None:
+    if path.suffix.lower() != suffix:
+        raise KbpaintError(f"{option} {path}: expected a {suffix} file")
+    if not path.parent.exists():
+        raise KbpaintError(f"{option} {path}: folder {path.parent} does not exist")
+
+
+def paint(args) -> int:
+    _check_output(args.output, ".png", "-o")
+    if args.strokes:
+        _check_output(args.strokes, ".json", "--strokes")
+    if args.svg:
+        _check_output(args.svg, ".svg", "--svg")
+    kb = load_knowledge(knowledge_paths(args), style=args.style, params=dict(args.set))
+    analysis = perceive(args)
+    result = kb.infer(analysis.percepts)
+    concludes = {r.id: {c.variable.text for c in r.consequents} for r in kb.rules}
+    drivers = dominant_rules(result.firing, concludes, ["detail", "edge_hardness", "temperature", "chroma_scale",
+                                                        "stroke_length"])
+    palette = [tuple(int(s["srgb"][i:i + 2], 16) / 255 for i in (1, 3, 5))
+               for s in analysis.plan["palette"].get("overall", [])]
+
+    def progress(layer, layers, count):
+        print(f"  layer {layer + 1}/{layers}: {count:,} strokes", file=sys.stderr)
+
+    strokes = plan_strokes(analysis.rgb, analysis.percepts, result.outputs, seed=args.seed, palette=palette,
+                           drivers=drivers, progress=progress)
+    strokes.meta.update({"style": args.style or "default", "source": analysis.plan.get("source", "")})
+    size = _size(args, max(analysis.rgb.shape[:2]))
+    write_atomic(args.output, encode_png(render(strokes, size)))
+    if args.strokes:
+        write_atomic(args.strokes, strokes.to_json().encode())
+    if args.svg:
+        write_atomic(args.svg, to_svg(strokes, size).encode())
+    print(f"{args.output}: {len(strokes.strokes):,} strokes in {strokes.meta['layers']} layers, "
+          f"{size}px long side")
+    return 0
+
+
+def rerender(args) -> int:
+    _check_output(args.output, ".png", "-o")
+    path = args.strokes_file
+    if not path.is_file():
+        raise KbpaintError(f"{path}: no such stroke list")
+    strokes = StrokeList.from_json(path.read_text("utf-8"), str(path))
+    size = _size(args, max(strokes.width, strokes.height))
+    write_atomic(args.output, encode_png(render(strokes, size)))
+    print(f"{args.output}: {len(strokes.strokes):,} strokes, {size}px long side")
+    return 0
+
+
+def register(sub) -> None:
+    p = sub.add_parser("paint", help="paint a portrait photo with brush strokes",
+                       description="Perception, the knowledge base and the stroke renderer, with the embedded "
+                                   "defaults unless told otherwise.")
+    add_photo_options(p)
+    p.add_argument("-o", "--output", type=Path, required=True, metavar="PAINTING.png")
+    p.add_argument("--size", type=int, metavar="PX", help="long side of the painting (default: the working size)")
+    p.add_argument("--seed", type=int, default=0, help="the same inputs and seed give the same painting")
+    p.add_argument("--strokes", type=Path, metavar="FILE.json", help="also write the stroke list")
+    p.add_argument("--svg", type=Path, metavar="FILE.svg", help="also write the strokes as SVG")
+    add_knowledge_options(p)
+    p.set_defaults(func=paint)
+    r = sub.add_parser("render", help="render a stroke list at any size")
+    r.add_argument("strokes_file", type=Path, metavar="STROKES.json")
+    r.add_argument("-o", "--output", type=Path, required=True, metavar="PICTURE.png")
+    r.add_argument("--size", type=int, metavar="PX", help="long side in pixels (default: the stroke list's)")
+    r.set_defaults(func=rerender)

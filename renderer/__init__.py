@@ -1,0 +1,1 @@
+"""The stroke renderer: annotations and percepts -> a stroke list -> PNG, SVG, JSON."""

@@ -1,0 +1,233 @@
+"""From annotations and percepts to a stroke list, coarse to fine. A pure function of its
+inputs and a seed.
+
+Layers go from a large brush to a small one (radius halving each layer). The first layer
+covers the canvas, background strokes first; each finer layer adds strokes only where the
+``detail`` annotation admits that brush size *and* the canvas painted so far (rendered at
+half size) differs from the photo seen at that brush size (Hertzmann's criterion). A stroke starts at a jittered grid point,
+follows the ``orientation`` of the image structure (turned across it for a share of
+``opposing_strokes``), grows up to a length set by ``stroke_length``, and stops where its
+colour no longer matches or where it meets a found edge (high ``edge_hardness`` on a
+strong edge); it may run across a lost one. It starts with ``pressure`` and lifts off
+(thins) where it ends on a lost edge. Its colour is the photo's at that brush size, with
+the value scaled by ``value_scale``, the chroma by ``chroma_scale`` (greying towards the
+complement) and the hue pushed along the warm-cool axis by ``temperature``. Highlights
+come last, few and small.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping
+
+import cv2
+import numpy as np
+
+from .model import Stroke, StrokeList
+from .raster import render
+
+WARM_AXIS = np.array([np.cos(np.deg2rad(60)), np.sin(np.deg2rad(60))], np.float32)  # CIELAB a, b
+
+
+@dataclass
+class BrushPlan:
+    largest: float = 0.045      # radius of the first layer's brush, fraction of the long side
+    layers: int = 4
+    max_segments: int = 8       # a stroke of stroke_length 1 has this many segments of one radius each
+    stop_delta_e: float = 14.0  # a stroke stops when the colour under it differs this much (CIELAB)
+    detail_delta_e: float = 8.0  # a finer layer paints where the canvas so far differs this much from the photo
+    temperature_shift: float = 9.0  # CIELAB units along the warm axis at temperature +-1
+    ground: tuple[float, float, float] = (0.93, 0.90, 0.84)  # a primed, warm off-white canvas
+
+
+def _lab(rgb):
+    return cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
+
+
+def _rgb(lab):
+    return np.clip(cv2.cvtColor(np.ascontiguousarray(lab, np.float32), cv2.COLOR_Lab2RGB), 0, 1)
+
+
+def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float, plan: BrushPlan) -> np.ndarray:
+    """The colours to paint at one brush size: the photo seen at that size, adjusted by the annotations."""
+    lab = _lab(cv2.GaussianBlur(rgb, (0, 0), max(0.5, sigma)))
+    lab[..., 0] = np.clip(lab[..., 0] * ann.get("value_scale", 1.0), 0, 100)
+    ab = lab[..., 1:] * np.asarray(ann.get("chroma_scale", 1.0))[..., None]
+    ab += plan.temperature_shift * np.asarray(ann.get("temperature", 0.0))[..., None] * WARM_AXIS
+    lab[..., 1:] = ab
+    return lab
+
+
+def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotations: Mapping[str, np.ndarray],
+                 *, seed: int = 0, plan: BrushPlan | None = None, palette: list[tuple] | None = None,
+                 drivers: Mapping[str, tuple[np.ndarray, list[str]]] | None = None, progress=None) -> StrokeList:
+    """The stroke list for a working-size photo with its percepts and annotations."""
+    plan = plan or BrushPlan()
+    rng = np.random.default_rng(seed)
+    h, w = rgb.shape[:2]
+    long = max(h, w)
+    shape = (h, w)
+    ann = {k: np.broadcast_to(np.asarray(v, np.float32), shape) for k, v in annotations.items()}
+    orient = percepts["orientation"]
+    edge = percepts["edge_strength"]
+    background = percepts.get("background", np.zeros(shape, np.float32))
+    detail = ann.get("detail", np.full(shape, 0.5, np.float32))
+    length = ann.get("stroke_length", np.full(shape, 0.5, np.float32))
+    opposing = ann.get("opposing_strokes", np.full(shape, 0.1, np.float32))
+    hardness = ann.get("edge_hardness", np.full(shape, 0.5, np.float32))
+    pressure = ann.get("pressure", np.full(shape, 0.5, np.float32))
+    pal = np.asarray([p for p in (palette or [])], np.float32).reshape(-1, 3)
+    pal_lab = _lab(pal.reshape(-1, 1, 3)).reshape(-1, 3) if len(pal) else np.zeros((0, 3), np.float32)
+
+    strokes: list[Stroke] = []
+    for layer in range(plan.layers):
+        r = max(1.5, plan.largest * long / 2 ** layer)
+        target = target_colours(rgb, ann, r / 2, plan)
+        step = max(1.0, 0.9 * r)
+        ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]
+        xs = (xs + rng.uniform(-0.5, 0.5, xs.shape) * step).clip(0, w - 1).ravel()
+        ys = (ys + rng.uniform(-0.5, 0.5, ys.shape) * step).clip(0, h - 1).ravel()
+        ix, iy = xs.astype(int), ys.astype(int)
+        if layer == 0:
+            keep = np.ones(xs.size, bool)
+        else:
+            need = 0.75 * layer / (plan.layers - 1) - 0.1
+            half = max(16, long // 2)
+            canvas = render(StrokeList(w, h, plan.ground, strokes), half, texture=False)[..., :3].astype(np.float32) / 255
+            painted = _lab(canvas)
+            py = np.minimum((iy * painted.shape[0]) // h, painted.shape[0] - 1)
+            px = np.minimum((ix * painted.shape[1]) // w, painted.shape[1] - 1)
+            differs = np.linalg.norm(target[iy, ix] - painted[py, px], axis=1) > plan.detail_delta_e
+            keep = (detail[iy, ix] >= need) & differs
+        xs, ys = xs[keep], ys[keep]
+        if xs.size == 0:
+            continue
+        order = rng.permutation(xs.size)
+        if layer == 0:  # the background first, then the figure
+            order = order[np.argsort(-background[ys[order].astype(int), xs[order].astype(int)], kind="stable")]
+        xs, ys = xs[order], ys[order]
+        # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
+        guide = target_colours(rgb, ann, r / 6, plan)
+        paths, alive_len = _trace(xs, ys, r, target, guide, orient, edge, hardness, length, opposing, plan, rng)
+        for k in range(xs.size):
+            n = alive_len[k]
+            pts = paths[k, :n]
+            sx, sy = int(pts[0, 0]), int(pts[0, 1])
+            ex, ey = int(np.clip(pts[-1, 0], 0, w - 1)), int(np.clip(pts[-1, 1], 0, h - 1))
+            p0 = float(pressure[sy, sx])
+            lift = hardness[ey, ex] < 0.35
+            t = np.linspace(0, 1, n)
+            press = (0.55 + 0.45 * p0) * (1 - t) + (0.25 if lift else 0.8) * t
+            widths = 2 * r * (0.55 + 0.45 * press) / long
+            lab = target[sy, sx]
+            colour = tuple(float(c) for c in _rgb(lab.reshape(1, 1, 3)).ravel())
+            idx = int(np.argmin(np.linalg.norm(pal_lab - lab, axis=1))) if len(pal_lab) else -1
+            opacity = 0.78 if background[sy, sx] > 0.5 else 0.9
+            rules = _rules_at(drivers, sy, sx) if drivers else []
+            strokes.append(Stroke(len(strokes), layer, len(strokes), "flat" if layer < 2 else "round",
+                                  pts / long, widths, press, colour, idx, opacity, rules))
+        if progress:
+            progress(layer, plan.layers, xs.size)
+    strokes += _highlights(rgb, ann, plan, long, len(strokes), drivers, rng)
+    return StrokeList(w, h, plan.ground, strokes, {"seed": seed, "layers": plan.layers})
+
+
+def _trace(xs, ys, r, target, guide, orient, edge, hardness, length, opposing, plan, rng):
+    """Grow all strokes of a layer together, one segment of one radius at a time; a stroke
+    stops where ``guide`` (the photo seen sharper) no longer matches its colour, or at a found edge."""
+    h, w = orient.shape
+    n = xs.size
+    segs = 1 + np.round(length[ys.astype(int), xs.astype(int)] * (plan.max_segments - 1)).astype(int)
+    paths = np.zeros((n, plan.max_segments + 1, 2), np.float32)
+    paths[:, 0, 0], paths[:, 0, 1] = xs, ys
+    start = target[ys.astype(int), xs.astype(int)]
+    theta = orient[ys.astype(int), xs.astype(int)].astype(np.float64)
+    across = rng.random(n) < opposing[ys.astype(int), xs.astype(int)]
+    theta = theta + across * (np.pi / 2 + rng.normal(0, 0.2, n))
+    sign = np.where(rng.random(n) < 0.5, -1.0, 1.0)
+    d = np.stack([np.cos(theta), np.sin(theta)], axis=1) * sign[:, None]
+    alive = np.ones(n, bool)
+    count = np.ones(n, int)
+    p = paths[:, 0].astype(np.float64)
+    for k in range(1, plan.max_segments + 1):
+        q = p + d * r
+        inside = (q[:, 0] >= 0) & (q[:, 0] <= w - 1) & (q[:, 1] >= 0) & (q[:, 1] <= h - 1)
+        qi = np.clip(q, 0, [w - 1, h - 1]).astype(int)
+        colour_ok = np.linalg.norm(guide[qi[:, 1], qi[:, 0]] - start, axis=1) < plan.stop_delta_e
+        found = (hardness[qi[:, 1], qi[:, 0]] > 0.6) & (edge[qi[:, 1], qi[:, 0]] > 0.3)
+        go = alive & inside & colour_ok & ~found & (k <= segs)
+        paths[go, k] = q[go]
+        count[go] += 1
+        alive = go
+        if not alive.any():
+            break
+        th = orient[qi[:, 1], qi[:, 0]].astype(np.float64) + across * np.pi / 2
+        nd = np.stack([np.cos(th), np.sin(th)], axis=1)
+        flip = (nd * d).sum(axis=1) < 0
+        nd[flip] *= -1
+        d = np.where(alive[:, None], 0.6 * d + 0.4 * nd, d)  # curves gently: some memory of the direction
+        d /= np.linalg.norm(d, axis=1, keepdims=True)
+        p = np.where(alive[:, None], q, p)
+    for k in np.flatnonzero(count == 1):  # a dab: give it a short second node along its direction
+        paths[k, 1] = paths[k, 0] + (d[k] * r * 0.5).astype(np.float32)
+        count[k] = 2
+    return paths, count
+
+
+def _rules_at(drivers, y, x) -> list[str]:
+    out = []
+    for _, (index, ids) in drivers.items():
+        i = int(index[y, x])
+        if i >= 0 and ids[i] not in out:
+            out.append(ids[i])
+    return out
+
+
+def _highlights(rgb, ann, plan: BrushPlan, long, first_id, drivers, rng) -> list[Stroke]:
+    hl = ann.get("highlight")
+    if hl is None:
+        return []
+    h, w = hl.shape
+    r = max(1.0, plan.largest * long / 2 ** plan.layers)
+    k = max(3, int(2 * r) | 1)
+    peaks = (hl > 0.55) & (hl >= cv2.dilate(np.ascontiguousarray(hl), np.ones((k, k), np.uint8)))
+    ys, xs = np.nonzero(peaks)
+    if len(xs) > 200:  # sparse: the strongest few
+        top = np.argsort(-hl[ys, xs], kind="stable")[:200]
+        ys, xs = ys[top], xs[top]
+    target = target_colours(rgb, ann, 0.5, plan)
+    out = []
+    for y, x in zip(ys, xs):
+        lab = target[y, x].copy()
+        lab[0] = min(100.0, lab[0] + 6)
+        colour = tuple(float(c) for c in _rgb(lab.reshape(1, 1, 3)).ravel())
+        a = rng.uniform(0, np.pi)
+        d = np.array([np.cos(a), np.sin(a)]) * r * 0.6
+        nodes = np.array([[x - d[0], y - d[1]], [x + d[0], y + d[1]]], np.float32) / long
+        out.append(Stroke(first_id + len(out), plan.layers, first_id + len(out), "highlight", nodes,
+                          np.array([1.2 * r, 0.6 * r]) / long, np.array([0.9, 0.3]), colour, -1, 0.95,
+                          _rules_at(drivers, y, x) if drivers else []))
+    return out
+
+
+def dominant_rules(firing: Mapping[str, np.ndarray], concludes: Mapping[str, set[str]],
+                   names: list[str]) -> dict[str, tuple[np.ndarray, list[str]]]:
+    """For each annotation in ``names``, the index of the rule with the highest activation at each
+    pixel (-1 where none fires) and the list of those rules' ids."""
+    out = {}
+    for name in names:
+        ids = [rid for rid, outs in concludes.items() if name in outs]
+        if not ids:
+            continue
+        best = None
+        index = None
+        for i, rid in enumerate(ids):
+            a = np.asarray(firing[rid], np.float32)
+            if best is None:
+                best = a.copy()
+                index = np.where(a > 0, 0, -1).astype(np.int16)
+            else:
+                better = a > best
+                index[better] = i
+                np.maximum(best, a, out=best)
+        out[name] = (index, ids)
+    return out

@@ -1,0 +1,98 @@
+"""The stroke renderer: a deterministic stroke list, its exports, and the paint / render commands."""
+from __future__ import annotations
+
+import hashlib
+import json
+import xml.etree.ElementTree as ET
+
+import cv2
+import numpy as np
+import pytest
+from skimage import data
+
+from kbpaint.cli.main import main
+from kbpaint.engine import KbpaintError
+from kbpaint.renderer.model import StrokeList
+from kbpaint.renderer.planner import plan_strokes
+from kbpaint.renderer.raster import render
+
+
+def _fields(h=240, w=320):  # big enough that no brush hits the 1.5 px floor
+    yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
+    stripes = 0.3 * ((xx // 3 + yy // 3) % 2)  # fine texture everywhere: only 'detail' decides
+    rgb = np.dstack([xx / w, yy / h, 0.3 + stripes]).astype(np.float32)
+    percepts = {"orientation": np.zeros((h, w), np.float32), "edge_strength": np.zeros((h, w), np.float32),
+                "background": (xx > 0.8 * w).astype(np.float32)}
+    ann = {"detail": (1 - xx / w).astype(np.float32), "stroke_length": np.full((h, w), 0.8, np.float32)}
+    return rgb, percepts, ann
+
+
+def test_same_seed_same_strokes_other_seed_other_strokes():
+    rgb, p, a = _fields()
+    one, two = plan_strokes(rgb, p, a, seed=3), plan_strokes(rgb, p, a, seed=3)
+    assert one.to_json() == two.to_json()
+    assert plan_strokes(rgb, p, a, seed=4).to_json() != one.to_json()
+
+
+def test_coarse_to_fine_and_detail_where_asked():
+    rgb, p, a = _fields()
+    s = plan_strokes(rgb, p, a, seed=0)
+    layers = [st.layer for st in s.strokes]
+    assert layers == sorted(layers) and layers[0] == 0  # large brushes first
+    fine = [st for st in s.strokes if st.layer >= 2]
+    assert fine and np.mean([st.nodes[0, 0] for st in fine]) < 0.45  # fine strokes where detail is high (left)
+    widths = {st.layer: st.widths.max() for st in s.strokes}
+    assert all(widths[k] > widths[k + 1] for k in sorted(widths)[:-1])
+
+
+def test_strokes_follow_the_orientation():
+    rgb, p, a = _fields()
+    p["orientation"][:] = np.pi / 2  # vertical structure
+    rgb[:] = 0.5  # one colour: nothing stops a stroke
+    s = plan_strokes(rgb, p, {"stroke_length": np.ones((240, 320), np.float32),
+                              "opposing_strokes": np.zeros((240, 320), np.float32)}, seed=0)
+    d = np.array([st.nodes[-1] - st.nodes[0] for st in s.strokes if len(st.nodes) > 2])
+    assert np.mean(np.abs(d[:, 1]) > 3 * np.abs(d[:, 0])) > 0.9
+
+
+def test_json_round_trip_renders_the_same_pixels():
+    rgb, p, a = _fields()
+    s = plan_strokes(rgb, p, a, seed=1)
+    back = StrokeList.from_json(s.to_json())
+    assert back.to_json() == s.to_json()
+    assert np.array_equal(render(s, 200), render(back, 200))
+    big = render(back, 400)
+    assert big.shape == (300, 400, 4)  # 240x320 canvas at 400 px long side
+
+
+def test_bad_stroke_lists_are_clear_errors():
+    with pytest.raises(KbpaintError, match="not valid JSON"):
+        StrokeList.from_json("{not json")
+    with pytest.raises(KbpaintError, match="not a kbpaint stroke list"):
+        StrokeList.from_json(json.dumps({"format": "other"}))
+    with pytest.raises(KbpaintError, match="version 99"):
+        StrokeList.from_json(json.dumps({"format": "kbpaint-strokes", "version": 99}))
+
+
+def test_paint_and_render_commands(tmp_path):
+    src = tmp_path / "a.png"
+    cv2.imwrite(str(src), cv2.resize(data.astronaut(), (256, 256))[:, :, ::-1])
+    out, strokes, svg = tmp_path / "p.png", tmp_path / "s.json", tmp_path / "s.svg"
+    args = ["paint", str(src), "-o", str(out), "--strokes", str(strokes), "--svg", str(svg), "--seed", "5"]
+    assert main(args) == 0
+    first = hashlib.sha256(out.read_bytes()).hexdigest()
+    first_strokes = strokes.read_bytes()
+    assert main(args) == 0  # byte-identical on a second run
+    assert hashlib.sha256(out.read_bytes()).hexdigest() == first and strokes.read_bytes() == first_strokes
+    doc = json.loads(first_strokes)
+    assert doc["format"] == "kbpaint-strokes" and doc["strokes"]
+    assert any(s["rules"] for s in doc["strokes"])  # strokes name the rules that drove them
+    root = ET.fromstring(svg.read_text())
+    assert root.tag.endswith("svg") and len(root.findall(".//{http://www.w3.org/2000/svg}path")) == len(doc["strokes"])
+    again = tmp_path / "again.png"
+    assert main(["render", str(strokes), "-o", str(again)]) == 0
+    assert hashlib.sha256(again.read_bytes()).hexdigest() == first  # the stroke list reproduces the painting
+    assert main(["render", str(strokes), "-o", str(tmp_path / "big.png"), "--size", "600"]) == 0
+    assert cv2.imread(str(tmp_path / "big.png")).shape == (600, 600, 3)
+    assert main(["render", str(tmp_path / "missing.json"), "-o", str(again)]) == 2
+    assert main(["paint", str(src), "-o", str(tmp_path / "p.jpg")]) == 2
