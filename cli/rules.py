@@ -55,7 +55,24 @@ def show(args) -> int:
     return 0
 
 
+def styles(args) -> int:
+    from kbpaint.engine.fuzzy.loader import list_styles
+
+    dirs = [p for p in (args.paths or [shipped_knowledge()]) if p.is_dir()]
+    found = list_styles(dirs)
+    if not found:
+        print("no styles found (a knowledge directory keeps them in styles/*.yaml)")
+    width = max((len(n) for n, _, _ in found), default=0)
+    for name, description, _ in found:
+        print(f"{name:<{width}}  {description}")
+    return 0
+
+
 def register(sub) -> None:
+    st = sub.add_parser("styles", help="list the styles, one line each")
+    st.add_argument("paths", nargs="*", type=Path, metavar="DIR",
+                    help="knowledge directories (default: the shipped knowledge)")
+    st.set_defaults(func=styles)
     from .options import setting
 
     p = sub.add_parser("rules", help="check, show or describe knowledge files")

@@ -68,6 +68,12 @@ blocks:
         then: chroma_scale is natural
         source: KNOWLEDGE.md §2
         why: In the light the colour follows its value without being pushed.
+      - id: vivid-colour-pushed
+        if: chroma is vivid and not tone_shadow is high and not coi_distance is far
+        then: chroma_scale is intense
+        weight: colour.intensity
+        source: KNOWLEDGE.md §2
+        why: Complements side by side intensify each other; a painter may push a vivid colour further in the light.
       - id: quiet-colour-far-away
         if: coi_distance is far and chroma is vivid
         then: chroma_scale is greyed

@@ -20,11 +20,19 @@ parameters:
     default: 0.9
     range: [0, 1]
     doc: Weight of the rule that greys the shadows with their complement.
+  colour.intensity:
+    default: 0.3
+    range: [0, 1]
+    doc: Weight of the rule that pushes already vivid colour further.
+  strokes.dabbing:
+    default: 0.2
+    range: [0, 1]
+    doc: Weight of the rule that breaks the light into short dabs of colour.
   drama:
     default: 0
     range: [-1, 1]
     doc: Stronger light-shadow contrast and more broken strokes (a higher-level construct).
-    combines: {value_plan.shadow_darkening: 0.15, strokes.opposing: 0.3}
+    combines: {value_plan.shadow_darkening: 0.15, strokes.opposing: 0.3, colour.intensity: 0.3}
   finish:
     default: 0
     range: [-1, 1]

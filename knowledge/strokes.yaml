@@ -47,3 +47,9 @@ blocks:
         then: stroke_length is long and pressure is lifted
         source: KNOWLEDGE.md §8
         why: A plain background is laid in broad, soft strokes that recede behind the figure.
+      - id: dabs-of-light
+        if: tone_light is high and not coi_distance is near
+        then: stroke_length is short and opposing_strokes is some
+        weight: strokes.dabbing
+        source: KNOWLEDGE.md §7
+        why: Light can be laid in short overlapping dabs rather than blended, for variety against longer strokes.

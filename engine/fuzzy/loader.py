@@ -231,8 +231,8 @@ class Reader:
         if style in seen:
             self.log.error(f"style '{style}' extends itself: {' -> '.join(seen + (style,))}", None)
             return
-        text_data = _peek_style(path)
-        for parent in (text_data or {}).get("extends", []):
+        header = _peek_style(path) or {}
+        for parent in header.get("extends", []) if isinstance(header.get("extends"), list) else []:
             self.read_style(parent, dirs, seen + (style,))
         data = self.read_file(path)
         if data is not None and "style" not in data:
@@ -248,9 +248,16 @@ def _peek_style(path: Path) -> dict | None:
     except (OSError, UnicodeDecodeError):
         return None
     header = data.get("style") if isinstance(data, dict) else None
-    if isinstance(header, dict) and isinstance(header.get("extends"), list):
-        return header
-    return None
+    return header if isinstance(header, dict) else None
+
+
+def list_styles(dirs: list[Path]) -> list[tuple[str, str, Path]]:
+    """(name, one-line description, file) of the styles in the ``styles/`` folders of ``dirs``."""
+    out = []
+    for name, path in sorted(style_names(dirs).items()):
+        header = _peek_style(path) or {}
+        out.append((name, str(header.get("description", "(no description)")), path))
+    return out
 
 
 def _mapping(data: dict, key: str, bad: set):

@@ -230,7 +230,8 @@ def never_firing(kb: Knowledge, strength_of, log: ProblemLog, points: int = 41, 
         if not rule.enabled:
             continue
         if rule.weight == 0:
-            log.error(f"rule '{rule.id}' can never fire: its weight is 0", rule.src.at("weight"))
+            if not isinstance(rule.raw_weight, Expression):  # a parameter at 0 switches it off: a style's choice
+                log.error(f"rule '{rule.id}' can never fire: its weight is 0", rule.src.at("weight"))
             continue
         names = sorted({c.variable.text for c in names_in(rule.antecedent)})
         n = max(3, min(points, int(budget ** (1 / max(len(names), 1)))))

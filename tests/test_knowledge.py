@@ -1,0 +1,122 @@
+"""The shipped knowledge does what its rules say, on synthetic percepts and on real photos."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from skimage import data
+
+from kbpaint.cli.main import main
+from kbpaint.engine import load_knowledge, shipped_knowledge
+from kbpaint.engine.perception.analysis import analyze
+from kbpaint.engine.perception.photo import Photo
+
+N = 64
+STYLES = ["realist", "impressionistic", "expressionistic", "alla-prima", "low-key"]
+
+
+@pytest.fixture(scope="module")
+def kb():
+    return load_knowledge([shipped_knowledge()])
+
+
+def percepts(kb, **over):
+    """A neutral region (mid value, halftone, figure, no edge) with some percepts changed."""
+    base = {v.name: np.full(N, (v.range[0] + v.range[1]) / 2) for v in kb.inputs}
+    base.update({"skin": np.ones(N), "background": np.zeros(N), "object": np.ones(N),
+                 "tone_light": np.zeros(N), "tone_halftone": np.zeros(N), "tone_shadow": np.zeros(N),
+                 "tone_cast_shadow": np.zeros(N), "tone_reflected_light": np.zeros(N),
+                 "tone_highlight": np.zeros(N), "edge_value_difference": np.full(N, 0.3),
+                 "coi_distance": np.full(N, 0.5), "light_warmth": np.ones(N), "chroma": np.full(N, 0.2)})
+    base.update({k: np.broadcast_to(np.asarray(v, float), (N,)).copy() for k, v in over.items()})
+    return base
+
+
+def lit(kb, **over):
+    return kb.infer(percepts(kb, tone_light=1.0, value=0.8, **over)).outputs
+
+
+def shadowed(kb, **over):
+    return kb.infer(percepts(kb, tone_shadow=1.0, value=0.2, **over)).outputs
+
+
+@pytest.mark.parametrize("light,sign", [(1.0, 1), (-1.0, -1)])
+def test_shadows_take_the_temperature_opposite_to_the_light(kb, light, sign):
+    warm_lit = lit(kb, light_warmth=light)["temperature"].mean()
+    cool_shadow = shadowed(kb, light_warmth=light)["temperature"].mean()
+    assert sign * warm_lit > 0.3 and sign * cool_shadow < -0.3
+
+
+def test_equal_values_lose_the_edge(kb):
+    from kbpaint.engine.fuzzy import explain
+
+    inf = kb.infer(percepts(kb, edge_value_difference=0.0))
+    assert inf.outputs["edge_hardness"].mean() < 0.25 and inf.outputs["pressure"].mean() < 0.3
+    out = {o["name"]: o for o in explain.trace(inf, (0,))["outputs"]}
+    assert out["edge_hardness"]["dominating_rule"] == "equal-values-lose-the-edge"
+    found = kb.infer(percepts(kb, edge_value_difference=0.4)).outputs["edge_hardness"].mean()
+    assert found > inf.outputs["edge_hardness"].mean() + 0.25
+
+
+def test_edge_hardness_falls_with_distance_from_the_centre(kb):
+    d = np.linspace(0, 1, N)
+    h = kb.infer(percepts(kb, coi_distance=d, edge_value_difference=0.4)).outputs["edge_hardness"]
+    assert h[0] > 0.85 and h[-1] < h[0] - 0.35
+    assert np.all(np.diff(h) <= 1e-9)  # never harder further away
+
+
+def test_shadows_get_less_detail_and_chroma_than_the_light(kb):
+    a, b = lit(kb, coi_distance=0.5), shadowed(kb, coi_distance=0.5)
+    assert b["detail"].mean() < a["detail"].mean()
+    assert b["chroma_scale"].mean() < 0.6 < a["chroma_scale"].mean()
+
+
+def test_shadow_side_painted_about_forty_percent_darker(kb):
+    """The shadow side's value factor sits near 1 - shadow_darkening (0.6), within 0.12."""
+    v = shadowed(kb)["value_scale"].mean()
+    assert v == pytest.approx(0.6, abs=0.12)  # the 'darker' term peaks at 1 - 0.4
+    assert v < lit(kb)["value_scale"].mean() - 0.2
+    darker = load_knowledge([shipped_knowledge()], params={"value_plan.shadow_darkening": 0.55})
+    assert shadowed(darker)["value_scale"].mean() < v
+
+
+def test_highlights_are_marked_and_opposite_to_the_light(kb):
+    out = kb.infer(percepts(kb, tone_highlight=1.0, tone_light=1.0, value=0.95, light_warmth=1.0)).outputs
+    assert out["highlight"].mean() > 0.6 and out["temperature"].mean() < 0
+    assert kb.infer(percepts(kb)).outputs["highlight"].mean() < 0.2
+
+
+@pytest.fixture(scope="module")
+def astronaut():
+    return analyze(Photo(data.astronaut().astype(np.float32) / 255, "astronaut", 8, False, False, False))
+
+
+def test_on_the_astronaut_detail_is_highest_at_the_face(kb, astronaut):
+    out = kb.infer(astronaut.percepts).outputs
+    x, y, w, h = astronaut.faces[0].box
+    face = out["detail"][y:y + h, x:x + w].mean()
+    assert face > out["detail"].mean() + 0.15
+    hl = out["highlight"] > 0.5
+    skin = astronaut.percepts["skin"] > 0.5
+    assert (hl & skin).sum() < 0.05 * skin.sum()  # highlights are sparse
+
+
+@pytest.mark.parametrize("style", STYLES)
+def test_every_style_loads_clean(style, capsys):
+    assert main(["rules", "check", "--style", style]) == 0
+
+
+def test_styles_move_the_annotations(kb, astronaut):
+    base = kb.infer(astronaut.percepts).outputs
+    expr = load_knowledge([shipped_knowledge()], style="expressionistic").infer(astronaut.percepts).outputs
+    low = load_knowledge([shipped_knowledge()], style="low-key").infer(astronaut.percepts).outputs
+    sketch = load_knowledge([shipped_knowledge()], style="alla-prima").infer(astronaut.percepts).outputs
+    assert expr["chroma_scale"].mean() > base["chroma_scale"].mean() + 0.1
+    assert expr["opposing_strokes"].mean() > base["opposing_strokes"].mean()
+    assert low["value_scale"].mean() < base["value_scale"].mean() - 0.05
+    assert sketch["detail"].mean() < base["detail"].mean()
+
+
+def test_styles_command_lists_each_with_one_line(capsys):
+    assert main(["styles"]) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert [line.split()[0] for line in lines] == sorted(STYLES)
