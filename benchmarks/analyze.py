@@ -7,26 +7,15 @@ Run: python benchmarks/analyze.py [PHOTO]   (default: scikit-image's astronaut)
 from __future__ import annotations
 
 import resource
-import sys
 import time
 
-import cv2
-import numpy as np
-
 from kbpaint.engine.perception.analysis import Options, analyze
-from kbpaint.engine.perception.photo import Photo, read_photo
+
+from common import photo_at
 
 
 def main() -> None:
-    if len(sys.argv) > 1:
-        photo = read_photo(sys.argv[1])
-    else:
-        from skimage import data
-
-        photo = Photo(data.astronaut().astype(np.float32) / 255, "astronaut", 8, False, False, False)
-    h, w = photo.rgb.shape[:2]
-    s = 2048 / max(h, w)
-    photo.rgb = cv2.resize(photo.rgb, (round(w * s), round(h * s)), interpolation=cv2.INTER_CUBIC).clip(0, 1)
+    photo = photo_at(2048)
     times = {}
     for side in (512, 1024, 2048):
         analyze(photo, options=Options(long_side=side))  # warm caches

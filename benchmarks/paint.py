@@ -6,20 +6,17 @@ Run: python benchmarks/paint.py [PHOTO]   (default: scikit-image's astronaut)
 from __future__ import annotations
 
 import resource
-import sys
 import time
-
-import cv2
-import numpy as np
 
 from kbpaint.engine import load_knowledge, shipped_knowledge
 from kbpaint.engine.perception.analysis import Options, analyze
-from kbpaint.engine.perception.photo import Photo, read_photo
 from kbpaint.renderer.planner import plan_strokes
 from kbpaint.renderer.raster import encode_png, render
 
+from common import photo_at
 
-def paint_once(photo: Photo, kb, side: int):
+
+def paint_once(photo, kb, side: int):
     t = time.perf_counter()
     a = analyze(photo, options=Options(long_side=side))
     t_an = time.perf_counter()
@@ -34,15 +31,7 @@ def paint_once(photo: Photo, kb, side: int):
 
 
 def main() -> None:
-    if len(sys.argv) > 1:
-        photo = read_photo(sys.argv[1])
-    else:
-        from skimage import data
-
-        photo = Photo(data.astronaut().astype(np.float32) / 255, "astronaut", 8, False, False, False)
-    h, w = photo.rgb.shape[:2]
-    s = 2048 / max(h, w)
-    photo.rgb = cv2.resize(photo.rgb, (round(w * s), round(h * s)), interpolation=cv2.INTER_CUBIC).clip(0, 1)
+    photo = photo_at(2048)
     kb = load_knowledge([shipped_knowledge()])
     times = {}
     strokes_1024 = None

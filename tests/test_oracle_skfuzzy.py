@@ -86,29 +86,22 @@ def _compare(sysd, kb, inputs, monkeypatch):
     return worst, compared
 
 
-@pytest.mark.parametrize("method", ["centroid", "bisector", "mom", "som", "lom"])
+CASES = [(m, "sample points") for m in ("centroid", "bisector", "mom", "som", "lom")] + \
+        [(m, "anywhere") for m in ("centroid", "bisector")]
+
+
+@pytest.mark.parametrize("method,where", CASES)
 @pytest.mark.parametrize("seed", SEEDS)
-def test_agrees_on_sample_points(method, seed, tmp_path, monkeypatch):
+def test_agrees_with_skfuzzy(method, where, seed, tmp_path, monkeypatch):
     sysd = random_system(seed, method)
     kb = _kbpaint(sysd, tmp_path)
     if kb is None:
         pytest.skip("random rule base has a rule that can never fire")
-    rng = np.random.default_rng(1000 + seed)
-    inputs = {n: v["universe"][rng.integers(0, len(v["universe"]), 40)] for n, v in sysd["inputs"].items()}
-    worst, compared = _compare(sysd, kb, inputs, monkeypatch)
-    assert compared > 0 or not kb.rules
-    assert worst < 1e-6
-
-
-@pytest.mark.parametrize("method", ["centroid", "bisector"])
-@pytest.mark.parametrize("seed", SEEDS)
-def test_agrees_anywhere_on_the_range(method, seed, tmp_path, monkeypatch):
-    sysd = random_system(seed, method)
-    kb = _kbpaint(sysd, tmp_path)
-    if kb is None:
-        pytest.skip("random rule base has a rule that can never fire")
-    rng = np.random.default_rng(2000 + seed)
-    inputs = {n: rng.uniform(*v["range"], 40) for n, v in sysd["inputs"].items()}
+    rng = np.random.default_rng((1000 if where == "sample points" else 2000) + seed)
+    if where == "sample points":
+        inputs = {n: v["universe"][rng.integers(0, len(v["universe"]), 40)] for n, v in sysd["inputs"].items()}
+    else:
+        inputs = {n: rng.uniform(*v["range"], 40) for n, v in sysd["inputs"].items()}
     worst, compared = _compare(sysd, kb, inputs, monkeypatch)
     assert compared > 0 or not kb.rules
     assert worst < 1e-6
