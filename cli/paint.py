@@ -10,6 +10,8 @@ from kbpaint.renderer.model import StrokeList
 from kbpaint.renderer.planner import dominant_rules, plan_strokes
 from kbpaint.renderer.raster import encode_png, render
 from kbpaint.renderer.svg import to_svg
+from kbpaint.renderer.timelapse import write_timelapse
+from kbpaint.renderer.xml_export import to_xml
 
 from .options import add_knowledge_options, knowledge_paths
 from .perceive import add_photo_options, perceive
@@ -35,6 +37,10 @@ def paint(args) -> int:
         _check_output(args.strokes, ".json", "--strokes")
     if args.svg:
         _check_output(args.svg, ".svg", "--svg")
+    if args.xml:
+        _check_output(args.xml, ".xml", "--xml")
+    if args.timelapse and args.timelapse.suffix.lower() not in (".gif", "") and not args.timelapse.is_dir():
+        raise KbpaintError(f"--timelapse {args.timelapse}: give a .gif file or a folder")
     kb = load_knowledge(knowledge_paths(args), style=args.style, params=dict(args.set))
     analysis = perceive(args)
     result = kb.infer(analysis.percepts)
@@ -56,6 +62,11 @@ def paint(args) -> int:
         write_atomic(args.strokes, strokes.to_json().encode())
     if args.svg:
         write_atomic(args.svg, to_svg(strokes, size).encode())
+    if args.xml:
+        write_atomic(args.xml, to_xml(strokes).encode())
+    if args.timelapse:
+        n = write_timelapse(strokes, args.timelapse)
+        print(f"  time-lapse: {n} frames to {args.timelapse}", file=sys.stderr)
     print(f"{args.output}: {len(strokes.strokes):,} strokes in {strokes.meta['layers']} layers, "
           f"{size}px long side")
     return 0
@@ -83,6 +94,9 @@ def register(sub) -> None:
     p.add_argument("--seed", type=int, default=0, help="the same inputs and seed give the same painting")
     p.add_argument("--strokes", type=Path, metavar="FILE.json", help="also write the stroke list")
     p.add_argument("--svg", type=Path, metavar="FILE.svg", help="also write the strokes as SVG")
+    p.add_argument("--xml", type=Path, metavar="FILE.xml", help="also write the stroke list as XML")
+    p.add_argument("--timelapse", type=Path, metavar="FILE.gif|DIR",
+                   help="also write the painting as it grows: an animated GIF, or PNG frames in a folder")
     add_knowledge_options(p)
     p.set_defaults(func=paint)
     r = sub.add_parser("render", help="render a stroke list at any size")

@@ -57,19 +57,38 @@ def _colour(rgb, alpha: float) -> skia.Color4f:
     return skia.Color4f(r, g, b, float(alpha))
 
 
+def _canvas(strokes: StrokeList, long_side: int):
+    aw, ah = strokes.aspect
+    surface = skia.Surface(max(1, round(aw * long_side)), max(1, round(ah * long_side)))
+    surface.getCanvas().clear(skia.Color4f(*strokes.ground, 1.0))
+    body = skia.Paint(AntiAlias=True, Style=skia.Paint.kFill_Style)
+    streak = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style, StrokeCap=skia.Paint.kRound_Cap)
+    return surface, body, streak
+
+
 def render(strokes: StrokeList, long_side: int, *, upto: int | None = None, texture: bool = True) -> np.ndarray:
     """RGBA uint8 image of the strokes (the first ``upto`` of them), long side ``long_side`` pixels;
     without ``texture`` the bristle streaks are left out (a quick look at the colours)."""
-    aw, ah = strokes.aspect
-    W, H = max(1, round(aw * long_side)), max(1, round(ah * long_side))
-    surface = skia.Surface(W, H)
+    surface, body, streak = _canvas(strokes, long_side)
     c = surface.getCanvas()
-    c.clear(skia.Color4f(*strokes.ground, 1.0))
-    body = skia.Paint(AntiAlias=True, Style=skia.Paint.kFill_Style)
-    streak = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style, StrokeCap=skia.Paint.kRound_Cap)
     for s in strokes.strokes[:upto]:
         _draw(c, s, long_side, body, streak, texture)
     return surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
+
+
+def frames(strokes: StrokeList, long_side: int, count: int = 30):
+    """The painting as it grows: ``count`` RGBA images at evenly spaced numbers of strokes,
+    drawn on one canvas (the last is the finished painting)."""
+    surface, body, streak = _canvas(strokes, long_side)
+    c = surface.getCanvas()
+    n = len(strokes.strokes)
+    marks = sorted({max(1, round(n * (k + 1) / count)) for k in range(count)}) if n else [0]
+    done = 0
+    for mark in marks:
+        for s in strokes.strokes[done:mark]:
+            _draw(c, s, long_side, body, streak, True)
+        done = mark
+        yield surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
 
 
 def _draw(c: skia.Canvas, s: Stroke, scale: float, body: skia.Paint, streak: skia.Paint, texture: bool) -> None:

@@ -96,3 +96,25 @@ def test_paint_and_render_commands(tmp_path):
     assert cv2.imread(str(tmp_path / "big.png")).shape == (600, 600, 3)
     assert main(["render", str(tmp_path / "missing.json"), "-o", str(again)]) == 2
     assert main(["paint", str(src), "-o", str(tmp_path / "p.jpg")]) == 2
+
+
+def test_timelapse_and_xml(tmp_path):
+    from PIL import Image
+
+    from kbpaint.renderer.timelapse import write_timelapse
+    from kbpaint.renderer.xml_export import to_xml
+
+    rgb, p, a = _fields()
+    s = plan_strokes(rgb, p, a, seed=2)
+    assert write_timelapse(s, tmp_path / "t.gif", long_side=120, count=6) == 6
+    gif = Image.open(tmp_path / "t.gif")
+    assert gif.n_frames == 6
+    first = np.asarray(gif.convert("RGB")).astype(int)
+    gif.seek(5)
+    last = np.asarray(gif.convert("RGB")).astype(int)
+    assert np.abs(last - first).mean() > 1  # the painting grows
+    assert write_timelapse(s, tmp_path / "frames", long_side=120, count=4) == 4
+    assert sorted(f.name for f in (tmp_path / "frames").iterdir())[-1] == "frame-003.png"
+    root = ET.fromstring(to_xml(s))
+    assert len(root.findall("stroke")) == len(s.strokes)
+    assert len(root.find("stroke").findall("node")) == len(s.strokes[0].nodes)

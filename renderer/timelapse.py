@@ -1,0 +1,36 @@
+"""Time-lapse of a painting as its strokes accumulate: an animated GIF or a folder of PNG frames."""
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+
+from kbpaint.engine import KbpaintError
+from kbpaint.engine.files import write_atomic
+
+from .model import StrokeList
+from .raster import encode_png, frames
+
+
+def write_timelapse(strokes: StrokeList, target: Path, *, long_side: int = 480, count: int = 30,
+                    seconds: float = 4.0) -> int:
+    """Write ``count`` frames to ``target`` (``.gif``: one animation, the last frame held;
+    otherwise a folder of ``frame-000.png``, ...). Returns the number of frames."""
+    images = list(frames(strokes, long_side, count))
+    if target.suffix.lower() == ".gif":
+        from PIL import Image
+
+        pics = [Image.fromarray(np.ascontiguousarray(f[..., :3])) for f in images]
+        step = max(20, int(1000 * seconds / max(len(pics), 1)))
+        buf = io.BytesIO()
+        pics[0].save(buf, "GIF", save_all=True, append_images=pics[1:], loop=0,
+                     duration=[step] * (len(pics) - 1) + [2000], optimize=True)
+        write_atomic(target, buf.getvalue())
+    else:
+        if target.exists() and not target.is_dir():
+            raise KbpaintError(f"--timelapse {target}: give a .gif file or a folder")
+        target.mkdir(parents=True, exist_ok=True)
+        for i, f in enumerate(images):
+            write_atomic(target / f"frame-{i:03d}.png", encode_png(f))
+    return len(images)
