@@ -55,6 +55,24 @@ def show(args) -> int:
     return 0
 
 
+def coverage(args) -> int:
+    from kbpaint.engine.fuzzy.resolve import coverage as facts_coverage
+
+    kb = load_knowledge(args.paths or [shipped_knowledge()], style=args.style, params=dict(args.set))
+    rows = facts_coverage(kb.knowledge)
+    encoded = sum(1 for r in rows if r["rules"])
+    justified = sum(1 for r in rows if not r["rules"] and r["not_encoded"])
+    print("| fact | § | what the painter knows | encoded by | or why not |")
+    print("|---|---|---|---|---|")
+    for r in rows:
+        by = ", ".join(f"`{x}`" for x in r["rules"]) + (f" (disabled: {', '.join(r['disabled'])})"
+                                                          if r["disabled"] else "")
+        print(f"| {r['id']} | {r['section']} | {r['fact']} | {by} | {r['not_encoded'] or ''} |")
+    print(f"\n{len(rows)} facts: {encoded} encoded by rules, {justified} not encoded with a reason, "
+          f"{len(rows) - encoded - justified} neither")
+    return 0 if encoded + justified == len(rows) else 2
+
+
 def styles(args) -> int:
     from kbpaint.engine.fuzzy.loader import list_styles
 
@@ -76,9 +94,10 @@ def register(sub) -> None:
     from .options import setting
 
     p = sub.add_parser("rules", help="check, show or describe knowledge files")
-    rs = p.add_subparsers(dest="rules_command", required=True, metavar="{check,show,schema}")
+    rs = p.add_subparsers(dest="rules_command", required=True, metavar="{check,show,coverage,schema}")
     for name, fn, text in (("check", check, "load the knowledge and report every problem (exit 2 on errors)"),
-                           ("show", show, "print the rules back as text, by block, with parameter values")):
+                           ("show", show, "print the rules back as text, by block, with parameter values"),
+                           ("coverage", coverage, "print which facts of KNOWLEDGE.md the rules encode (Markdown)")):
         c = rs.add_parser(name, help=text, description=text)
         c.add_argument("paths", nargs="*", type=Path, metavar="PATH",
                        help="knowledge files or directories (default: the shipped knowledge)")

@@ -120,3 +120,28 @@ def test_styles_command_lists_each_with_one_line(capsys):
     assert main(["styles"]) == 0
     lines = capsys.readouterr().out.strip().splitlines()
     assert [line.split()[0] for line in lines] == sorted(STYLES)
+
+
+def test_coverage_accounts_for_every_fact_and_the_doc_is_current(capsys):
+    from conftest import FIXTURES
+
+    assert main(["rules", "coverage"]) == 0
+    table = capsys.readouterr().out
+    assert table.strip().endswith("0 neither")
+    doc = (FIXTURES.parents[1] / "docs" / "coverage.md").read_text()
+    assert table in doc, "docs/coverage.md is stale: regenerate it with 'kbpaint rules coverage'"
+
+
+def test_a_fact_naming_an_unknown_rule_is_an_error(write):
+    from kbpaint.engine import KbpaintError
+
+    path = write("k.yaml", """
+variables:
+  v: {kind: input, range: [0, 1], terms: {hi: {trimf: [0, 1, 1]}}}
+  o: {kind: output, range: [0, 1], default: 0, terms: {up: {trimf: [0, 1, 1]}}}
+blocks: [{name: b, rules: [{id: lift, if: v is hi, then: o is up}]}]
+facts:
+  - {id: f, section: §1, fact: Something true., rules: [lfit]}
+""")
+    with pytest.raises(KbpaintError, match="fact 'f' names unknown rule 'lfit'"):
+        load_knowledge([path])

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from ..errors import Location, ProblemLog, did_you_mean
 from .expressions import ExpressionError, parse_expression
-from .model import DEFAULT_OPERATORS, Block, Knowledge, Parameter, Rule, Setting, Src, Term, Variable
+from .model import DEFAULT_OPERATORS, Block, Fact, Knowledge, Parameter, Rule, Setting, Src, Term, Variable
 from .rule_text import RuleSyntaxError, parse_antecedent, parse_consequents, parse_rule
 from .schema import validate
 from .yaml_source import SourceMap, load_yaml
@@ -109,6 +109,17 @@ class Reader:
         for i, rid in enumerate(data.get("disable") or [] if ("disable",) not in bad else []):
             if isinstance(rid, str):
                 self.kb.disabled.append((rid, smap.at(("disable", i))))
+        facts = data.get("facts") if ("facts",) not in bad else None
+        for i, spec in enumerate(facts if isinstance(facts, list) else []):
+            if ("facts", i) in bad:
+                continue
+            src = Src(smap, ("facts", i))
+            if spec["id"] in self.kb.facts:
+                self.log.error(f"duplicate fact id '{spec['id']}' (first at {self.kb.facts[spec['id']].src.at('id')})",
+                               src.at("id"))
+                continue
+            self.kb.facts[spec["id"]] = Fact(spec["id"], spec["section"], spec["fact"], list(spec.get("rules", [])),
+                                             spec.get("not_encoded"), src)
         for name, ops in _mapping(data, "operators", bad):
             self.kb.operator_overrides.append((name, ops, smap.at(("operators", name), key=True)))
 

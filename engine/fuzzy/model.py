@@ -111,6 +111,18 @@ class Block:
 
 
 @dataclass
+class Fact:
+    """A domain fact (KNOWLEDGE.md), with the rules that encode it or the reason none does."""
+
+    id: str
+    section: str
+    text: str
+    rules: list[str]
+    reason: str | None
+    src: Src
+
+
+@dataclass
 class Setting:
     """A parameter value set by a file, a style or the caller."""
 
@@ -127,6 +139,7 @@ class Knowledge:
     parameters: dict[str, Parameter] = field(default_factory=dict)
     blocks: dict[str, Block] = field(default_factory=dict)
     settings: list[Setting] = field(default_factory=list)
+    facts: dict[str, Fact] = field(default_factory=dict)
     disabled: list[tuple[str, Location]] = field(default_factory=list)
     operator_overrides: list[tuple[str, dict, Location]] = field(default_factory=list)
     files: list[str] = field(default_factory=list)

@@ -26,6 +26,7 @@ def resolve(kb: Knowledge, log: ProblemLog, overrides: dict[str, float] | None =
     _rule_names(kb, log)
     _switches(kb, log)
     _outputs(kb, log)
+    _facts(kb, log)
 
 
 def parameter_values(kb: Knowledge, settings, log: ProblemLog) -> dict[str, float]:
@@ -198,6 +199,25 @@ def _switches(kb: Knowledge, log: ProblemLog) -> None:
             log.error(f"operators for unknown block '{name}'", where, did_you_mean(name, kb.blocks))
         else:
             kb.blocks[name].operators.update(ops)
+
+
+def _facts(kb: Knowledge, log: ProblemLog) -> None:
+    ids = {r.id for r in kb.rules}
+    for fact in kb.facts.values():
+        for i, rid in enumerate(fact.rules):
+            if rid not in ids:
+                log.error(f"fact '{fact.id}' names unknown rule '{rid}'", fact.src.at("rules", i),
+                          did_you_mean(rid, ids))
+        if fact.rules and fact.reason:
+            log.warning(f"fact '{fact.id}' is both encoded and said not to be", fact.src.at("not_encoded", key=True))
+
+
+def coverage(kb: Knowledge) -> list[dict]:
+    """Each fact with the enabled rules that encode it, or the reason none does."""
+    enabled = {r.id for r in kb.rules if r.enabled}
+    return [{"id": f.id, "section": f.section, "fact": f.text, "rules": [r for r in f.rules if r in enabled],
+             "disabled": [r for r in f.rules if r not in enabled], "not_encoded": f.reason}
+            for f in kb.facts.values()]
 
 
 def _outputs(kb: Knowledge, log: ProblemLog) -> None:
