@@ -162,3 +162,15 @@ def test_working_set_stays_bounded():
     tracemalloc.stop()
     data = 3 * n * 8  # the clipped float64 inputs and the output
     assert peak - data < 120 * 2**20
+
+
+def test_forked_workers_give_the_same_numbers(monkeypatch):
+    kb = load_knowledge([FIXTURES / "example.yaml"])
+    rng = np.random.default_rng(4)
+    p = {"value": rng.random(30_000), "coi_distance": rng.random(30_000)}
+    one = kb.infer(p, workers=1)
+    monkeypatch.setattr(knowledge_base, "FORK_FROM", 1000)
+    monkeypatch.setattr(knowledge_base, "CHUNK_BYTES", 1)
+    forked = kb.infer(p, workers=2)
+    assert np.array_equal(one.outputs["edge_hardness"], forked.outputs["edge_hardness"])
+    assert one.unfired == forked.unfired

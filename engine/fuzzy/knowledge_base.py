@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping
+from queue import Empty
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from importlib import resources
@@ -26,6 +27,14 @@ from .resolve import never_firing, resolve
 
 #: Bytes of scratch memory one chunk of samples may use (the aggregated sets dominate).
 CHUNK_BYTES = 16 * 2**20
+#: From this many samples on, work is shared among forked processes rather than threads.
+FORK_FROM = 250_000
+
+
+def _can_fork() -> bool:
+    import multiprocessing as mp
+
+    return "fork" in mp.get_all_start_methods()
 
 
 def shipped_knowledge() -> Path:
@@ -147,13 +156,67 @@ class KnowledgeBase:
             return sl, self._chunk({k: v[sl] for k, v in x.items()}, sl.stop - sl.start)
 
         workers = workers or min(os.cpu_count() or 1, max(len(starts), 1))
-        if workers > 1 and len(starts) > 1:
+        if workers > 1 and n >= FORK_FROM and _can_fork():
+            self._forked(run, starts, workers, outputs, unfired)
+        elif workers > 1 and len(starts) > 1:
             with ThreadPoolExecutor(workers) as pool:
                 results = pool.map(run, starts)
                 self._collect(results, outputs, unfired)
         else:
             self._collect(map(run, starts), outputs, unfired)
         return Inference(self, {k: v.reshape(shape) for k, v in outputs.items()}, x, shape, reports, unfired)
+
+    def _forked(self, run, starts, workers, outputs, unfired):
+        """Chunks shared out among forked processes that write into shared memory.
+
+        Numpy's many short operations keep threads waiting on the interpreter; processes
+        do not. The children inherit the inputs (copy-on-write) and write each output
+        into one shared array; a chunk's result does not depend on which process ran it.
+        """
+        import multiprocessing as mp
+        from multiprocessing import shared_memory
+
+        names = list(outputs)
+        n = next(iter(outputs.values())).size if outputs else 0
+        shm = shared_memory.SharedMemory(create=True, size=max(8, 8 * n * len(names)))
+        try:
+            shared = np.ndarray((len(names), n), np.float64, buffer=shm.buf)
+            ctx = mp.get_context("fork")
+            queue = ctx.Queue()
+
+            def work(mine):
+                try:
+                    counts = dict.fromkeys(names, 0)
+                    for sl, (vals, fired) in map(run, mine):
+                        for k, name in enumerate(names):
+                            shared[k, sl] = vals[name]
+                            counts[name] += int(fired[name].size - np.count_nonzero(fired[name]))
+                    queue.put(("ok", counts))
+                except BaseException as exc:  # reported to the parent, which raises it
+                    queue.put(("error", f"{type(exc).__name__}: {exc}"))
+
+            procs = [ctx.Process(target=work, args=(starts[i::workers],), daemon=True) for i in range(workers)]
+            for proc in procs:
+                proc.start()
+            results = []
+            while len(results) < len(procs):
+                try:
+                    results.append(queue.get(timeout=0.5))
+                except Empty:
+                    dead = [p for p in procs if p.exitcode not in (None, 0)]
+                    if dead and queue.empty():
+                        raise RuntimeError(f"inference worker died (exit code {dead[0].exitcode})") from None
+            for proc in procs:
+                proc.join()
+            errors = [msg for status, msg in results if status == "error"]
+            if errors:
+                raise RuntimeError("inference worker failed: " + "; ".join(errors))
+            for k, name in enumerate(names):
+                outputs[name][:] = shared[k]
+                unfired[name] += sum(counts[name] for _, counts in results)
+        finally:
+            shm.close()
+            shm.unlink()
 
     @staticmethod
     def _collect(results, outputs, unfired):
