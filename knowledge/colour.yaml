@@ -35,12 +35,12 @@ blocks:
         source: KNOWLEDGE.md §2
         why: Where light turns to shadow the temperature passes through neutral; warm and cool stay unequal.
       - id: highlight-opposes-the-light
-        if: tone_highlight is high and light_warmth is warm
+        if: tone_highlight is high and light_warmth is warm and not background is present
         then: temperature is cool and highlight is spot
         source: KNOWLEDGE.md §2
-        why: Highlights mirror the light source and take the temperature opposite to a warm light.
+        why: Highlights mirror the light source on the sitter and take the temperature opposite to a warm light.
       - id: highlight-opposes-a-cool-light
-        if: tone_highlight is high and light_warmth is cool
+        if: tone_highlight is high and light_warmth is cool and not background is present
         then: temperature is warm and highlight is spot
         source: KNOWLEDGE.md §2
         why: Under a cool light the highlight turns warm.
