@@ -55,7 +55,7 @@ def paint(args) -> int:
 
     strokes = plan_strokes(analysis.rgb, analysis.percepts, result.outputs, seed=args.seed, palette=palette,
                            drivers=drivers, progress=progress)
-    strokes.meta.update({"style": args.style or "default", "source": analysis.plan.get("source", "")})
+    strokes.meta["style"] = args.style or "default"
     size = _size(args, max(analysis.rgb.shape[:2]))
     write_atomic(args.output, encode_png(render(strokes, size)))
     if args.strokes:

@@ -74,10 +74,6 @@ class Parameter:
     combines: dict[str, float] = field(default_factory=dict)
     doc: str | None = None
 
-    @property
-    def group(self) -> str:
-        return self.name.rsplit(".", 1)[0] if "." in self.name else ""
-
 
 @dataclass
 class Rule:

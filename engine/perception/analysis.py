@@ -113,7 +113,7 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
                          painted_range=overrides.get("painted_range", (0.0, 1.0)))
     gross = tone.gross_masses(squinted, vp, mass_size=opt.mass_size)
     fine_v = tone.squint(value, opt.fine_size)
-    fine_map, _ = tone.fine_values(fine_v, gross)
+    fine_map = tone.fine_values(fine_v, gross)
     chroma, _, temperature = features.colour(rgb)
     tones = tone.tone_types(value, squinted, chroma, vp, mass_size=opt.mass_size,
                             surface=skin.astype(np.float32) if skin.any() else None)

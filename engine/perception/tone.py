@@ -129,16 +129,14 @@ def gross_masses(squinted: np.ndarray, plan: ValuePlan, *, mass_size: float) -> 
     return np.argmax(np.stack(ups), axis=0).astype(np.uint8)
 
 
-def fine_values(fine: np.ndarray, gross: np.ndarray) -> tuple[np.ndarray, dict[int, tuple[float, float]]]:
+def fine_values(fine: np.ndarray, gross: np.ndarray) -> np.ndarray:
     """Nine values nested in the gross masses: 3 x mass + (0, 1, 2) by the finer value within the mass."""
     out = np.zeros(gross.shape, np.uint8)
-    cuts = {}
     for m in (SHADOW, HALFTONE, LIGHT):
         inside = gross == m
         t = _three_levels(fine[inside]) if inside.any() else (0.0, 1.0)
         out[inside] = 3 * m + np.digitize(fine[inside], t)
-        cuts[m] = t
-    return out, cuts
+    return out
 
 
 def class_values(fine: np.ndarray, fine_map: np.ndarray, plan: ValuePlan) -> np.ndarray:
