@@ -102,6 +102,17 @@ def main() -> None:
     args = ap.parse_args()
     n = int(args.megapixels * 1_000_000)
     rng = np.random.default_rng(0)
+    lines = []
+    # (b) first, in a lean process: large inferences fork their workers, and forking costs
+    # grow with the memory the process already holds
+    shipped = load_knowledge([shipped_knowledge()])
+    shape = (1000, int(n / 1000))
+    percepts = {v.name: rng.uniform(*v.range, size=shape) for v in shipped.inputs}
+    dt = shape[0] * shape[1] / rate(lambda: shipped.infer(percepts), shape[0] * shape[1])  # best of 3, as (a)
+    lines.append(f"(b) shipped knowledge base: {len(shipped.rules)} rules, {len(shipped.inputs)} inputs, "
+                 f"{len(shipped.outputs)} outputs: {shape[0] * shape[1] / 1e6:.1f} MP in {dt:.2f} s "
+                 f"({shape[0] * shape[1] / dt:,.0f} samples/s)")
+    del percepts, shipped
     data = {k: rng.random(n) for k in "xyz"}
 
     tmp = Path(tempfile.mkdtemp())
@@ -127,16 +138,8 @@ def main() -> None:
     for method, r in results.items():
         print(f"    kbpaint {method:<19} {r:>14,.0f} samples/s  {r / sk:8.0f}x scikit-fuzzy")
     print(f"    max |kbpaint centroid - scikit-fuzzy| = {agree:.2e}")
+    print("\n".join(lines))
 
-    shipped = load_knowledge([shipped_knowledge()])
-    shape = (1000, int(n / 1000))
-    percepts = {v.name: rng.uniform(*v.range, size=shape) for v in shipped.inputs}
-    t = time.perf_counter()
-    shipped.infer(percepts)
-    dt = time.perf_counter() - t
-    print(f"(b) shipped knowledge base: {len(shipped.rules)} rules, {len(shipped.inputs)} inputs, "
-          f"{len(shipped.outputs)} outputs: {shape[0] * shape[1] / 1e6:.1f} MP in {dt:.2f} s "
-          f"({shape[0] * shape[1] / dt:,.0f} samples/s)")
     print(f"peak RSS {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB")
 
 
