@@ -47,14 +47,18 @@ def paint(args) -> int:
     concludes = {r.id: {c.variable.text for c in r.consequents} for r in kb.rules}
     drivers = dominant_rules(result.firing, concludes, ["detail", "edge_hardness", "temperature", "chroma_scale",
                                                         "stroke_length"])
-    palette = [tuple(int(s["srgb"][i:i + 2], 16) / 255 for i in (1, 3, 5))
-               for s in analysis.plan["palette"].get("overall", [])]
+    def colours(name):
+        return [tuple(int(s["srgb"][i:i + 2], 16) / 255 for i in (1, 3, 5))
+                for s in analysis.plan["palette"].get(name) or []]
+
+    palette = colours("overall")
+    mass_palettes = {m: colours(name) for m, name in enumerate(("shadow", "halftone", "light"))}
 
     def progress(layer, layers, count):
         print(f"  layer {layer + 1}/{layers}: {count:,} strokes", file=sys.stderr)
 
     strokes = plan_strokes(analysis.rgb, analysis.percepts, result.outputs, seed=args.seed, palette=palette,
-                           drivers=drivers, progress=progress)
+                           mass_palettes=mass_palettes, drivers=drivers, progress=progress)
     strokes.meta["style"] = args.style or "default"
     size = _size(args, max(analysis.rgb.shape[:2]))
     write_atomic(args.output, encode_png(render(strokes, size)))

@@ -11,8 +11,9 @@ colour no longer matches or where it meets a found edge (high ``edge_hardness`` 
 strong edge); it may run across a lost one. It starts with ``pressure`` and lifts off
 (thins) where it ends on a lost edge. Its colour is the photo's at that brush size, with
 the value scaled by ``value_scale``, the chroma by ``chroma_scale`` (greying towards the
-complement) and the hue pushed along the warm-cool axis by ``temperature``. Highlights
-come last, few and small.
+complement) and the hue pushed along the warm-cool axis by ``temperature``; then, value
+first, its hue and chroma move halfway to the nearest colour of its mass's palette (the
+plan's, decided before painting). Highlights come last, few and small.
 """
 from __future__ import annotations
 
@@ -36,6 +37,7 @@ class BrushPlan:
     stop_delta_e: float = 14.0  # a stroke stops when the colour under it differs this much (CIELAB)
     detail_delta_e: float = 8.0  # a finer layer paints where the canvas so far differs this much from the photo
     temperature_shift: float = 9.0  # CIELAB units along the warm axis at temperature +-1
+    palette_pull: float = 0.5   # how far a stroke's hue and chroma move to its mass's palette colour
     ground: tuple[float, float, float] = (0.93, 0.90, 0.84)  # a primed, warm off-white canvas
 
 
@@ -57,10 +59,30 @@ def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float,
     return lab
 
 
+def palette_colour(lab: np.ndarray, choices: np.ndarray, pull: float) -> tuple[np.ndarray, int]:
+    """A stroke's colour from a palette, value first: among the palette colours within 15 L* of
+    the wanted value (else all), the one nearest in hue and chroma; the stroke keeps its value
+    and moves ``pull`` of the way to that colour's a*, b*. Returns the colour and its index."""
+    if len(choices) == 0:
+        return lab, -1
+    near = np.abs(choices[:, 0] - lab[0]) <= 15
+    pool = np.flatnonzero(near) if near.any() else np.arange(len(choices))
+    k = int(pool[np.argmin(np.linalg.norm(choices[pool, 1:] - lab[1:], axis=1))])
+    out = lab.copy()
+    out[1:] = (1 - pull) * lab[1:] + pull * choices[k, 1:]
+    return out, k
+
+
 def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotations: Mapping[str, np.ndarray],
                  *, seed: int = 0, plan: BrushPlan | None = None, palette: list[tuple] | None = None,
+                 mass_palettes: Mapping[int, list[tuple]] | None = None,
                  drivers: Mapping[str, tuple[np.ndarray, list[str]]] | None = None, progress=None) -> StrokeList:
-    """The stroke list for a working-size photo with its percepts and annotations."""
+    """The stroke list for a working-size photo with its percepts and annotations.
+
+    ``palette`` (sRGB triples) is the plan's overall palette, whose index each stroke
+    records; ``mass_palettes`` maps a gross mass (0 shadow, 1 halftone, 2 light) to the
+    palette its strokes draw their hue and chroma from.
+    """
     plan = plan or BrushPlan()
     rng = np.random.default_rng(seed)
     h, w = rgb.shape[:2]
@@ -75,8 +97,9 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
     opposing = ann.get("opposing_strokes", np.full(shape, 0.1, np.float32))
     hardness = ann.get("edge_hardness", np.full(shape, 0.5, np.float32))
     pressure = ann.get("pressure", np.full(shape, 0.5, np.float32))
-    pal = np.asarray([p for p in (palette or [])], np.float32).reshape(-1, 3)
-    pal_lab = _lab(pal.reshape(-1, 1, 3)).reshape(-1, 3) if len(pal) else np.zeros((0, 3), np.float32)
+    pal_lab = _palette_lab(palette)
+    mass_lab = {m: _palette_lab(p) for m, p in (mass_palettes or {}).items()}
+    gross = percepts.get("gross_tone")
 
     strokes: list[Stroke] = []
     for layer in range(plan.layers):
@@ -119,6 +142,8 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
             press = (0.55 + 0.45 * p0) * (1 - t) + (0.25 if lift else 0.8) * t
             widths = 2 * r * (0.55 + 0.45 * press) / long
             lab = target[sy, sx]
+            if gross is not None and mass_lab:
+                lab, _ = palette_colour(lab, mass_lab.get(int(gross[sy, sx]), pal_lab), plan.palette_pull)
             colour = tuple(float(c) for c in _rgb(lab.reshape(1, 1, 3)).ravel())
             idx = int(np.argmin(np.linalg.norm(pal_lab - lab, axis=1))) if len(pal_lab) else -1
             opacity = 0.78 if background[sy, sx] > 0.5 else 0.9
@@ -129,6 +154,11 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
             progress(layer, plan.layers, xs.size)
     strokes += _highlights(rgb, ann, plan, long, len(strokes), drivers, rng)
     return StrokeList(w, h, plan.ground, strokes, {"seed": seed, "layers": plan.layers})
+
+
+def _palette_lab(colours) -> np.ndarray:
+    pal = np.asarray(list(colours or []), np.float32).reshape(-1, 3)
+    return _lab(pal.reshape(-1, 1, 3)).reshape(-1, 3) if len(pal) else np.zeros((0, 3), np.float32)
 
 
 def _trace(xs, ys, r, target, guide, orient, edge, hardness, length, opposing, plan, rng):

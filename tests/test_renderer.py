@@ -118,3 +118,15 @@ def test_timelapse_and_xml(tmp_path):
     root = ET.fromstring(to_xml(s))
     assert len(root.findall("stroke")) == len(s.strokes)
     assert len(root.find("stroke").findall("node")) == len(s.strokes[0].nodes)
+
+
+def test_palette_colour_keeps_the_value_and_pulls_the_hue():
+    from kbpaint.renderer.planner import palette_colour
+
+    choices = np.array([[50.0, 40.0, 10.0], [52.0, -20.0, -20.0], [90.0, 0.0, 0.0]])
+    lab = np.array([55.0, 30.0, 20.0])
+    out, k = palette_colour(lab, choices, 0.5)
+    assert k == 0 and out[0] == 55.0 and np.allclose(out[1:], [35.0, 15.0])  # value first, hue halfway
+    out, k = palette_colour(np.array([88.0, -20.0, -20.0]), choices, 1.0)
+    assert k == 2  # the blue is nearer in hue, but only the light colour is near in value
+    assert palette_colour(lab, np.zeros((0, 3)), 0.5)[1] == -1
