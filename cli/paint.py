@@ -7,7 +7,7 @@ from pathlib import Path
 from kbpaint.engine import KbpaintError, load_knowledge
 from kbpaint.engine.files import write_atomic
 from kbpaint.renderer.model import StrokeList
-from kbpaint.renderer.planner import dominant_rules, plan_strokes
+from kbpaint.renderer.planner import BrushPlan, dominant_rules, plan_strokes
 from kbpaint.renderer.raster import encode_png, render
 from kbpaint.renderer.svg import to_svg
 from kbpaint.renderer.timelapse import write_timelapse
@@ -15,6 +15,16 @@ from kbpaint.renderer.xml_export import to_xml
 
 from .options import add_knowledge_options, knowledge_paths
 from .perceive import add_photo_options, perceive
+
+
+def _colour(text: str) -> tuple[float, float, float]:
+    """``#rrggbb`` (or ``rrggbb``) as sRGB 0..1."""
+    import argparse
+
+    h = text.lstrip("#")
+    if len(h) != 6 or any(c not in "0123456789abcdefABCDEF" for c in h):
+        raise argparse.ArgumentTypeError(f"expected a colour as #rrggbb, got '{text}'")
+    return tuple(int(h[i:i + 2], 16) / 255 for i in (0, 2, 4))
 
 
 def _size(args, default: int) -> int:
@@ -57,8 +67,9 @@ def paint(args) -> int:
     def progress(layer, layers, count):
         print(f"  layer {layer + 1}/{layers}: {count:,} strokes", file=sys.stderr)
 
-    strokes = plan_strokes(analysis.rgb, analysis.percepts, result.outputs, seed=args.seed, palette=palette,
-                           mass_palettes=mass_palettes, drivers=drivers, progress=progress)
+    brushes = BrushPlan(ground=args.ground) if args.ground else BrushPlan()
+    strokes = plan_strokes(analysis.rgb, analysis.percepts, result.outputs, seed=args.seed, plan=brushes,
+                           palette=palette, mass_palettes=mass_palettes, drivers=drivers, progress=progress)
     strokes.meta["style"] = args.style or "default"
     size = _size(args, max(analysis.rgb.shape[:2]))
     write_atomic(args.output, encode_png(render(strokes, size)))
@@ -96,6 +107,8 @@ def register(sub) -> None:
     p.add_argument("-o", "--output", type=Path, required=True, metavar="PAINTING.png")
     p.add_argument("--size", type=int, metavar="PX", help="long side of the painting (default: the working size)")
     p.add_argument("--seed", type=int, default=0, help="the same inputs and seed give the same painting")
+    p.add_argument("--ground", type=_colour, metavar="#RRGGBB",
+                   help="colour of the canvas ground showing between strokes (default: a warm off-white, #ede6d6)")
     p.add_argument("--strokes", type=Path, metavar="FILE.json", help="also write the stroke list")
     p.add_argument("--svg", type=Path, metavar="FILE.svg", help="also write the strokes as SVG")
     p.add_argument("--xml", type=Path, metavar="FILE.xml", help="also write the stroke list as XML")

@@ -2,7 +2,8 @@
 inputs and a seed.
 
 Layers go from a large brush to a small one (radius halving each layer). The first layer
-covers the canvas, background strokes first; each finer layer adds strokes only where the
+covers the canvas: background strokes first, then the figure's gross masses one by one,
+shadow to light; each finer layer adds strokes only where the
 ``detail`` annotation admits that brush size *and* the canvas painted so far (rendered at
 half size) differs from the photo seen at that brush size (Hertzmann's criterion). A stroke starts at a jittered grid point,
 follows the ``orientation`` of the image structure (turned across it for a share of
@@ -12,8 +13,8 @@ strong edge); it may run across a lost one. It starts with ``pressure`` and lift
 (thins) where it ends on a lost edge. Its colour is the photo's at that brush size, with
 the value scaled by ``value_scale``, the chroma by ``chroma_scale`` (greying towards the
 complement) and the hue pushed along the warm-cool axis by ``temperature``; then, value
-first, its hue and chroma move halfway to the nearest colour of its mass's palette (the
-plan's, decided before painting). Highlights come last, few and small.
+first, its hue and chroma move towards the nearest colour of its mass's palette (the plan's,
+decided before painting), the less the farther that colour is. Highlights come last, few and small.
 """
 from __future__ import annotations
 
@@ -62,14 +63,18 @@ def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float,
 def palette_colour(lab: np.ndarray, choices: np.ndarray, pull: float) -> tuple[np.ndarray, int]:
     """A stroke's colour from a palette, value first: among the palette colours within 15 L* of
     the wanted value (else all), the one nearest in hue and chroma; the stroke keeps its value
-    and moves ``pull`` of the way to that colour's a*, b*. Returns the colour and its index."""
+    and moves towards that colour's a*, b* by ``pull`` times exp(-(distance / 25)^2), so that a
+    palette colour far from what the photo shows (a purple for a grey) barely pulls.
+    Returns the colour and its index."""
     if len(choices) == 0:
         return lab, -1
     near = np.abs(choices[:, 0] - lab[0]) <= 15
     pool = np.flatnonzero(near) if near.any() else np.arange(len(choices))
-    k = int(pool[np.argmin(np.linalg.norm(choices[pool, 1:] - lab[1:], axis=1))])
+    dist = np.linalg.norm(choices[pool, 1:] - lab[1:], axis=1)
+    k = int(pool[np.argmin(dist)])
+    w = pull * float(np.exp(-(dist.min() / 25.0) ** 2))
     out = lab.copy()
-    out[1:] = (1 - pull) * lab[1:] + pull * choices[k, 1:]
+    out[1:] = (1 - w) * lab[1:] + w * choices[k, 1:]
     return out, k
 
 
@@ -125,7 +130,11 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
         if xs.size == 0:
             continue
         order = rng.permutation(xs.size)
-        if layer == 0:  # the background first, then the figure
+        if layer == 0 and gross is not None:  # the background first, then the figure mass by mass, dark to light
+            iy0, ix0 = ys[order].astype(int), xs[order].astype(int)
+            key = (background[iy0, ix0] < 0.5).astype(int) * 3 + gross[iy0, ix0].astype(int)
+            order = order[np.argsort(key, kind="stable")]
+        elif layer == 0:  # the background first, then the figure
             order = order[np.argsort(-background[ys[order].astype(int), xs[order].astype(int)], kind="stable")]
         xs, ys = xs[order], ys[order]
         # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
