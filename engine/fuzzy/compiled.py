@@ -135,6 +135,8 @@ class Compiled:
         fn = AND[ops["and"]] if isinstance(e, And) else OR[ops["or"]]
         acc = self._expr(e.items[0], ops, x, memo)
         for item in e.items[1:]:
+            if isinstance(e, And) and not acc.any():  # 0 and anything is 0 (min and product alike)
+                return acc
             acc = fn(acc, self._expr(item, ops, x, memo))
         return acc
 

@@ -216,6 +216,7 @@ def bisector(U, Y) -> np.ndarray:
 
 def defuzzify(plan: OutputPlan, entries, n: int) -> tuple[np.ndarray, np.ndarray]:
     """Crisp values (n,) and the mask of samples where some contribution is active."""
+    entries = [e for e in entries if e[0].any()]  # a contribution that is 0 throughout adds nothing
     fired = np.zeros(n, dtype=bool)
     for act, _, _ in entries:
         fired |= act > 0

@@ -246,7 +246,7 @@ class KnowledgeBase:
             elif a.shape != shape:
                 raise KbpaintError(f"percept '{name}' has shape {a.shape}, others have {shape}",
                                    hint="all percepts describe the same pixels")
-            a = a.astype(np.float64).ravel()
+            a = np.asarray(a, dtype=np.float64).ravel()  # no copy when already float64 and contiguous
             nan = int(np.count_nonzero(np.isnan(a)))
             if nan:
                 raise KbpaintError(f"percept '{name}' has {nan} NaN value(s) (first at flat index "
@@ -275,7 +275,8 @@ class KnowledgeBase:
 
 
 class Firing(Mapping):
-    """Rule id -> activation array, computed on access (each access recomputes it)."""
+    """Rule id -> activation array, computed on access from the percepts given to ``infer``
+    (each access recomputes it; so leave those arrays unchanged while you use the result)."""
 
     def __init__(self, inference: "Inference"):
         self._inf = inference
