@@ -1,11 +1,14 @@
 """``kbpaint paint`` (photo -> painting) and ``kbpaint render`` (stroke list -> picture)."""
 from __future__ import annotations
 
+import argparse
 import sys
 from pathlib import Path
 
 from kbpaint.engine import KbpaintError, load_knowledge
 from kbpaint.engine.files import write_atomic
+from kbpaint.engine.perception.plan import palette_rgb
+from kbpaint.engine.perception.tone import MASS_NAMES
 from kbpaint.renderer.model import StrokeList
 from kbpaint.renderer.planner import BrushPlan, dominant_rules, plan_strokes
 from kbpaint.renderer.raster import encode_png, render
@@ -18,13 +21,11 @@ from .perceive import add_photo_options, perceive
 
 
 def _colour(text: str) -> tuple[float, float, float]:
-    """``#rrggbb`` (or ``rrggbb``) as sRGB 0..1."""
-    import argparse
-
-    h = text.lstrip("#")
-    if len(h) != 6 or any(c not in "0123456789abcdefABCDEF" for c in h):
-        raise argparse.ArgumentTypeError(f"expected a colour as #rrggbb, got '{text}'")
-    return tuple(int(h[i:i + 2], 16) / 255 for i in (0, 2, 4))
+    """``#rrggbb`` as sRGB 0..1, for ``--ground``."""
+    try:
+        return hex_rgb(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a colour as #rrggbb, got '{text}'") from None
 
 
 def _size(args, default: int) -> int:
@@ -57,12 +58,8 @@ def paint(args) -> int:
     concludes = {r.id: {c.variable.text for c in r.consequents} for r in kb.rules}
     drivers = dominant_rules(result.firing, concludes, ["detail", "edge_hardness", "temperature", "chroma_scale",
                                                         "stroke_length"])
-    def colours(name):
-        return [tuple(int(s["srgb"][i:i + 2], 16) / 255 for i in (1, 3, 5))
-                for s in analysis.plan["palette"].get(name) or []]
-
-    palette = colours("overall")
-    mass_palettes = {m: colours(name) for m, name in enumerate(("shadow", "halftone", "light"))}
+    palette = palette_rgb(analysis.plan, "overall")
+    mass_palettes = {m: palette_rgb(analysis.plan, name) for m, name in enumerate(MASS_NAMES)}
 
     def progress(layer, layers, count):
         print(f"  layer {layer + 1}/{layers}: {count:,} strokes", file=sys.stderr)

@@ -105,6 +105,7 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
     pal_lab = _palette_lab(palette)
     mass_lab = {m: _palette_lab(p) for m, p in (mass_palettes or {}).items()}
     gross = percepts.get("gross_tone")
+    masses = gross if gross is not None else np.zeros(shape, np.float32)
 
     strokes: list[Stroke] = []
     for layer in range(plan.layers):
@@ -130,12 +131,10 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
         if xs.size == 0:
             continue
         order = rng.permutation(xs.size)
-        if layer == 0 and gross is not None:  # the background first, then the figure mass by mass, dark to light
+        if layer == 0:  # the background first, then the figure mass by mass, dark to light
             iy0, ix0 = ys[order].astype(int), xs[order].astype(int)
-            key = (background[iy0, ix0] < 0.5).astype(int) * 3 + gross[iy0, ix0].astype(int)
+            key = (background[iy0, ix0] < 0.5).astype(int) * 3 + masses[iy0, ix0].astype(int)
             order = order[np.argsort(key, kind="stable")]
-        elif layer == 0:  # the background first, then the figure
-            order = order[np.argsort(-background[ys[order].astype(int), xs[order].astype(int)], kind="stable")]
         xs, ys = xs[order], ys[order]
         # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
         guide = target_colours(rgb, ann, r / 6, plan)

@@ -8,7 +8,7 @@ import yaml
 
 from kbpaint.cli.main import main
 from kbpaint.engine.fuzzy.defuzzify import METHODS
-from kbpaint.engine.fuzzy.hedges import AND, OR
+from kbpaint.engine.fuzzy.operators import AND, OR
 from kbpaint.engine.fuzzy.membership import MEMBERSHIP
 from kbpaint.engine.fuzzy.schema import enum_of, membership_names, schema
 

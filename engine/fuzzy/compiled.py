@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .hedges import AND, HEDGES, OR
+from .operators import AND, HEDGES, OR
 from .membership import MEMBERSHIP
 from .model import Knowledge, Rule, Variable
 from .rule_text import And, Expr, Is, Not, Or, names_in
@@ -110,11 +110,10 @@ class Compiled:
 
     # -- conditions ----------------------------------------------------------
     def strength(self, i: int, x: dict[str, np.ndarray], memo: dict | None = None) -> np.ndarray:
-        """Activation of rule ``i`` (condition strength times weight) on input arrays ``x``."""
+        """Activation of rule ``i`` (condition strength times weight) on input arrays ``x``
+        (every rule reads at least one of them: the grammar requires a condition)."""
         rule = self.rules[i]
-        memo = {} if memo is None else memo
-        s = self._expr(rule.antecedent, self.operators[i], x, memo)
-        s = np.broadcast_to(s, next(iter(x.values())).shape) if np.ndim(s) == 0 else s
+        s = self._expr(rule.antecedent, self.operators[i], x, {} if memo is None else memo)
         return s * rule.weight if rule.weight != 1.0 else s
 
     def _expr(self, e: Expr, ops: dict, x, memo) -> np.ndarray:

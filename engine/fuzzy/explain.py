@@ -60,7 +60,7 @@ def trace(inf: Inference, index: tuple[int, ...]) -> dict:
         value = float(x[var.name][0])
         inputs.append({"name": var.name, "value": value,
                        "memberships": {t: float(membership(var, t, x[var.name])[0]) for t in var.terms}})
-    acts = [float(np.asarray(comp.strength(i, x if x else {"": np.zeros(1)}))[..., 0]) for i in range(len(comp.rules))]
+    acts = [float(comp.strength(i, x)[0]) for i in range(len(comp.rules))]
     rules = [{"id": r.id, "block": r.block, "text": r.text, "source": r.source, "weight": r.weight,
               "activation": acts[i], "why": r.why} for i, r in enumerate(comp.rules)]
     outputs = []
@@ -124,7 +124,6 @@ def trace_text(t: dict) -> str:
         lines.append(f"  {o['name']} = {o['value']:.4g}  ({o['defuzzify']}; {state})")
         lines.append(f"      aggregated ({o['aggregation']}) term levels: {levels}")
     return "\n".join(lines)
-
 
 
 def activation_maps(inf: Inference) -> dict[str, np.ndarray]:

@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping
-from queue import Empty
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
+from queue import Empty
 from typing import Iterator
 
 import numpy as np
@@ -187,10 +187,7 @@ class KnowledgeBase:
             def work(mine):
                 try:
                     counts = dict.fromkeys(names, 0)
-                    for sl, (vals, fired) in map(run, mine):
-                        for k, name in enumerate(names):
-                            shared[k, sl] = vals[name]
-                            counts[name] += int(fired[name].size - np.count_nonzero(fired[name]))
+                    self._collect(map(run, mine), {name: shared[k] for k, name in enumerate(names)}, counts)
                     queue.put(("ok", counts))
                 except BaseException as exc:  # reported to the parent, which raises it
                     queue.put(("error", f"{type(exc).__name__}: {exc}"))
@@ -263,13 +260,10 @@ class KnowledgeBase:
 
     def _chunk(self, x: dict[str, np.ndarray], n: int):
         memo: dict = {}
-        if not x:
-            x = {"": np.zeros(n)}
-        strengths = [np.asarray(self.compiled.strength(i, x, memo), dtype=np.float64)
-                     for i in range(len(self.compiled.rules))]
+        strengths = [self.compiled.strength(i, x, memo) for i in range(len(self.compiled.rules))]
         values, fired = {}, {}
         for name, plan in self.compiled.outputs.items():
-            acts = [np.broadcast_to(strengths[r], (n,)) for r, _, _ in plan.contributions]
+            acts = [strengths[r] for r, _, _ in plan.contributions]
             values[name], fired[name] = defuzzify(plan, reduce_contributions(plan, acts), n)
         return values, fired
 
@@ -285,10 +279,7 @@ class Firing(Mapping):
         comp = self._inf.knowledge_base.compiled
         if rule_id not in comp.rule_index:
             raise KeyError(rule_id)
-        x = self._inf.inputs or {"": np.zeros(int(np.prod(self._inf.shape)))}
-        s = comp.strength(comp.rule_index[rule_id], x)
-        n = int(np.prod(self._inf.shape)) if self._inf.shape else 1
-        return np.broadcast_to(s, (n,)).reshape(self._inf.shape).astype(np.float64)
+        return comp.strength(comp.rule_index[rule_id], self._inf.inputs).reshape(self._inf.shape)
 
     def __iter__(self) -> Iterator[str]:
         return iter(self._inf.knowledge_base.compiled.rule_index)

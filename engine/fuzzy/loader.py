@@ -89,9 +89,8 @@ class Reader:
 
     # -- sections ----------------------------------------------------------
     def _read_data(self, data: dict, smap: SourceMap, file: Path, stack, bad: set) -> None:
-        for i, inc in enumerate(data.get("include") or [] if ("include",) not in bad else []):
-            if ("include", i) not in bad:
-                self.read_path(file.parent / inc, stack, smap.at(("include", i)))
+        for i, inc in _sequence(data, "include", bad):
+            self.read_path(file.parent / inc, stack, smap.at(("include", i)))
         variables = data.get("variables") if ("variables",) not in bad else None
         for name, spec in (variables.items() if isinstance(variables, dict) else []):
             if ("variables", name) in bad:
@@ -100,19 +99,13 @@ class Reader:
                 self._variable(name, spec, Src(smap, ("variables", name)), bad)
         for name, spec in _mapping(data, "parameters", bad):
             self._parameter(name, spec, Src(smap, ("parameters", name)))
-        blocks = data.get("blocks") if ("blocks",) not in bad else None
-        for i, spec in enumerate(blocks if isinstance(blocks, list) else []):
-            if ("blocks", i) not in bad:
-                self._block(spec, Src(smap, ("blocks", i)), bad)
+        for i, spec in _sequence(data, "blocks", bad):
+            self._block(spec, Src(smap, ("blocks", i)), bad)
         for name, value in _mapping(data, "set", bad):
             self.kb.settings.append(Setting(name, float(value), smap.at(("set", name), key=True)))
-        for i, rid in enumerate(data.get("disable") or [] if ("disable",) not in bad else []):
-            if isinstance(rid, str):
-                self.kb.disabled.append((rid, smap.at(("disable", i))))
-        facts = data.get("facts") if ("facts",) not in bad else None
-        for i, spec in enumerate(facts if isinstance(facts, list) else []):
-            if ("facts", i) in bad:
-                continue
+        for i, rid in _sequence(data, "disable", bad):
+            self.kb.disabled.append((rid, smap.at(("disable", i))))
+        for i, spec in _sequence(data, "facts", bad):
             src = Src(smap, ("facts", i))
             if spec["id"] in self.kb.facts:
                 self.log.error(f"duplicate fact id '{spec['id']}' (first at {self.kb.facts[spec['id']].src.at('id')})",
@@ -276,6 +269,14 @@ def _mapping(data: dict, key: str, bad: set):
     if (key,) in bad or not isinstance(section, dict):
         return []
     return [(k, v) for k, v in section.items() if (key, k) not in bad]
+
+
+def _sequence(data: dict, key: str, bad: set):
+    """(index, item) of a list section, leaving out what the schema found wrong."""
+    section = data.get(key)
+    if (key,) in bad or not isinstance(section, list):
+        return []
+    return [(i, v) for i, v in enumerate(section) if (key, i) not in bad]
 
 
 def _item(path: tuple) -> tuple:

@@ -12,7 +12,7 @@ import numpy as np
 
 from ..errors import ProblemLog, did_you_mean
 from .expressions import Expression
-from .hedges import HEDGES
+from .operators import HEDGES
 from .membership import MEMBERSHIP, parameter_problems
 from .model import Knowledge, Rule, Setting, Src
 from .rule_text import names_in

@@ -39,6 +39,19 @@ def palette(rgb: np.ndarray, mask: np.ndarray, k: int, *, seed: int = 0, max_sam
     return out
 
 
+def hex_rgb(text: str) -> tuple[float, float, float]:
+    """``#rrggbb`` (as the plan's swatches are written) as sRGB 0..1; ValueError otherwise."""
+    h = text.lstrip("#")
+    if len(h) != 6:
+        raise ValueError(f"expected a colour as #rrggbb, got '{text}'")
+    return tuple(int(h[i:i + 2], 16) / 255 for i in (0, 2, 4))
+
+
+def palette_rgb(plan: dict, name: str) -> list[tuple[float, float, float]]:
+    """The sRGB colours of one of the plan's palettes (``overall``, ``shadow``, ``halftone``, ``light``)."""
+    return [hex_rgb(s["srgb"]) for s in (plan.get("palette") or {}).get(name) or []]
+
+
 def temperature_plan(temperature: np.ndarray, tones: dict[str, np.ndarray], mask: np.ndarray,
                      greyscale: bool) -> dict:
     """Is the light warm or cool (hence the shadows the other)? From the lit surface's hue."""

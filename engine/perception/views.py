@@ -11,6 +11,7 @@ import numpy as np
 
 from ..files import colour_map
 from .analysis import Analysis
+from .plan import hex_rgb
 
 OBJECT_COLOURS = np.array([[70, 70, 78], [232, 182, 150], [110, 70, 35], [70, 100, 190], [40, 220, 90],
                            [220, 40, 60]], np.uint8)
@@ -89,8 +90,7 @@ def palette_view(a: Analysis, width: int = 600) -> np.ndarray:
         total = sum(s["share"] for s in sw) or 1
         for s in sw:
             wpx = int(round((width - 150) * s["share"] / total))
-            hexc = s["srgb"].lstrip("#")
-            row[:, x:x + wpx] = [int(hexc[i:i + 2], 16) for i in (0, 2, 4)]
+            row[:, x:x + wpx] = np.round(np.array(hex_rgb(s["srgb"])) * 255)
             x += wpx
         cv2.putText(row, name, (8, 38), cv2.FONT_HERSHEY_SIMPLEX, 0.7, (0, 0, 0), 1, cv2.LINE_AA)
         rows.append(row)
