@@ -174,3 +174,38 @@ def test_forked_workers_give_the_same_numbers(monkeypatch):
     forked = kb.infer(p, workers=2)
     assert np.array_equal(one.outputs["edge_hardness"], forked.outputs["edge_hardness"])
     assert one.unfired == forked.unfired
+
+
+@pytest.mark.parametrize("agg", ["max", "sum", "probor"])
+@pytest.mark.parametrize("imp", ["min", "product"])
+def test_compiled_sampled_centroid_equals_the_array_path(tmp_path, agg, imp):
+    """The compiled kernel gives the numbers of the (R, n) array path (to rounding: it sums
+    in another order) for every operator pair, and the same numbers, bit for bit, whatever
+    block or chunk a sample falls in."""
+    from kbpaint.engine.fuzzy.defuzzify import defuzzify, reduce_contributions
+
+    checked = 0
+    for seed in range(10):
+        sysd = random_system(seed, "sampled_centroid")
+        path = tmp_path / f"k{seed}.yaml"
+        path.write_text(system_yaml(sysd).replace("implication: min", f"implication: {imp}")
+                        .replace("aggregation: max", f"aggregation: {agg}"))
+        try:
+            kb = load_knowledge([path])
+        except KbpaintError:
+            continue
+        comp = kb.compiled
+        plan = comp.outputs["out"]
+        assert (plan.aggregation, plan.contributions[0][2]) == (agg, imp)
+        rng = np.random.default_rng(seed)
+        n = 1000
+        x = {k: rng.uniform(*v["range"], n) for k, v in sysd["inputs"].items()}
+        acts = [comp.strength(r, x) for r, _, _ in plan.contributions]
+        expect, mask = defuzzify(plan, reduce_contributions(plan, acts), n)
+        inf = kb.infer(x, workers=1)
+        np.testing.assert_allclose(inf.outputs["out"], expect, rtol=0, atol=1e-12)
+        assert inf.unfired["out"] == n - mask.sum()
+        shifted = kb.infer({k: v[37:] for k, v in x.items()}, workers=1).outputs["out"]
+        assert np.array_equal(shifted, inf.outputs["out"][37:])
+        checked += 1
+    assert checked >= 6

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .kernel import SampledCentroids
 from .operators import AND, HEDGES, OR
 from .membership import MEMBERSHIP
 from .model import Knowledge, Rule, Variable
@@ -107,6 +108,7 @@ class Compiled:
                     slopes = np.diff(table) / np.diff(plan.x)
                     plan.shapes.append(Shape(label, table, slopes, slice(lo, hi), monotone_runs(table)))
                 plan.contributions.append((i, shape_ids[key], ops["implication"]))
+        self.sampled = SampledCentroids(p for p in self.outputs.values() if p.method == "sampled_centroid")
 
     # -- conditions ----------------------------------------------------------
     def strength(self, i: int, x: dict[str, np.ndarray], memo: dict | None = None) -> np.ndarray:

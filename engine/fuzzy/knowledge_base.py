@@ -176,6 +176,8 @@ class KnowledgeBase:
         import multiprocessing as mp
         from multiprocessing import shared_memory
 
+        if self.compiled.sampled.plans:
+            self.compiled.sampled.load()
         names = list(outputs)
         n = next(iter(outputs.values())).size if outputs else 0
         shm = shared_memory.SharedMemory(create=True, size=max(8, 8 * n * len(names)))
@@ -220,11 +222,13 @@ class KnowledgeBase:
         for sl, (vals, fired) in results:
             for name, v in vals.items():
                 outputs[name][sl] = v
-                unfired[name] += int(fired[name].size - np.count_nonzero(fired[name]))
+                unfired[name] += (sl.stop - sl.start) - fired[name]
 
     def chunk_size(self) -> int:
-        widest = max((p.x.size for p in self.compiled.outputs.values()), default=1)
-        per_sample = 8 * (4 * widest + 2 * len(self.compiled.rules) + 64)
+        """Samples per chunk: the (R, n) aggregated sets of outputs outside the compiled kernel
+        dominate the scratch memory; the kernel itself needs only the activations."""
+        grid = [p.x.size for p in self.compiled.outputs.values() if p.method != "sampled_centroid"]
+        per_sample = 8 * (4 * max(grid, default=0) + 2 * len(self.compiled.rules) + 64)
         return int(np.clip(CHUNK_BYTES // per_sample, 1024, 262144))
 
     def _inputs(self, percepts: Mapping[str, np.ndarray]):
@@ -259,12 +263,21 @@ class KnowledgeBase:
         return x, shape, reports
 
     def _chunk(self, x: dict[str, np.ndarray], n: int):
+        """Every output's values on one chunk, and how many of its samples some rule fired for."""
         memo: dict = {}
         strengths = [self.compiled.strength(i, x, memo) for i in range(len(self.compiled.rules))]
         values, fired = {}, {}
         for name, plan in self.compiled.outputs.items():
-            acts = [strengths[r] for r, _, _ in plan.contributions]
-            values[name], fired[name] = defuzzify(plan, reduce_contributions(plan, acts), n)
+            if plan.method != "sampled_centroid":
+                entries = reduce_contributions(plan, [strengths[r] for r, _, _ in plan.contributions])
+                values[name], mask = defuzzify(plan, entries, n)
+                fired[name] = int(np.count_nonzero(mask))
+        sampled = self.compiled.sampled
+        if sampled.plans:
+            v, f = sampled([reduce_contributions(p, [strengths[r] for r, _, _ in p.contributions])
+                            for p in sampled.plans], n)
+            values.update(v)
+            fired.update(f)
         return values, fired
 
 
