@@ -78,16 +78,46 @@ variables:
       few:  {trimf: [0, 0, 0.15]}
       some: {trimf: [0.05, 0.2, 0.35]}
       many: {trimf: [0.25, 0.5, 0.5]}
-  pressure:
+  start_pressure:
     kind: output
     range: [0, 1]
     resolution: 51
     defuzzify: sampled_centroid
     default: 0.5
-    doc: Brush pressure where a stroke meets the region, 0 lifted off (the stroke fades) .. 1 pressed.
+    doc: Brush pressure where a stroke starts here, 0 light .. 1 pressed (a found line starts with pressure).
     terms:
-      lifted:  {trimf: [0, 0, 0.5]}
-      pressed: {trimf: [0.5, 1, 1]}
+      light:   {trimf: [0, 0, 0.6]}
+      pressed: {trimf: [0.4, 1, 1]}
+  lift_off:
+    kind: output
+    range: [0, 1]
+    resolution: 51
+    defuzzify: sampled_centroid
+    default: 0.3
+    doc: How far a stroke ending here lifts off the canvas, 0 stays down .. 1 fades and thins out (a lost edge).
+    terms:
+      stays: {trimf: [0, 0, 0.6]}
+      lifts: {trimf: [0.4, 1, 1]}
+  core_emphasis:
+    kind: output
+    range: [0, 1]
+    resolution: 51
+    defuzzify: sampled_centroid
+    default: 0
+    doc: How strongly the core (the band where the form turns from halftone into shadow) is stressed with its truest, strongest colour.
+    terms:
+      none:   {trimf: [0, 0, 0.2]}
+      strong: {trimf: [0.5, 1, 1]}
+  background_treatment:
+    kind: output
+    range: [0, 1]
+    resolution: 51
+    defuzzify: sampled_centroid
+    default: 0
+    doc: How far the background is subdued, 0 painted as seen .. 1 merged into its own broad, greyed colour so that it recedes.
+    terms:
+      as_seen:  {trimf: [0, 0, 0.5]}
+      subdued:  {trimf: [0.3, 1, 1]}
   highlight:
     kind: output
     range: [0, 1]

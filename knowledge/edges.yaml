@@ -5,23 +5,23 @@ blocks:
     rules:
       - id: sharp-at-centre
         if: coi_distance is near and edge_value_difference is different
-        then: edge_hardness is hard and pressure is pressed
+        then: edge_hardness is hard and start_pressure is pressed and lift_off is stays
         source: KNOWLEDGE.md §6
         why: The sharpest edges belong at the centre of interest, best with a strong value shift.
       - id: equal-values-lose-the-edge
         if: edge_value_difference is equal
-        then: edge_hardness is lost and pressure is lifted
+        then: edge_hardness is lost and lift_off is lifts
         source: KNOWLEDGE.md §4
         why: An edge is lost where the two shapes have the same value; the brush lifts off there.
       - id: found-where-values-differ
         if: edge_value_difference is different and not coi_distance is near
-        then: edge_hardness is found
+        then: edge_hardness is found and start_pressure is pressed
         weight: 0.7
         source: KNOWLEDGE.md §4
         why: Where the values differ the edge is found again, less sharply away from the centre.
       - id: soft-away-from-centre
         if: coi_distance is far
-        then: edge_hardness is soft
+        then: edge_hardness is soft and start_pressure is light
         weight: 0.8
         source: KNOWLEDGE.md §6
         why: Away from the centre of interest edges soften, so the eye glides over them.

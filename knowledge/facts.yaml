@@ -7,11 +7,11 @@ facts:
   - {id: colour-from-tone, section: §1, fact: "A stroke's colour is chosen from its tone: value first, then any colour of that value.", rules: [light-keeps-its-value, halftone-keeps-its-value]}
   - {id: six-tone-types, section: §1, fact: "Six tone types: light, halftone, shadow, cast shadow, reflected light, highlight.", rules: [light-keeps-its-value, halftone-keeps-its-value, shadow-side-darker, cast-shadows-are-hard, reflected-light-stays-dark, highlight-opposes-the-light]}
   - {id: three-gross-masses, section: §1, fact: "The head is first painted in three gross masses: light, halftone, shadow.", not_encoded: "Perception's gross tone map (multi-Otsu on squinted values); the renderer's first layer paints them."}
-  - {id: nine-values, section: §1, fact: "Finer gradations, about nine values, sit inside the masses and know their mass.", not_encoded: "Perception's fine tone map nests nine classes in the three masses (tested)."}
+  - {id: nine-values, section: §1, fact: "Finer gradations, about nine values, sit inside the masses and know their mass.", not_encoded: "Perception's fine tone map nests nine classes in the three masses, and the painted value is laid in nine steps, three per mass (engine/painted.py; both tested)."}
   - {id: keys, section: §1, fact: "High, middle and low key paintings use different parts of the value scale.", not_encoded: "A style decision: the low-key style adds low-key-darkens-away-from-the-light; perception names the key of the photo."}
   - {id: no-borrowing, section: §1, fact: "Light and shadow do not borrow values from each other.", rules: [light-keeps-its-value, halftone-keeps-its-value]}
   - {id: shadow-forty-percent, section: §1, fact: "The shadow side of a face is about 40% darker than the lit side.", rules: [shadow-side-darker]}
-  - {id: unequal-dominant-value, section: §1, fact: "One of dark, middle, light dominates; the other two together cover less than half of it.", not_encoded: "An area balance of the whole painting, not a per-pixel conclusion; perception's plan names the dominant value. Enforcing it needs an image-wide pass (open)."}
+  - {id: unequal-dominant-value, section: §1, fact: "One of dark, middle, light dominates; the other two together cover less than half of it.", not_encoded: "An area balance of the whole painting, not a per-pixel rule: the image-wide step after the rules (engine/painted.py) remaps the painted values monotonically so that the dominant group covers at least value_plan.dominance (70%) of the picture (tested)."}
   # §2 Colour
   - {id: temperature-first, section: §2, fact: "Colour follows tone; the most important colour rule is temperature.", rules: [warm-light-warms-the-lights, warm-light-cools-the-shadows]}
   - {id: warm-light-cool-shadow, section: §2, fact: "Light gives its temperature; shadow takes the opposite: warm light, cool shadows.", rules: [warm-light-warms-the-lights, warm-light-cools-the-shadows]}
@@ -30,7 +30,7 @@ facts:
   - {id: cast-shadow-hard, section: §3, fact: "Cast shadows have hard edges nearest the casting object; form shadows are soft.", rules: [cast-shadows-are-hard, soft-shadow-edges]}
   - {id: down-planes-pick-colour, section: §3, fact: "Planes turning down pick up the colour of background or clothing in their shadows.", not_encoded: "Needs down-facing planes from face semantics (the face-semantics issue)."}
   - {id: reflected-light-dark, section: §3, fact: "Reflected light lightens a shadow slightly; keep it darker than it looks.", rules: [reflected-light-stays-dark]}
-  - {id: core-strongest-colour, section: §3, fact: "The core, where the form turns, has the truest colour; painters put their strongest colour there.", rules: [strongest-colour-in-the-core]}
+  - {id: core-strongest-colour, section: §3, fact: "The core, where the form turns, has the truest colour; painters put their strongest colour there.", rules: [strongest-colour-in-the-core, core-where-halftone-meets-shadow, no-core-in-the-light]}
   # §4 Shapes and edges
   - {id: diagonals, section: §4, fact: "Verticals and horizontals read as static, diagonals as movement: strengthen the diagonals.", not_encoded: "A compositional choice over stroke directions; the planner does not weigh directions yet."}
   - {id: lost-equal-values, section: §4, fact: "An edge is lost where the two shapes have equal value, found where the values differ.", rules: [equal-values-lose-the-edge, found-where-values-differ]}
@@ -50,11 +50,11 @@ facts:
   - {id: follow-the-plane, section: §7, fact: "The form guides the stroke: paint in the direction of the surface plane.", rules: [long-strokes-along-clear-forms, medium-strokes-on-skin]}
   - {id: opposing-strokes, section: §7, fact: "Strokes all one way are monotonous: break them with strokes in roughly the opposite direction.", rules: [break-monotony-on-skin, scattered-structure-few-opposing]}
   - {id: choppy-clothes-background, section: §7, fact: "Clothing and background may be choppy and aggressive, unlike a painterly face.", rules: [choppy-clothes, choppy-busy-background]}
-  - {id: lift-and-press, section: §7, fact: "Lost edge: lift the brush off. Found line: start with pressure.", rules: [equal-values-lose-the-edge, sharp-at-centre]}
+  - {id: lift-and-press, section: §7, fact: "Lost edge: lift the brush off. Found line: start with pressure.", rules: [equal-values-lose-the-edge, sharp-at-centre, found-where-values-differ, plain-background-long-soft-strokes]}
   - {id: variety-overlap, section: §7, fact: "Match the stroke to the shape, complement it with an opposite one; overlap; never finish edges completely.", rules: [dabs-of-light, short-strokes-at-centre]}
   # §8 Background
-  - {id: background-first, section: §8, fact: "Paint the background first or with the figure; it recedes.", not_encoded: "An ordering: the renderer's first layer lays background strokes first."}
+  - {id: background-first, section: §8, fact: "Paint the background first or with the figure; it recedes.", rules: [background-recedes, far-background-merges]}
   - {id: background-kinds, section: §8, fact: "Four kinds of background: plain, imaginary, representational, abstract.", not_encoded: "Only the representational kind (painted from the photo) exists; the others need a background generator (open)."}
   - {id: inverted-background, section: §8, fact: "A plain background takes a colour from the portrait; the inverted background is common.", not_encoded: "Needs a plain-background generator (open)."}
-  - {id: background-softer, section: §8, fact: "Same kind of strokes as the figure, softer edges; busy backgrounds confuse.", rules: [background-edges-soften, plain-background-no-detail, choppy-busy-background, plain-background-long-soft-strokes]}
+  - {id: background-softer, section: §8, fact: "Same kind of strokes as the figure, softer edges; busy backgrounds confuse.", rules: [background-edges-soften, plain-background-no-detail, choppy-busy-background, plain-background-long-soft-strokes, busy-background-simplified]}
   - {id: background-temperature, section: §8, fact: "Warm backgrounds bring out warm flesh, cool ones cool tones; a light ground shows a dark figure.", not_encoded: "A choice of background colour against the figure; not modelled yet."}

@@ -4,6 +4,10 @@ parameters:
     default: 0.4
     range: [0.1, 0.6]
     doc: The shadow side is painted this much darker than it would be (KNOWLEDGE.md §1, about 40%).
+  value_plan.dominance:
+    default: 0.7
+    range: [0.67, 0.9]
+    doc: Least share of the picture the dominant value (dark, middle or light) covers; the other two together then cover less than half of it (KNOWLEDGE.md §1).
   coi.reach:
     default: 0.35
     range: [0.15, 0.6]
@@ -28,6 +32,14 @@ parameters:
     default: 0.2
     range: [0, 1]
     doc: Weight of the rule that breaks the light into short dabs of colour.
+  core.emphasis:
+    default: 0.8
+    range: [0, 1]
+    doc: Weight of the rule that stresses the core with its strongest colour (raise it to widen the core for effect, KNOWLEDGE.md §3).
+  background.recession:
+    default: 0.6
+    range: [0, 1]
+    doc: Weight of the rule that makes any background recede (busy and far backgrounds recede fully).
   drama:
     default: 0
     range: [-1, 1]

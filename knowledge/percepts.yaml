@@ -27,6 +27,11 @@ variables:
     kind: input
     range: [0, 1]
     terms: {low: {zmf: [0.1, 0.4]}, high: {smf: [0.3, 0.7]}}
+  tone_core:
+    kind: input
+    range: [0, 1]
+    doc: Membership of the core, the halftone band where the form turns into the shadow.
+    terms: {low: {zmf: [0.1, 0.4]}, high: {smf: [0.3, 0.7]}}
   tone_reflected_light:
     kind: input
     range: [0, 1]

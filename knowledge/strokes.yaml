@@ -44,7 +44,7 @@ blocks:
         why: Where the structure has no direction there is nothing to oppose.
       - id: plain-background-long-soft-strokes
         if: background is present and busyness is plain
-        then: stroke_length is long and pressure is lifted
+        then: stroke_length is long and start_pressure is light and lift_off is lifts
         source: KNOWLEDGE.md §8
         why: A plain background is laid in broad, soft strokes that recede behind the figure.
       - id: dabs-of-light

@@ -36,3 +36,17 @@ blocks:
         weight: 0.3
         source: KNOWLEDGE.md §6
         why: Away from the centre of interest brightness is reduced so that the eye is not pulled away.
+  - name: core
+    doc: The core, the soft band where the form turns from the halftone into the shadow.
+    rules:
+      - id: core-where-halftone-meets-shadow
+        if: tone_core is high and not background is present
+        then: core_emphasis is strong
+        weight: core.emphasis
+        source: KNOWLEDGE.md §3
+        why: Where light meets shadow the form turns; its colour and value are truest there, neither washed by light nor hidden by shadow.
+      - id: no-core-in-the-light
+        if: (tone_light is high and tone_core is low) or background is present
+        then: core_emphasis is none
+        source: KNOWLEDGE.md §3
+        why: The light and the background have no core; only a turning form does.

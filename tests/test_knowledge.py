@@ -25,7 +25,7 @@ def percepts(kb, **over):
     base.update({"skin": np.ones(N), "background": np.zeros(N), "object": np.ones(N),
                  "tone_light": np.zeros(N), "tone_halftone": np.zeros(N), "tone_shadow": np.zeros(N),
                  "tone_cast_shadow": np.zeros(N), "tone_reflected_light": np.zeros(N),
-                 "tone_highlight": np.zeros(N), "edge_value_difference": np.full(N, 0.3),
+                 "tone_highlight": np.zeros(N), "tone_core": np.zeros(N), "edge_value_difference": np.full(N, 0.3),
                  "coi_distance": np.full(N, 0.5), "light_warmth": np.ones(N), "chroma": np.full(N, 0.2)})
     base.update({k: np.broadcast_to(np.asarray(v, float), (N,)).copy() for k, v in over.items()})
     return base
@@ -50,7 +50,7 @@ def test_equal_values_lose_the_edge(kb):
     from kbpaint.engine.fuzzy import explain
 
     inf = kb.infer(percepts(kb, edge_value_difference=0.0))
-    assert inf.outputs["edge_hardness"].mean() < 0.25 and inf.outputs["pressure"].mean() < 0.3
+    assert inf.outputs["edge_hardness"].mean() < 0.25 and inf.outputs["lift_off"].mean() > 0.7
     out = {o["name"]: o for o in explain.trace(inf, (0,))["outputs"]}
     assert out["edge_hardness"]["dominating_rule"] == "equal-values-lose-the-edge"
     found = kb.infer(percepts(kb, edge_value_difference=0.4)).outputs["edge_hardness"].mean()
@@ -62,6 +62,31 @@ def test_edge_hardness_falls_with_distance_from_the_centre(kb):
     h = kb.infer(percepts(kb, coi_distance=d, edge_value_difference=0.4)).outputs["edge_hardness"]
     assert h[0] > 0.85 and h[-1] < h[0] - 0.35
     assert np.all(np.diff(h) <= 1e-9)  # never harder further away
+
+
+def test_found_lines_start_pressed_and_lost_edges_lift_off(kb):
+    found = kb.infer(percepts(kb, coi_distance=0.0, edge_value_difference=0.4)).outputs
+    lost = kb.infer(percepts(kb, coi_distance=0.0, edge_value_difference=0.0)).outputs
+    assert found["start_pressure"].mean() > 0.75 and found["lift_off"].mean() < 0.25
+    assert lost["lift_off"].mean() > found["lift_off"].mean() + 0.5
+
+
+def test_the_core_is_stressed_where_halftone_meets_shadow(kb):
+    """The core rule fires on the core percept (halftone next to the shadow mass)."""
+    core = kb.infer(percepts(kb, tone_halftone=1.0, tone_core=1.0)).outputs["core_emphasis"]
+    light = kb.infer(percepts(kb, tone_light=1.0, tone_core=0.0)).outputs["core_emphasis"]
+    back = kb.infer(percepts(kb, tone_halftone=1.0, tone_core=1.0, background=1.0, skin=0.0)).outputs
+    assert core.mean() > 0.7 and light.mean() < 0.1 and back["core_emphasis"].mean() < 0.1
+    weak = load_knowledge([shipped_knowledge()], params={"core.emphasis": 0.3})
+    assert weak.infer(percepts(weak, tone_halftone=1.0, tone_core=1.0)).outputs["core_emphasis"].mean() < core.mean()
+
+
+def test_the_background_recedes_and_the_figure_does_not(kb):
+    fig = kb.infer(percepts(kb)).outputs["background_treatment"]
+    plain = kb.infer(percepts(kb, background=1.0, skin=0.0, busyness=0.0, coi_distance=0.5)).outputs
+    busy = kb.infer(percepts(kb, background=1.0, skin=0.0, busyness=1.0, coi_distance=0.5)).outputs
+    assert fig.mean() < 0.25
+    assert 0.4 < plain["background_treatment"].mean() < busy["background_treatment"].mean()
 
 
 def test_shadows_get_less_detail_and_chroma_than_the_light(kb):
@@ -98,6 +123,19 @@ def test_on_the_astronaut_detail_is_highest_at_the_face(kb, astronaut):
     hl = out["highlight"] > 0.5
     skin = astronaut.percepts["skin"] > 0.5
     assert (hl & skin).sum() < 0.05 * skin.sum()  # highlights are sparse
+
+
+def test_painted_values_have_one_unequal_dominant_on_the_astronaut(kb, astronaut):
+    """One of dark / middle / light covers at least 70% (value_plan.dominance) of the painted
+    values, so the other two together cover less than half of it; values fall on nine steps."""
+    from kbpaint.engine.painted import annotate, shares
+
+    ann, report = annotate(kb.infer(astronaut.percepts).outputs, astronaut.percepts, astronaut.plan, kb.parameters)
+    got = shares(ann["painted_value"], tuple(astronaut.plan["value_plan"]["thresholds"]))
+    top = max(got.values())
+    assert top >= 0.7 and sum(got.values()) - top < 0.5 * top
+    assert got == pytest.approx(report.after, abs=1e-6) and report.dominant == max(got, key=got.get)
+    assert np.unique(ann["painted_value"]).size <= 9
 
 
 @pytest.mark.parametrize("style", STYLES)
@@ -145,3 +183,11 @@ facts:
 """)
     with pytest.raises(KbpaintError, match="fact 'f' names unknown rule 'lfit'"):
         load_knowledge([path])
+
+
+def test_every_output_is_documented_in_annotations_md(kb):
+    from conftest import FIXTURES
+
+    doc = (FIXTURES.parents[1] / "docs" / "annotations.md").read_text()
+    for v in kb.outputs:
+        assert f"| `{v.name}` | [{v.range[0]:g}, {v.range[1]:g}] | {v.default:g} |" in doc, v.name

@@ -25,6 +25,7 @@ PERCEPTS = {
     "tone_cast_shadow": ((0, 1), "membership: cast shadow (shadow near a hard edge against light)"),
     "tone_reflected_light": ((0, 1), "membership: reflected light (locally lighter inside shadow)"),
     "tone_highlight": ((0, 1), "membership: highlight (small near-white low-chroma spot)"),
+    "tone_core": ((0, 1), "membership: the core (halftone on the turn into the shadow, on the figure's skin)"),
     "object": ((0, 5), "object class: 0 background, 1 skin, 2 hair, 3 clothes, 4 eyes, 5 lips"),
     "skin": ((0, 1), "1 on skin, eyes and lips"),
     "background": ((0, 1), "1 on the background"),

@@ -160,15 +160,18 @@ def class_values(fine: np.ndarray, fine_map: np.ndarray, plan: ValuePlan) -> np.
 
 
 def tone_types(value: np.ndarray, squinted: np.ndarray, chroma: np.ndarray, plan: ValuePlan,
-               *, mass_size: float, surface: np.ndarray | None = None) -> dict[str, np.ndarray]:
-    """Memberships in [0, 1] of the six tone types.
+               *, mass_size: float, surface: np.ndarray | None = None,
+               core_width: float = 0.02) -> dict[str, np.ndarray]:
+    """Memberships in [0, 1] of the six tone types, and of the core.
 
     light / halftone / shadow: soft versions of the gross masses (transition width 0.04
     in value around each threshold). cast_shadow: shadow within a mass size of a *hard*
     shadow-to-light boundary (light and shadow values both within a small radius, and a
     steep fine-scale gradient between them). reflected_light: shadow that is locally
     lighter than the shadow around it. highlight: small, near-white, low-chroma spots
-    (a white top-hat of the value).
+    (a white top-hat of the value). core: halftone next to the shadow mass, fading with
+    the distance to it over ``core_width`` (fraction of the long side); only on
+    ``surface`` when given.
     """
     t1, t2 = plan.thresholds
     d = 0.04
@@ -197,6 +200,11 @@ def tone_types(value: np.ndarray, squinted: np.ndarray, chroma: np.ndarray, plan
     small = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * rh + 1, 2 * rh + 1))
     tophat = value - cv2.morphologyEx(value, cv2.MORPH_OPEN, small)
     highlight = np.clip((tophat - 0.04) / 0.08, 0, 1) * _smoothstep(0.72, 0.88, value) * (1 - np.clip(chroma / 0.3, 0, 1))
+    # the core: halftone on the turn into the shadow mass, fading over a core width
+    to_shadow = cv2.distanceTransform((squinted >= t1).astype(np.uint8), cv2.DIST_L2, 5)
+    core = halftone * np.exp(-to_shadow / max(1.0, core_width * size)) * (squinted < t2)
+    if surface is not None:
+        core = core * surface
     return {k: v.astype(np.float32) for k, v in (("light", light), ("halftone", halftone), ("shadow", shadow),
                                                   ("cast_shadow", cast), ("reflected_light", reflected),
-                                                  ("highlight", highlight))}
+                                                  ("highlight", highlight), ("core", core))}
