@@ -7,6 +7,7 @@ from pathlib import Path
 from kbpaint.engine import KbpaintError, load_knowledge
 from kbpaint.engine.files import colour_map, load_arrays, save_arrays, write_png
 from kbpaint.engine.fuzzy import explain
+from kbpaint.engine.painted import annotate
 
 from .options import add_knowledge_options, knowledge_paths, point
 from .perceive import add_photo_options, perceive
@@ -18,13 +19,19 @@ def run(args) -> int:
     kb = load_knowledge(knowledge_paths(args), style=args.style, params=dict(args.set))
     if args.percepts and (args.photo or args.bracket or args.demo):
         raise KbpaintError("give a photo or --percepts, not both")
-    percepts = load_arrays(args.percepts) if args.percepts else perceive(args).percepts
+    analysis = None if args.percepts else perceive(args)
+    percepts = load_arrays(args.percepts) if args.percepts else analysis.percepts
     result = kb.infer(percepts)
+    annotations, dominance = (annotate(result.outputs, percepts, analysis.plan, kb.parameters) if analysis
+                              else (result.outputs, None))
     report = {}
     if args.output:
-        save_arrays(args.output, result.outputs)
+        save_arrays(args.output, annotations)
     if args.explain:
         report["summary"] = explain.summary(result, threshold=args.threshold)
+        if dominance:
+            report["summary"]["value_plan"] = {"dominant": dominance.dominant, "shares_before": dominance.before,
+                                               "shares_after": dominance.after, "text": dominance.describe()}
     if args.at:
         x, y = args.at
         if len(result.shape) != 2:
@@ -36,6 +43,8 @@ def run(args) -> int:
         report["trace"] = explain.trace(result, (y, x))
     if args.maps:
         maps = explain.activation_maps(result)
+        if "painted_value" in annotations and maps:
+            maps["painted_value"] = annotations["painted_value"]
         if not maps:
             raise KbpaintError(f"--maps needs two-dimensional percepts; these have shape {result.shape}")
         args.maps.mkdir(parents=True, exist_ok=True)

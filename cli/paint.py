@@ -7,6 +7,7 @@ from pathlib import Path
 
 from kbpaint.engine import KbpaintError, load_knowledge
 from kbpaint.engine.files import write_atomic
+from kbpaint.engine.painted import annotate
 from kbpaint.engine.perception.plan import palette_rgb
 from kbpaint.engine.perception.tone import MASS_NAMES
 from kbpaint.renderer.model import StrokeList
@@ -55,6 +56,9 @@ def paint(args) -> int:
     kb = load_knowledge(knowledge_paths(args), style=args.style, params=dict(args.set))
     analysis = perceive(args)
     result = kb.infer(analysis.percepts)
+    annotations, dominance = annotate(result.outputs, analysis.percepts, analysis.plan, kb.parameters)
+    if dominance:
+        print(f"  {dominance.describe()}", file=sys.stderr)
     concludes = {r.id: {c.variable.text for c in r.consequents} for r in kb.rules}
     drivers = dominant_rules(result.firing, concludes, ["detail", "edge_hardness", "temperature", "chroma_scale",
                                                         "stroke_length"])
@@ -65,7 +69,7 @@ def paint(args) -> int:
         print(f"  layer {layer + 1}/{layers}: {count:,} strokes", file=sys.stderr)
 
     brushes = BrushPlan(ground=args.ground) if args.ground else BrushPlan()
-    strokes = plan_strokes(analysis.rgb, analysis.percepts, result.outputs, seed=args.seed, plan=brushes,
+    strokes = plan_strokes(analysis.rgb, analysis.percepts, annotations, seed=args.seed, plan=brushes,
                            palette=palette, mass_palettes=mass_palettes, drivers=drivers, progress=progress)
     strokes.meta["style"] = args.style or "default"
     size = _size(args, max(analysis.rgb.shape[:2]))

@@ -104,6 +104,8 @@ def summary_text(s: dict) -> str:
             lines.append(f"    {lo:7.3f} .. {hi:7.3f} {'#' * int(round(30 * count / peak)):<30} {count:,}")
     for c in s["clipped_inputs"]:
         lines.append(f"input {c['name']}: {c['below']:,} samples clipped up to its range, {c['above']:,} down")
+    if "value_plan" in s:
+        lines += ["", f"painted value (image-wide): {s['value_plan']['text']}"]
     return "\n".join(lines)
 
 

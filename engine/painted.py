@@ -1,0 +1,113 @@
+"""Image-wide steps after the per-pixel rules: the painted value.
+
+The rules scale each region's value (``value_scale``); a painter then checks the whole
+picture: one of dark, middle and light must dominate, the other two together covering
+less than half of it (KNOWLEDGE.md §1, unequal dominant value), and the values are laid
+in about nine steps, three in each mass. Pure functions of arrays.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+GROUPS = ("dark", "middle", "light")
+#: Share of the dominant group when the knowledge base sets no ``value_plan.dominance``.
+DOMINANCE = 0.7
+
+
+@dataclass(frozen=True)
+class Dominance:
+    """What :func:`unequal_dominance` did: the dominant group, the shares before and after."""
+
+    dominant: str
+    before: dict[str, float]
+    after: dict[str, float]
+
+    def describe(self) -> str:
+        pct = lambda d: " / ".join(f"{d[g]:.0%}" for g in GROUPS)  # noqa: E731
+        return f"dominant value {self.dominant}: dark / middle / light {pct(self.before)} -> {pct(self.after)}"
+
+
+def shares(values: np.ndarray, thresholds: tuple[float, float]) -> dict[str, float]:
+    """Area share of dark (below t1), middle and light (from t2) values."""
+    groups = np.digitize(values.ravel(), thresholds)
+    counts = np.bincount(groups, minlength=3)[:3] / max(values.size, 1)
+    return dict(zip(GROUPS, map(float, counts)))
+
+
+def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share: float,
+                      weight: np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
+    """Move values into the dominant group (the largest) until it covers ``share`` of them.
+
+    A painter masses the unimportant areas into the dominant value and leaves the
+    modelling of the centre of interest alone: each value outside the dominant band costs
+    its distance to the band times ``weight`` (e.g. higher on the face), and the cheapest
+    move first. A moved value lands in the band's outer third next to where it came from,
+    nearer ones deeper in, so the order among moved values is kept.
+    """
+    if not 0.5 < share < 1:
+        raise ValueError("share must lie in (0.5, 1)")
+    t1, t2 = thresholds
+    before = shares(values, thresholds)
+    dom = max(GROUPS, key=before.get)
+    need = int(np.ceil(share * values.size - before[dom] * values.size))
+    if need <= 0:
+        return values, Dominance(dom, before, before)
+    lo, hi = {"dark": (0.0, t1), "middle": (t1, t2), "light": (t2, 1.0)}[dom]
+    below = np.clip(lo - values, 0, None)
+    above = np.clip(values - hi, 0, None) if dom != "light" else np.zeros_like(values)
+    dist = below + above
+    cost = dist * (1.0 if weight is None else weight)
+    outside = np.flatnonzero(dist.ravel() > 0)
+    order = outside[np.argsort(cost.ravel()[outside], kind="stable")[:need]]
+    moved = np.zeros(values.size, bool)
+    moved[order] = True
+    moved = moved.reshape(values.shape)
+    out = values.copy()
+    third = (hi - lo) / 3
+    for side, edge, sign in ((below, lo, 1.0), (above, hi - 1e-6, -1.0)):
+        sel = moved & (side > 0)
+        if sel.any():
+            far = float(side[sel].max())
+            out[sel] = edge + sign * third * (1 - side[sel] / far * 0.999)
+    return out, Dominance(dom, before, shares(out, thresholds))
+
+
+def nine_steps(values: np.ndarray, thresholds: tuple[float, float]) -> np.ndarray:
+    """Snap values to nine steps, three in each of the dark, middle and light bands
+    (each band cut in equal thirds, a value snapped to its third's middle)."""
+    t1, t2 = thresholds
+    edges = np.array([0.0, t1, t2, 1.0])
+    g = np.clip(np.digitize(values, [t1, t2]), 0, 2)
+    lo, width = edges[g], (edges[g + 1] - edges[g])
+    third = np.clip(np.floor((values - lo) / np.maximum(width, 1e-9) * 3), 0, 2)
+    return (lo + (third + 0.5) * width / 3).astype(values.dtype)
+
+
+def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[float, float], *,
+                  dominance: float, weight: np.ndarray | None = None,
+                  painted_range: tuple[float, float] = (0.0, 1.0)) -> tuple[np.ndarray, Dominance]:
+    """The value to paint (0..1): the percept ``value`` times ``value_scale``, with one
+    dominant group (:func:`unequal_dominance`), in nine steps, on the plan's painted range."""
+    v = np.clip(np.asarray(value, np.float32) * np.asarray(value_scale, np.float32), 0, 1)
+    v, report = unequal_dominance(v, thresholds, dominance, weight)
+    lo, hi = painted_range
+    return (lo + (hi - lo) * nine_steps(v, thresholds)).astype(np.float32), report
+
+
+def annotate(outputs: dict[str, np.ndarray], percepts: dict[str, np.ndarray], plan: dict,
+             parameters: dict[str, float]) -> tuple[dict[str, np.ndarray], Dominance | None]:
+    """The annotations for the renderer: the rules' outputs, plus ``painted_value`` when the
+    rules conclude ``value_scale`` and the percepts hold ``value`` (with the analysis plan's
+    thresholds and painted range, and the parameter ``value_plan.dominance``). Values move
+    into the dominant group at three times the cost near the centre of interest
+    (``importance``) and at twice it more on ``skin``."""
+    if "value_scale" not in outputs or "value" not in percepts:
+        return dict(outputs), None
+    vp = plan["value_plan"]
+    weight = 1 + 3 * np.asarray(percepts.get("importance", 0.0)) + 2 * np.asarray(percepts.get("skin", 0.0))
+    painted, report = painted_value(percepts["value"], outputs["value_scale"], tuple(vp["thresholds"]),
+                                    dominance=parameters.get("value_plan.dominance", DOMINANCE), weight=weight,
+                                    painted_range=tuple(vp.get("painted_range", (0.0, 1.0))))
+    return {**outputs, "painted_value": painted}, report

@@ -1,0 +1,72 @@
+"""The image-wide step after the rules: one unequal dominant value, nine steps."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from kbpaint.engine.painted import nine_steps, painted_value, shares, unequal_dominance
+
+T = (0.35, 0.65)
+
+
+def thirds(rng, n=30000):
+    """Values spread evenly over dark, middle and light: no group dominates."""
+    return rng.uniform(0, 1, n).astype(np.float32)
+
+
+@pytest.mark.parametrize("share", [0.67, 0.7, 0.85])
+def test_the_dominant_group_reaches_its_share_and_the_others_shrink(share):
+    v = thirds(np.random.default_rng(0))
+    out, rep = unequal_dominance(v, T, share)
+    after = shares(out, T)
+    top = after[rep.dominant]
+    assert top >= share - 1e-4
+    assert sum(after.values()) - top <= (1 - share) + 1e-4
+    assert rep.after == pytest.approx(after)
+
+
+def test_cheap_values_move_first_and_the_important_ones_stay():
+    rng = np.random.default_rng(1)
+    v = np.concatenate([rng.uniform(0.66, 1, 5000), rng.uniform(0.4, 0.6, 4000)]).astype(np.float32)
+    weight = np.concatenate([np.ones(5000), np.r_[np.ones(2000), 10 * np.ones(2000)]])
+    out, rep = unequal_dominance(v, T, 0.7, weight)
+    assert rep.dominant == "light"
+    cheap, dear = slice(5000, 7000), slice(7000, 9000)
+    assert (out[cheap] >= T[1]).sum() == 6300 - 5000 and np.array_equal(out[dear], v[dear])
+    moved = out[cheap][out[cheap] >= T[1]]
+    assert moved.max() < T[1] + (1 - T[1]) / 3 + 1e-6  # into the band's outer third
+
+
+def test_a_dominant_group_already_large_enough_is_left_alone():
+    v = np.r_[np.full(80, 0.2), np.full(20, 0.9)].astype(np.float32)
+    out, rep = unequal_dominance(v, T, 0.7)
+    assert out is v and rep.before == rep.after and rep.dominant == "dark"
+
+
+def test_moves_keep_the_order_of_the_moved_values():
+    v = np.linspace(0, 1, 1000).astype(np.float32)
+    v = np.r_[v, np.full(100, 0.5, np.float32)]
+    out, rep = unequal_dominance(v, T, 0.7)
+    assert rep.dominant == "middle"
+    moved = out != v
+    below = moved & (v < T[0])
+    assert np.all(np.diff(out[below]) >= 0)
+
+
+def test_nine_steps_three_per_band():
+    v = np.linspace(0, 1, 1000, dtype=np.float32)
+    s = nine_steps(v, T)
+    assert np.unique(s).size == 9
+    assert np.array_equal(np.digitize(s, T), np.digitize(v, T))  # a step never leaves its band
+
+
+def test_painted_value_applies_the_scale_and_the_painted_range():
+    v = np.full((4, 4), 0.5, np.float32)
+    p, _ = painted_value(v, np.full((4, 4), 0.5), T, dominance=0.7, painted_range=(0.1, 0.9))
+    assert p.dtype == np.float32 and p.shape == (4, 4)
+    assert np.allclose(p, 0.1 + 0.8 * nine_steps(np.full((4, 4), 0.25, np.float32), T))
+
+
+def test_share_outside_its_range_is_refused():
+    with pytest.raises(ValueError, match="share"):
+        unequal_dominance(np.zeros(4, np.float32), T, 0.4)
