@@ -9,10 +9,12 @@ half size) differs from the photo seen at that brush size (Hertzmann's criterion
 follows the ``orientation`` of the image structure (turned across it for a share of
 ``opposing_strokes``), grows up to a length set by ``stroke_length``, and stops where its
 colour no longer matches or where it meets a found edge (high ``edge_hardness`` on a
-strong edge); it may run across a lost one. It starts with ``pressure`` and lifts off
-(thins) where it ends on a lost edge. Its colour is the photo's at that brush size, with
-the value scaled by ``value_scale``, the chroma by ``chroma_scale`` (greying towards the
-complement) and the hue pushed along the warm-cool axis by ``temperature``; then, value
+strong edge); it may run across a lost one. It starts with ``start_pressure`` and thins
+out by ``lift_off`` where it ends. Its colour is the photo's at that brush size with the
+value of ``painted_value``, the chroma scaled by ``chroma_scale`` (greying towards the
+complement) and raised in the core by ``core_emphasis``, the hue pushed along the
+warm-cool axis by ``temperature``, and the background subdued by
+``background_treatment`` (see :func:`target_colours`); then, value
 first, its hue and chroma move towards the nearest colour of its mass's palette (the plan's,
 decided before painting), the less the farther that colour is. Highlights come last, few and small.
 """
@@ -40,6 +42,8 @@ class BrushPlan:
     temperature_shift: float = 9.0  # CIELAB units along the warm axis at temperature +-1
     palette_pull: float = 0.5   # how far a stroke's hue and chroma move to its mass's palette colour
     ground: tuple[float, float, float] = (0.93, 0.90, 0.84)  # a primed, warm off-white canvas
+    core_chroma: float = 0.35   # chroma raised by this share at core_emphasis 1
+    recession: float = 0.7      # how far background_treatment 1 moves the colour to the broad, greyed one
 
 
 def _lab(rgb):
@@ -51,12 +55,28 @@ def _rgb(lab):
 
 
 def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float, plan: BrushPlan) -> np.ndarray:
-    """The colours to paint at one brush size: the photo seen at that size, adjusted by the annotations."""
-    lab = _lab(cv2.GaussianBlur(rgb, (0, 0), max(0.5, sigma)))
-    lab[..., 0] = np.clip(lab[..., 0] * ann.get("value_scale", 1.0), 0, 100)
-    ab = lab[..., 1:] * np.asarray(ann.get("chroma_scale", 1.0))[..., None]
+    """The colours to paint at one brush size: the photo seen at that size, adjusted by the annotations.
+
+    Value: ``painted_value`` seen at that size (else the photo's value times ``value_scale``).
+    Chroma: times ``chroma_scale``, raised in the core by ``core_emphasis``; hue pushed along
+    the warm-cool axis by ``temperature``. ``background_treatment`` then moves the colour
+    towards the photo seen at the largest brush, greyed: the background recedes.
+    """
+    s = max(0.5, sigma)
+    lab = _lab(cv2.GaussianBlur(rgb, (0, 0), s))
+    if "painted_value" in ann:
+        lab[..., 0] = cv2.GaussianBlur(np.ascontiguousarray(ann["painted_value"], np.float32), (0, 0), s) * 100
+    else:
+        lab[..., 0] = np.clip(lab[..., 0] * ann.get("value_scale", 1.0), 0, 100)
+    chroma = np.asarray(ann.get("chroma_scale", 1.0)) * (1 + plan.core_chroma * np.asarray(ann.get("core_emphasis", 0.0)))
+    ab = lab[..., 1:] * chroma[..., None]
     ab += plan.temperature_shift * np.asarray(ann.get("temperature", 0.0))[..., None] * WARM_AXIS
     lab[..., 1:] = ab
+    if "background_treatment" in ann:
+        t = plan.recession * np.asarray(ann["background_treatment"], np.float32)[..., None]
+        broad = _lab(cv2.GaussianBlur(rgb, (0, 0), max(s, plan.largest * max(rgb.shape[:2]) / 2)))
+        broad[..., 1:] *= 0.6
+        lab = (1 - t) * lab + t * broad
     return lab
 
 
@@ -101,7 +121,8 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
     length = ann.get("stroke_length", np.full(shape, 0.5, np.float32))
     opposing = ann.get("opposing_strokes", np.full(shape, 0.1, np.float32))
     hardness = ann.get("edge_hardness", np.full(shape, 0.5, np.float32))
-    pressure = ann.get("pressure", np.full(shape, 0.5, np.float32))
+    start_pressure = ann.get("start_pressure", np.full(shape, 0.5, np.float32))
+    lift_off = ann.get("lift_off", np.full(shape, 0.3, np.float32))
     pal_lab = _palette_lab(palette)
     mass_lab = {m: _palette_lab(p) for m, p in (mass_palettes or {}).items()}
     gross = percepts.get("gross_tone")
@@ -144,10 +165,10 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
             pts = paths[k, :n]
             sx, sy = int(pts[0, 0]), int(pts[0, 1])
             ex, ey = int(np.clip(pts[-1, 0], 0, w - 1)), int(np.clip(pts[-1, 1], 0, h - 1))
-            p0 = float(pressure[sy, sx])
-            lift = hardness[ey, ex] < 0.35
+            p0 = float(start_pressure[sy, sx])
+            p1 = 0.85 - 0.65 * float(lift_off[ey, ex])
             t = np.linspace(0, 1, n)
-            press = (0.55 + 0.45 * p0) * (1 - t) + (0.25 if lift else 0.8) * t
+            press = (0.55 + 0.45 * p0) * (1 - t) + p1 * t
             widths = 2 * r * (0.55 + 0.45 * press) / long
             lab = target[sy, sx]
             if gross is not None and mass_lab:
