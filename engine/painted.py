@@ -37,8 +37,12 @@ def shares(values: np.ndarray, thresholds: tuple[float, float]) -> dict[str, flo
 
 
 def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share: float,
-                      weight: np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
-    """Move values into the dominant group (the largest) until it covers ``share`` of them.
+                      weight: np.ndarray | None = None, key_bias: float = 0.0) -> tuple[np.ndarray, Dominance]:
+    """Move values into the dominant group until it covers ``share`` of them.
+
+    The dominant group is the one with the largest share plus ``key_bias`` / 4 for light
+    and minus it for dark: -1 makes a dark group of nearly the leader's size dominant (a
+    low key), +1 a light one.
 
     A painter masses the unimportant areas into the dominant value and leaves the
     modelling of the centre of interest alone: each value outside the dominant band costs
@@ -50,7 +54,7 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
         raise ValueError("share must lie in (0.5, 1)")
     t1, t2 = thresholds
     before = shares(values, thresholds)
-    dom = max(GROUPS, key=before.get)
+    dom = max(GROUPS, key=lambda g: before[g] + key_bias / 4 * {"dark": -1, "middle": 0, "light": 1}[g])
     need = int(np.ceil(share * values.size - before[dom] * values.size))
     if need <= 0:
         return values, Dominance(dom, before, before)
@@ -86,12 +90,12 @@ def nine_steps(values: np.ndarray, thresholds: tuple[float, float]) -> np.ndarra
 
 
 def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[float, float], *,
-                  dominance: float, weight: np.ndarray | None = None,
+                  dominance: float, weight: np.ndarray | None = None, key_bias: float = 0.0,
                   painted_range: tuple[float, float] = (0.0, 1.0)) -> tuple[np.ndarray, Dominance]:
     """The value to paint (0..1): the percept ``value`` times ``value_scale``, with one
     dominant group (:func:`unequal_dominance`), in nine steps, on the plan's painted range."""
     v = np.clip(np.asarray(value, np.float32) * np.asarray(value_scale, np.float32), 0, 1)
-    v, report = unequal_dominance(v, thresholds, dominance, weight)
+    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias)
     lo, hi = painted_range
     return (lo + (hi - lo) * nine_steps(v, thresholds)).astype(np.float32), report
 
@@ -100,7 +104,8 @@ def annotate(outputs: dict[str, np.ndarray], percepts: dict[str, np.ndarray], pl
              parameters: dict[str, float]) -> tuple[dict[str, np.ndarray], Dominance | None]:
     """The annotations for the renderer: the rules' outputs, plus ``painted_value`` when the
     rules conclude ``value_scale`` and the percepts hold ``value`` (with the analysis plan's
-    thresholds and painted range, and the parameter ``value_plan.dominance``). Values move
+    thresholds and painted range, and the parameters ``value_plan.dominance`` and
+    ``value_plan.key_bias``). Values move
     into the dominant group at three times the cost near the centre of interest
     (``importance``) and at twice it more on ``skin``."""
     if "value_scale" not in outputs or "value" not in percepts:
@@ -109,5 +114,6 @@ def annotate(outputs: dict[str, np.ndarray], percepts: dict[str, np.ndarray], pl
     weight = 1 + 3 * np.asarray(percepts.get("importance", 0.0)) + 2 * np.asarray(percepts.get("skin", 0.0))
     painted, report = painted_value(percepts["value"], outputs["value_scale"], tuple(vp["thresholds"]),
                                     dominance=parameters.get("value_plan.dominance", DOMINANCE), weight=weight,
+                                    key_bias=parameters.get("value_plan.key_bias", 0.0),
                                     painted_range=tuple(vp.get("painted_range", (0.0, 1.0))))
     return {**outputs, "painted_value": painted}, report

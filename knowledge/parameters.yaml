@@ -8,6 +8,10 @@ parameters:
     default: 0.7
     range: [0.67, 0.9]
     doc: Least share of the picture the dominant value (dark, middle or light) covers; the other two together then cover less than half of it (KNOWLEDGE.md §1).
+  value_plan.key_bias:
+    default: 0
+    range: [-1, 1]
+    doc: Which value may dominate, -1 the dark (a low key) .. 0 the largest .. +1 the light (a high key).
   coi.reach:
     default: 0.35
     range: [0.15, 0.6]

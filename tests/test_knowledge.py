@@ -191,3 +191,13 @@ def test_every_output_is_documented_in_annotations_md(kb):
     doc = (FIXTURES.parents[1] / "docs" / "annotations.md").read_text()
     for v in kb.outputs:
         assert f"| `{v.name}` | [{v.range[0]:g}, {v.range[1]:g}] | {v.default:g} |" in doc, v.name
+
+
+def test_low_key_lowers_the_dominant_painted_value(kb, astronaut):
+    from kbpaint.engine.painted import annotate
+
+    low = load_knowledge([shipped_knowledge()], style="low-key")
+    base, b = annotate(kb.infer(astronaut.percepts).outputs, astronaut.percepts, astronaut.plan, kb.parameters)
+    dark, d = annotate(low.infer(astronaut.percepts).outputs, astronaut.percepts, astronaut.plan, low.parameters)
+    assert d.dominant == "dark" and d.after["dark"] >= 0.7
+    assert np.median(dark["painted_value"]) < np.median(base["painted_value"]) - 0.2

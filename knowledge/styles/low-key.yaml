@@ -3,6 +3,7 @@ style:
   description: Rembrandt-like chiaroscuro; deep darks, a small lit centre, the rest sinking into shadow.
 set:
   value_plan.shadow_darkening: 0.55
+  value_plan.key_bias: -1
   drama: 0.5
   coi.reach: 0.25
 blocks:
