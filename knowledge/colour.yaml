@@ -80,3 +80,30 @@ blocks:
         weight: 0.7
         source: KNOWLEDGE.md §6
         why: Intense colour away from the centre of interest would pull the eye away from it.
+  - name: harmony
+    doc: The palette's harmony around the dominant colour (KNOWLEDGE.md §2), on a Munsell-like wheel.
+    rules:
+      - id: analogous-colours-kept
+        if: hue_offset is analogous and chroma is vivid and not tone_shadow is high
+        then: chroma_scale is natural
+        weight: 0.6
+        source: KNOWLEDGE.md §2
+        why: Hues next to the dominant one form an analogous harmony; they keep their colour and the dominant stays evident.
+      - id: complement-greyed-away-from-centre
+        if: hue_offset is complementary and chroma is vivid and not coi_distance is near
+        then: chroma_scale is greyed
+        weight: colour.complement_greying
+        source: KNOWLEDGE.md §2
+        why: The dominant's complement at full intensity belongs only in a small area; greyed, more of it can be used.
+      - id: complement-accent-at-centre
+        if: hue_offset is complementary and chroma is vivid and coi_distance is near
+        then: chroma_scale is intense
+        weight: 0.7
+        source: KNOWLEDGE.md §2
+        why: A small area of the full complement next to the dominant intensifies both; the centre of interest is where it belongs.
+      - id: discords-sparingly
+        if: hue_offset is discordant and chroma is vivid and coi_distance is far
+        then: chroma_scale is greyed
+        weight: 0.5
+        source: KNOWLEDGE.md §2
+        why: Discords, equidistant from the dominant, are used sparingly; far from the centre they are quietened.

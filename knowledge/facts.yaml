@@ -20,8 +20,8 @@ facts:
   - {id: grey-with-complement, section: §2, fact: "To darken, grey a colour with its complement rather than adding black.", rules: [grey-the-shadows]}
   - {id: vibrating-colour, section: §2, fact: "A warm colour next to its cool version makes the colour vibrate.", rules: [vivid-colour-pushed]}
   - {id: dominant-colour, section: §2, fact: "A painting has a dominant colour; an overly cool canvas wants a few warm spots, a hot one a small cool area.", not_encoded: "Perception's plan names the dominant colour; placing compensating spots is an image-wide decision (open)."}
-  - {id: palette-harmonies, section: §2, fact: "Palettes are decided before painting: analogous and complementary harmonies, discords sparingly.", not_encoded: "Perception samples a palette per mass into the plan; harmony schemes on the colour wheel are not modelled yet."}
-  - {id: munsell, section: §2, fact: "Munsell's five principal hues shift complements; complements intensify each other; greying a complement lets you use more of it.", not_encoded: "Needs colour-wheel arithmetic in the renderer's colour choice; not modelled yet."}
+  - {id: palette-harmonies, section: §2, fact: "Palettes are decided before painting: analogous and complementary harmonies, discords sparingly.", rules: [analogous-colours-kept, complement-greyed-away-from-centre, complement-accent-at-centre, discords-sparingly]}
+  - {id: munsell, section: §2, fact: "Munsell's five principal hues shift complements; complements intensify each other; greying a complement lets you use more of it.", rules: [complement-greyed-away-from-centre, complement-accent-at-centre]}
   - {id: highlights-last-opposite, section: §2, fact: "Highlights come last, opposite in temperature to the light, only where they really are, sparingly.", rules: [highlight-opposes-the-light, highlight-opposes-a-cool-light, no-highlight-elsewhere]}
   # §3 Shadows and the core
   - {id: shadow-no-detail, section: §3, fact: "No texture, no detail and no strong colour in shadows.", rules: [no-detail-in-shadow, grey-the-shadows]}

@@ -32,6 +32,10 @@ parameters:
     default: 0.3
     range: [0, 1]
     doc: Weight of the rule that pushes already vivid colour further.
+  colour.complement_greying:
+    default: 0.8
+    range: [0, 1]
+    doc: Weight of the rule that greys the dominant colour's complement away from the centre of interest.
   strokes.dabbing:
     default: 0.2
     range: [0, 1]

@@ -81,6 +81,14 @@ variables:
     kind: input
     range: [0, 1]
     terms: {grey: {zmf: [0.04, 0.15]}, vivid: {smf: [0.12, 0.4]}}
+  hue_offset:
+    kind: input
+    range: [0, 1]
+    doc: Hue distance from the plan's dominant colour on the CIELAB wheel (Munsell-like complements), 0 same .. 1 complement.
+    terms:
+      analogous:     {zmf: [0.1, 0.25]}
+      discordant:    {trimf: [0.45, 0.67, 0.85]}
+      complementary: {smf: [0.75, 0.95]}
   form_turn:
     kind: input
     range: [0, 1]

@@ -201,3 +201,24 @@ def test_low_key_lowers_the_dominant_painted_value(kb, astronaut):
     dark, d = annotate(low.infer(astronaut.percepts).outputs, astronaut.percepts, astronaut.plan, low.parameters)
     assert d.dominant == "dark" and d.after["dark"] >= 0.7
     assert np.median(dark["painted_value"]) < np.median(base["painted_value"]) - 0.2
+
+
+def test_the_dominants_complement_is_greyed_except_as_an_accent_at_the_centre(kb):
+    vivid = dict(chroma=0.5, tone_light=1.0)
+    far = kb.infer(percepts(kb, hue_offset=1.0, coi_distance=0.5, **vivid)).outputs["chroma_scale"]
+    near = kb.infer(percepts(kb, hue_offset=1.0, coi_distance=0.0, **vivid)).outputs["chroma_scale"]
+    analogous = kb.infer(percepts(kb, hue_offset=0.0, coi_distance=0.5, **vivid)).outputs["chroma_scale"]
+    assert far.mean() < analogous.mean() - 0.05 and near.mean() > analogous.mean() + 0.05
+
+
+def test_hue_offset_uses_munsell_like_complements():
+    """Red's complement is blue-green rather than the red-yellow-blue wheel's green, yellow's
+    purple-blue rather than violet."""
+    from kbpaint.engine.perception.features import colour, hue_offset
+
+    red, yellow = (0.8, 0.1, 0.15), (0.9, 0.85, 0.1)
+    blue_green, green, purple_blue, violet = (0.0, 0.55, 0.5), (0.1, 0.6, 0.1), (0.35, 0.3, 0.8), (0.5, 0.2, 0.8)
+    hue = colour(np.array([[blue_green, green, purple_blue, violet]], np.float32))[1]
+    from_red, from_yellow = hue_offset(hue, red)[0], hue_offset(hue, yellow)[0]
+    assert from_red[0] > from_red[1] + 0.2 and from_red[0] > 0.8
+    assert from_yellow[2] > from_yellow[3] and from_yellow[2] > 0.85

@@ -10,7 +10,7 @@ import numpy as np
 from . import coi as coi_mod
 from . import features, objects, tone
 from .photo import Photo, working_copy
-from .plan import make_plan
+from .plan import hex_rgb, make_plan
 
 #: The percepts, with their ranges (the knowledge's input variables name these).
 PERCEPTS = {
@@ -25,6 +25,7 @@ PERCEPTS = {
     "tone_cast_shadow": ((0, 1), "membership: cast shadow (shadow near a hard edge against light)"),
     "tone_reflected_light": ((0, 1), "membership: reflected light (locally lighter inside shadow)"),
     "tone_highlight": ((0, 1), "membership: highlight (small near-white low-chroma spot)"),
+    "hue_offset": ((0, 1), "hue distance from the plan's dominant colour on the CIELAB wheel (1 its complement)"),
     "tone_core": ((0, 1), "membership: the core (halftone on the turn into the shadow, on the figure's skin)"),
     "object": ((0, 5), "object class: 0 background, 1 skin, 2 hair, 3 clothes, 4 eyes, 5 lips"),
     "skin": ((0, 1), "1 on skin, eyes and lips"),
@@ -115,7 +116,7 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
     gross = tone.gross_masses(squinted, vp, mass_size=opt.mass_size)
     fine_v = tone.squint(value, opt.fine_size)
     fine_map = tone.fine_values(fine_v, gross)
-    chroma, _, temperature = features.colour(rgb)
+    chroma, hue, temperature = features.colour(rgb)
     tones = tone.tone_types(value, squinted, chroma, vp, mass_size=opt.mass_size,
                             surface=skin.astype(np.float32) if skin.any() else None)
     step("tone")
@@ -156,6 +157,8 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
         plan["edge_plan"]["gain"] = overrides["edge_gain"]
     if "palette" in overrides:
         plan["palette"] = overrides["palette"]
+    dominant = plan["colour"]["dominant"]
+    percepts["hue_offset"] = features.hue_offset(hue, hex_rgb(dominant) if dominant else None)
     warmth = {"warm": 1.0, "cool": -1.0, "neutral": 0.0}[plan["colour"]["light_temperature"]]
     percepts["light_warmth"] = np.full(shape, warmth, np.float32)
     percepts["key"] = np.full(shape, {"low": 0.0, "middle": 0.5, "high": 1.0}[vp.key], np.float32)

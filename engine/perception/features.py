@@ -67,6 +67,18 @@ def colour(rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return np.clip(c / 100, 0, 1).astype(np.float32), hue.astype(np.float32), temperature.astype(np.float32)
 
 
+def hue_offset(hue: np.ndarray, dominant_rgb: tuple[float, float, float] | None) -> np.ndarray:
+    """Distance on the colour wheel from the dominant colour's hue, 0 the same hue .. 1 its
+    complement. The wheel is CIELAB's hue angle: its opposite hues approximate Munsell's
+    complements (red and blue-green, yellow and purple-blue) rather than the painter's
+    red-yellow-blue wheel's (red and green, yellow and violet). 0 everywhere when there is no dominant colour."""
+    if dominant_rgb is None:
+        return np.zeros(hue.shape, np.float32)
+    lab = cv2.cvtColor(np.asarray(dominant_rgb, np.float32).reshape(1, 1, 3), cv2.COLOR_RGB2Lab).ravel()
+    d = np.abs(np.angle(np.exp(1j * (hue - np.arctan2(lab[2], lab[1])))))
+    return (d / np.pi).astype(np.float32)
+
+
 def form_turn(squinted: np.ndarray, thresholds: tuple[float, float], mass_size: float) -> np.ndarray:
     """How sharply value turns from light to shadow where it does (0 gradual .. 1 abrupt).
 
