@@ -25,6 +25,9 @@ def add_photo_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--coi", default="auto", metavar="X,Y|eyes|mouth|auto|MATTE.png",
                    help="centre of interest: a point (fractions 0..1 or photo pixels), a matte, or automatic")
     g.add_argument("--face", type=int, default=0, metavar="N", help="which face, largest first (default 0)")
+    g.add_argument("--faces", choices=["auto", "opencv", "mesh"], default="auto",
+                   help="face backend: OpenCV's Haar cascades, mediapipe's face mesh (pip install 'kbpaint[mesh]'), "
+                        "or auto: the mesh when installed (default)")
     g.add_argument("--plan", type=Path, metavar="PLAN.yaml", help="an edited plan from 'kbpaint analyze'")
     g.add_argument("--crop", type=_fractions(4), metavar="L,T,R,B",
                    help="pre-crop to this box, as fractions 0..1 of the photo (left, top, right, bottom)")
@@ -66,7 +69,7 @@ def perceive(args) -> Analysis:
     full = photo.rgb.shape[:2]
     objs = read_object_map(args.objects, full) if args.objects else None
     opts = Options(long_side=args.long_side, mass_size=args.mass_size, clumping=args.clumping,
-                   detail_side=args.detail_side, face_index=args.face)
+                   detail_side=args.detail_side, face_index=args.face, faces=args.faces)
     scale = min(1.0, args.long_side / max(full))
     coi = _coi(args.coi, full, scale)
     overrides = read_plan(args.plan) if args.plan else None

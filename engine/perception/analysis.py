@@ -8,7 +8,8 @@ from typing import Callable
 import numpy as np
 
 from . import coi as coi_mod
-from . import features, objects, tone
+from . import features, objects, planes, tone
+from ..errors import KbpaintError
 from .photo import Photo, working_copy
 from .plan import hex_rgb, make_plan
 
@@ -26,6 +27,11 @@ PERCEPTS = {
     "tone_reflected_light": ((0, 1), "membership: reflected light (locally lighter inside shadow)"),
     "tone_highlight": ((0, 1), "membership: highlight (small near-white low-chroma spot)"),
     "hue_offset": ((0, 1), "hue distance from the plan's dominant colour on the CIELAB wheel (1 its complement)"),
+    "plane_orientation": ((-np.pi / 2, np.pi / 2), "facial plane direction (radians, like orientation): along the plane, horizontal on front planes"),
+    "face_plane": ((0, 1), "1 on the face's planes (mesh or head model) .. 0 off them"),
+    "n_dot_l": ((0, 1), "facial plane normal . light direction (0 turned away .. 1 facing the light; 0.5 off the face)"),
+    "plane_turn": ((0, 1), "how fast the facial planes turn (0 flat .. 1 the sides of the nose)"),
+    "down_facing": ((0, 1), "planes turning down (under the chin, under the nose)"),
     "tone_core": ((0, 1), "membership: the core (halftone on the turn into the shadow, on the figure's skin)"),
     "object": ((0, 5), "object class: 0 background, 1 skin, 2 hair, 3 clothes, 4 eyes, 5 lips"),
     "skin": ((0, 1), "1 on skin, eyes and lips"),
@@ -54,6 +60,7 @@ class Options:
     clumping: float = 0.3          # value-clumping correction strength, 0 off
     detail_side: str = "darks"     # recover detail in the darks or the lights, never both
     face_index: int = 0
+    faces: str = "auto"            # face backend: opencv, mesh (optional extra) or auto (mesh when installed)
     seed: int = 0
 
 
@@ -65,6 +72,20 @@ class Analysis:
     faces: list = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
+    planes: planes.FacePlanes | None = None
+
+
+def face_backend(name: str) -> str:
+    """``opencv`` or ``mesh``: ``auto`` is the mesh backend when mediapipe is installed."""
+    from . import face_mesh
+
+    if name == "auto":
+        return "mesh" if face_mesh.available() else "opencv"
+    if name == "mesh" and not face_mesh.available():
+        raise KbpaintError("the mesh face backend needs mediapipe", hint="pip install 'kbpaint[mesh]', or use --faces opencv")
+    if name not in ("opencv", "mesh"):
+        raise KbpaintError(f"unknown face backend {name!r}", hint="opencv, mesh or auto")
+    return name
 
 
 def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndarray | None = None,
@@ -78,6 +99,8 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
     ``overrides`` holds the editable parts of a plan file (see :func:`.plan.read_plan`).
     """
     opt = options or Options()
+    if opt.face_index < 0:
+        raise KbpaintError(f"--face {opt.face_index}: faces are numbered from 0, largest first")
     overrides = overrides or {}
     timings: dict[str, float] = {}
     clock = [time.perf_counter()]
@@ -93,16 +116,29 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
     shape = rgb.shape[:2]
     notes: list[str] = []
     faces: list = []
+    backend = face_backend(opt.faces)
     if object_map is None:
-        objs, faces = objects.automatic_object_map(rgb, greyscale=photo.greyscale, face_index=opt.face_index)
+        objs, faces = objects.automatic_object_map(rgb, greyscale=photo.greyscale, face_index=opt.face_index,
+                                                   backend=backend)
         if not faces:
-            notes.append("no face found: object map from the central figure, centre of interest from saliency")
+            notes.append("no face found: object map from the central figure, no facial planes (strokes follow "
+                         "the image structure), centre of interest from saliency")
     else:
         import cv2
 
         objs = cv2.resize(object_map, (shape[1], shape[0]), interpolation=cv2.INTER_NEAREST)
-        grey = cv2.cvtColor(np.round(rgb * 255).astype(np.uint8), cv2.COLOR_RGB2GRAY)
-        faces = objects.detect_faces(grey)
+        rgb8 = np.round(rgb * 255).astype(np.uint8)
+        if backend == "mesh":
+            from . import face_mesh
+
+            faces = face_mesh.detect(rgb8)
+        else:
+            faces = objects.detect_faces(cv2.cvtColor(rgb8, cv2.COLOR_RGB2GRAY))
+    if len(faces) > 1:
+        notes.append(f"{len(faces)} faces found: painting face {opt.face_index} (largest first; choose with --face N)")
+    if faces and opt.face_index >= len(faces):
+        raise KbpaintError(f"--face {opt.face_index}: only {len(faces)} face(s) found",
+                           hint=f"faces are numbered from 0, largest first: give 0..{len(faces) - 1}")
     step("objects")
     figure = objs != objects.BACKGROUND
     skin = np.isin(objs, (objects.SKIN, objects.EYES, objects.LIPS))
@@ -126,6 +162,13 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
         notes.append("centre of interest from saliency")
     step("centre of interest")
 
+    face = faces[opt.face_index] if len(faces) > opt.face_index else None
+    face_planes = planes.planes_for(shape, face)
+    light, light_fit = planes.light_direction(value, face_planes, skin)
+    if face is not None and light_fit < planes.LIGHT_FIT:
+        notes.append(f"the face's shading fits no light direction well (R² {light_fit:.2f}): light taken as frontal")
+    step("planes")
+
     strength, diff = features.edges(value)
     orientation, coherence = features.structure(value)
     percepts = {
@@ -141,14 +184,19 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
         "chroma": chroma, "temperature": temperature,
         "form_turn": features.form_turn(squinted, vp.thresholds, opt.mass_size),
         "busyness": features.busyness(value, ~figure, opt.mass_size),
+        **planes.percepts(face_planes, light),
     }
     percepts = {k: np.ascontiguousarray(v, dtype=np.float32) for k, v in percepts.items()}
     step("percepts")
 
+    face_info = {"backend": backend, "found": len(faces), "painted": opt.face_index if face else None,
+                 "planes": face_planes.source,
+                 "light_direction": [round(float(c), 3) for c in light], "light_fit": round(light_fit, 3)}
     coi_info = {"x": round(c.point[0] / max(shape[1] - 1, 1), 4), "y": round(c.point[1] / max(shape[0] - 1, 1), 4),
                 "how": c.how}
     plan = make_plan(vp, rgb, gross, figure, skin if skin.any() else figure, temperature, tones, squinted,
                      photo.greyscale, coi_info, notes, seed=opt.seed)
+    plan["face"] = face_info
     if "light_temperature" in overrides:
         lt = overrides["light_temperature"]
         plan["colour"]["light_temperature"] = lt
@@ -163,7 +211,7 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
     percepts["light_warmth"] = np.full(shape, warmth, np.float32)
     percepts["key"] = np.full(shape, {"low": 0.0, "middle": 0.5, "high": 1.0}[vp.key], np.float32)
     step("plan")
-    return Analysis(rgb, percepts, plan, faces, notes, timings)
+    return Analysis(rgb, percepts, plan, faces, notes, timings, face_planes)
 
 
 def _centre(spec, rgb, shape, faces, opt) -> coi_mod.CentreOfInterest:

@@ -8,6 +8,8 @@ the figure; a skin-colour model from the middle of the face finds the skin; what
 neither is hair above the chin and clothes below. Its limits: one face (the largest),
 no face found in heavy shadow or extreme angles (then the figure is GrabCut from the
 central region and skin a generic range), and hair or clothes of skin colour read as skin.
+With the optional mesh backend (:mod:`.face_mesh`) the figure, the face and its eyes and
+lips come from mediapipe's models instead (docs/faces.md).
 """
 from __future__ import annotations
 
@@ -29,6 +31,9 @@ class Face:
     box: tuple[int, int, int, int]                 # x, y, w, h in working pixels
     eyes: list[tuple[float, float]] = field(default_factory=list)
     profile: bool = False
+    facing: int = 0                                # a profile's nose points image-left (-1) or right (+1)
+    landmarks: np.ndarray | None = None            # (N, 3) x, y, z pixels from a mesh backend (z < 0 nearer)
+    mouth: tuple[float, float] | None = None
 
     @property
     def eye_point(self) -> tuple[float, float]:
@@ -39,6 +44,8 @@ class Face:
 
     @property
     def mouth_point(self) -> tuple[float, float]:
+        if self.mouth is not None:
+            return self.mouth
         x, y, w, h = self.box
         return (x + w / 2, y + 0.78 * h)
 
@@ -69,6 +76,7 @@ def _cascade(name: str) -> cv2.CascadeClassifier:
 
 DETECT_SIDE = 480  # faces are found on a copy this size (long side), then scaled back
 GRABCUT_SIDE = 200  # the figure is separated on a copy this size
+GROUND_APART = 10   # CIELAB distance below which hair and background colours cannot be told apart
 
 
 def detect_faces(grey: np.ndarray) -> list[Face]:
@@ -93,7 +101,7 @@ def _detect(g: np.ndarray) -> list[Face]:
             img = g[:, ::-1] if flipped else g
             for x, y, w, h in prof.detectMultiScale(np.ascontiguousarray(img), 1.1, 4, minSize=(min_size, min_size)):
                 x = g.shape[1] - x - w if flipped else x
-                found.append(Face((int(x), int(y), int(w), int(h)), profile=True))
+                found.append(Face((int(x), int(y), int(w), int(h)), profile=True, facing=1 if flipped else -1))
     found.sort(key=lambda f: -f.box[2] * f.box[3])
     eyes_c = _cascade("haarcascade_eye_tree_eyeglasses.xml")
     for f in found:
@@ -155,6 +163,33 @@ def _skin(rgb8: np.ndarray, face: Face | None, greyscale: bool) -> np.ndarray:
     return (maha < 6.0) | (_face_ellipse((h, w), face) & (maha < 30.0) & (ycc[..., 0] > 20))
 
 
+def _hair(rgb8: np.ndarray, face: Face, skin: np.ndarray, figure: np.ndarray) -> np.ndarray:
+    """Hair around a face found by colour, whether or not GrabCut took it into the figure
+    (dark hair on a dark ground often is not): within a head-sized zone around the face,
+    the pixels that are not skin and are near in CIELAB to the hair seen just above the
+    face box; off the figure, only those nearer to that hair than to the background."""
+    h, w = skin.shape
+    x, y, fw, fh = face.box
+    yy, xx = np.mgrid[0:h, 0:w]
+    zone = ((xx - (x + fw / 2)) / (1.0 * fw)) ** 2 + ((yy - (y + 0.55 * fh)) / (1.05 * fh)) ** 2 < 1
+    zone &= ~skin & ~_face_ellipse((h, w), face)  # the face's own eyes, brows and lips are not hair
+    above = zone & (yy < y) & (yy > y - 0.45 * fh) & (np.abs(xx - (x + fw / 2)) < 0.45 * fw)
+    if above.sum() < 20:
+        return np.zeros(skin.shape, bool)
+    lab = cv2.cvtColor(rgb8, cv2.COLOR_RGB2Lab).astype(np.float32)
+    ref = np.median(lab[above], axis=0)
+    d = np.linalg.norm(lab - ref, axis=2)
+    spread = float(np.median(d[above]))
+    near = d < max(14.0, 2.5 * spread)
+    ground = ~figure & ~zone
+    if ground.sum() > 20:
+        ground_ref = np.median(lab[ground], axis=0)
+        if np.linalg.norm(ref - ground_ref) < GROUND_APART:  # hair the colour of the ground: only GrabCut's
+            return zone & near & figure
+        near &= figure | (d < np.linalg.norm(lab - ground_ref, axis=2))
+    return zone & near
+
+
 def _face_ellipse(shape, face: Face, grow: float = 1.0) -> np.ndarray:
     """The face's ellipse (cheeks, forehead and chin), ``grow`` times the detected box."""
     h, w = shape
@@ -163,14 +198,26 @@ def _face_ellipse(shape, face: Face, grow: float = 1.0) -> np.ndarray:
     return ((xx - (x + fw / 2)) / (0.5 * grow * fw)) ** 2 + ((yy - (y + 0.55 * fh)) / (0.62 * grow * fh)) ** 2 < 1
 
 
-def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index: int = 0
-                         ) -> tuple[np.ndarray, list[Face]]:
-    """Object map of a portrait from OpenCV alone, and the faces found (largest first)."""
+def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index: int = 0,
+                         backend: str = "opencv") -> tuple[np.ndarray, list[Face]]:
+    """Object map of a portrait, and the faces found (largest first).
+
+    ``backend`` ``opencv``: Haar cascades, GrabCut and a skin-colour model (above).
+    ``mesh``: mediapipe's face mesh and selfie segmentation (:mod:`.face_mesh`): the person
+    mask is the figure, the face oval seeds the skin model, and the eyes and lips are the
+    mesh's own outlines.
+    """
     rgb8 = np.round(np.clip(rgb, 0, 1) * 255).astype(np.uint8)
-    grey = cv2.cvtColor(rgb8, cv2.COLOR_RGB2GRAY)
-    faces = detect_faces(grey)
+    person = None
+    if backend == "mesh":
+        from . import face_mesh
+
+        faces = face_mesh.detect(rgb8)
+        person = face_mesh.person_mask(rgb8) > 0.5
+    else:
+        faces = detect_faces(cv2.cvtColor(rgb8, cv2.COLOR_RGB2GRAY))
     face = faces[face_index] if len(faces) > face_index else None
-    figure = _figure(rgb8, face)
+    figure = person if person is not None and person.any() else _figure(rgb8, face)
     skin = _skin(rgb8, face, greyscale) & figure
     k = max(3, int(0.01 * max(rgb.shape[:2])) | 1)
     skin = cv2.morphologyEx(skin.astype(np.uint8), cv2.MORPH_OPEN, np.ones((k, k), np.uint8)).astype(bool)
@@ -178,9 +225,21 @@ def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index
     out[figure] = CLOTHES
     if face is not None:
         x, y, fw, fh = face.box
-        chin = y + 1.05 * fh
+        chin = y + (1.0 if face.landmarks is not None else 1.05) * fh
         yy = np.arange(rgb.shape[0])[:, None]
         out[figure & (yy < chin)] = HAIR
+        if person is None:  # GrabCut often leaves dark hair on a dark ground out; the person mask does not
+            out[_hair(rgb8, face, skin, figure)] = HAIR
+        if face.landmarks is not None:
+            from .face_mesh import polygon
+
+            oval = np.zeros(out.shape, np.uint8)
+            cv2.fillPoly(oval, [np.round(polygon(face, "oval")).astype(np.int32)], 1)
+            skin |= oval.astype(bool)
+            out[skin] = SKIN
+            for name, code in (("left_eye", EYES), ("right_eye", EYES), ("lips", LIPS)):
+                cv2.fillPoly(out, [np.round(polygon(face, name)).astype(np.int32)], code)
+            return out, faces
         out[skin] = SKIN
         for ex, ey in face.eyes:
             cv2.ellipse(out, (int(ex), int(ey)), (max(2, fw // 12), max(1, fh // 24)), 0, 0, 360, EYES, -1)

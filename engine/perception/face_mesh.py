@@ -1,0 +1,109 @@
+"""The dense-landmark face backend: mediapipe's face mesh (478 landmarks with depth) and
+its selfie segmentation, both shipped inside the mediapipe wheel and run offline on the CPU.
+
+Optional: ``pip install 'kbpaint[mesh]'`` (docs/faces.md says why it is not the default).
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from .objects import Face
+
+
+def available() -> bool:
+    try:
+        import mediapipe  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+@lru_cache(maxsize=1)
+def _solutions():
+    import os
+
+    os.environ.setdefault("GLOG_minloglevel", "2")  # mediapipe's C++ logging
+    from mediapipe.python.solutions import face_mesh, selfie_segmentation
+
+    return face_mesh, selfie_segmentation
+
+
+@lru_cache(maxsize=1)
+def _regions() -> dict[str, np.ndarray]:
+    """Landmark indices of the face oval, the lips, the eyes and the irises, each in the
+    order mediapipe's connection lists walk them (closed outlines)."""
+    fm, _ = _solutions()
+
+    def ring(edges):
+        nxt = dict(edges)
+        start = next(iter(nxt))
+        out, cur = [start], nxt[start]
+        while cur != start and len(out) <= len(nxt):
+            out.append(cur)
+            cur = nxt.get(cur, start)
+        return np.array(out)
+
+    lips = [(a, b) for a, b in fm.FACEMESH_LIPS]
+    outer = [e for e in lips if e[0] in (61, 146, 91, 181, 84, 17, 314, 405, 321, 375, 291, 185, 40, 39, 37, 0,
+                                        267, 269, 270, 409)]
+    return {"oval": ring(fm.FACEMESH_FACE_OVAL), "lips": ring(outer),
+            "left_eye": ring(fm.FACEMESH_LEFT_EYE), "right_eye": ring(fm.FACEMESH_RIGHT_EYE),
+            "left_iris": np.array(sorted({i for e in fm.FACEMESH_LEFT_IRIS for i in e})),
+            "right_iris": np.array(sorted({i for e in fm.FACEMESH_RIGHT_IRIS for i in e})),
+            "triangles": np.array(_triangles(fm.FACEMESH_TESSELATION))}
+
+
+def _triangles(edges) -> list[tuple[int, int, int]]:
+    """The mesh's triangles from its edge list (three mutually connected landmarks)."""
+    adj: dict[int, set[int]] = {}
+    for a, b in edges:
+        adj.setdefault(a, set()).add(b)
+        adj.setdefault(b, set()).add(a)
+    tris = set()
+    for a, nb in adj.items():
+        for b in nb:
+            if b > a:
+                for c in nb & adj[b]:
+                    if c > b:
+                        tris.add((a, b, c))
+    return sorted(tris)
+
+
+def detect(rgb8: np.ndarray, max_faces: int = 4) -> list[Face]:
+    """Faces with their landmarks (pixels; z in pixels, negative towards the camera), largest first."""
+    fm, _ = _solutions()
+    h, w = rgb8.shape[:2]
+    with fm.FaceMesh(static_image_mode=True, max_num_faces=max_faces, refine_landmarks=True,
+                     min_detection_confidence=0.5) as mesh:
+        result = mesh.process(np.ascontiguousarray(rgb8))
+    faces = []
+    reg = _regions()
+    for lm in result.multi_face_landmarks or []:
+        pts = np.array([(p.x * w, p.y * h, p.z * w) for p in lm.landmark], np.float64)
+        x0, y0 = pts[reg["oval"], :2].min(axis=0)
+        x1, y1 = pts[reg["oval"], :2].max(axis=0)
+        box = (int(x0), int(y0), int(round(x1 - x0)), int(round(y1 - y0)))
+        irises = sorted([tuple(pts[reg[k], :2].mean(axis=0)) for k in ("left_iris", "right_iris")])
+        mouth = tuple(pts[reg["lips"], :2].mean(axis=0))
+        faces.append(Face(box, [(float(a), float(b)) for a, b in irises], profile=False, landmarks=pts,
+                          mouth=(float(mouth[0]), float(mouth[1]))))
+    faces.sort(key=lambda f: -f.box[2] * f.box[3])
+    return faces
+
+
+def person_mask(rgb8: np.ndarray) -> np.ndarray:
+    """Probability that each pixel is the person (selfie segmentation, general model)."""
+    _, ss = _solutions()
+    with ss.SelfieSegmentation(model_selection=0) as seg:
+        return np.asarray(seg.process(np.ascontiguousarray(rgb8)).segmentation_mask, np.float32)
+
+
+def polygon(face: Face, name: str) -> np.ndarray:
+    """The outline of a face region (``oval``, ``lips``, ``left_eye``, ``right_eye``) in pixels."""
+    return face.landmarks[_regions()[name], :2]
+
+
+def triangles() -> np.ndarray:
+    return _regions()["triangles"]
