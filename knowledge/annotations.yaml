@@ -118,6 +118,16 @@ variables:
     terms:
       as_seen:  {trimf: [0, 0, 0.5]}
       subdued:  {trimf: [0.3, 1, 1]}
+  borrowed_colour:
+    kind: output
+    range: [0, 1]
+    resolution: 51
+    defuzzify: sampled_centroid
+    default: 0
+    doc: How far a shadow takes the colour of the clothing (or the background) below it, 0 its own .. 1 fully.
+    terms:
+      own:      {trimf: [0, 0, 0.3]}
+      borrowed: {trimf: [0.3, 1, 1]}
   highlight:
     kind: output
     range: [0, 1]

@@ -35,6 +35,12 @@ blocks:
         then: edge_hardness is found
         source: KNOWLEDGE.md §3
         why: A form that turns sharply (the nose) has a sharper shadow edge than one that turns gently (the cheek).
+      - id: sharp-turns-of-the-planes-found
+        if: plane_turn is sharp and skin is present and not coi_distance is far
+        then: edge_hardness is found
+        weight: 0.6
+        source: KNOWLEDGE.md §4
+        why: The edge plan tells the form's story - where the planes turn sharply (the sides of the nose) the edge is found; across the gentle cheek it stays soft.
       - id: cast-shadows-are-hard
         if: tone_cast_shadow is high
         then: edge_hardness is hard

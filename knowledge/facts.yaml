@@ -10,7 +10,7 @@ facts:
   - {id: nine-values, section: §1, fact: "Finer gradations, about nine values, sit inside the masses and know their mass.", not_encoded: "Perception's fine tone map nests nine classes in the three masses, and the painted value is laid in nine steps, three per mass (engine/painted.py; both tested)."}
   - {id: keys, section: §1, fact: "High, middle and low key paintings use different parts of the value scale.", not_encoded: "A style decision: the low-key style adds low-key-darkens-away-from-the-light; perception names the key of the photo."}
   - {id: no-borrowing, section: §1, fact: "Light and shadow do not borrow values from each other.", rules: [light-keeps-its-value, halftone-keeps-its-value]}
-  - {id: shadow-forty-percent, section: §1, fact: "The shadow side of a face is about 40% darker than the lit side.", rules: [shadow-side-darker]}
+  - {id: shadow-forty-percent, section: §1, fact: "The shadow side of a face is about 40% darker than the lit side.", rules: [shadow-side-darker, planes-turned-from-the-light-darker]}
   - {id: unequal-dominant-value, section: §1, fact: "One of dark, middle, light dominates; the other two together cover less than half of it.", not_encoded: "An area balance of the whole painting, not a per-pixel rule: the image-wide step after the rules (engine/painted.py) remaps the painted values monotonically so that the dominant group covers at least value_plan.dominance (70%) of the picture (tested)."}
   # §2 Colour
   - {id: temperature-first, section: §2, fact: "Colour follows tone; the most important colour rule is temperature.", rules: [warm-light-warms-the-lights, warm-light-cools-the-shadows]}
@@ -28,7 +28,7 @@ facts:
   - {id: shadow-softer-narrower, section: §3, fact: "Shadows have softer edges and a narrower value range than the light.", rules: [soft-shadow-edges]}
   - {id: gradual-turn-soft-edge, section: §3, fact: "The more gradually a form turns, the softer and wider its shadow edge; the nose is sharper.", rules: [soft-shadow-edges, sharper-where-the-form-turns-abruptly]}
   - {id: cast-shadow-hard, section: §3, fact: "Cast shadows have hard edges nearest the casting object; form shadows are soft.", rules: [cast-shadows-are-hard, soft-shadow-edges]}
-  - {id: down-planes-pick-colour, section: §3, fact: "Planes turning down pick up the colour of background or clothing in their shadows.", not_encoded: "Needs down-facing planes from face semantics (the face-semantics issue)."}
+  - {id: down-planes-pick-colour, section: §3, fact: "Planes turning down pick up the colour of background or clothing in their shadows.", rules: [down-planes-borrow-colour, other-shadows-keep-their-colour]}
   - {id: reflected-light-dark, section: §3, fact: "Reflected light lightens a shadow slightly; keep it darker than it looks.", rules: [reflected-light-stays-dark]}
   - {id: core-strongest-colour, section: §3, fact: "The core, where the form turns, has the truest colour; painters put their strongest colour there.", rules: [strongest-colour-in-the-core, core-where-halftone-meets-shadow, no-core-in-the-light]}
   # §4 Shapes and edges
@@ -36,7 +36,7 @@ facts:
   - {id: lost-equal-values, section: §4, fact: "An edge is lost where the two shapes have equal value, found where the values differ.", rules: [equal-values-lose-the-edge, found-where-values-differ]}
   - {id: sharpest-at-centre, section: §4, fact: "The eye jumps to sharp edges: the sharpest belong at the centre of interest, with a strong value shift.", rules: [sharp-at-centre]}
   - {id: photos-too-sharp, section: §4, fact: "Photographs give false edge readings: everything too sharp.", rules: [soft-away-from-centre, background-edges-soften]}
-  - {id: edge-plan, section: §4, fact: "An edge plan tells the story: the nose's hard cast shadow against the soft bridge and cheek.", rules: [cast-shadows-are-hard, soft-shadow-edges]}
+  - {id: edge-plan, section: §4, fact: "An edge plan tells the story: the nose's hard cast shadow against the soft bridge and cheek.", rules: [cast-shadows-are-hard, soft-shadow-edges, sharp-turns-of-the-planes-found]}
   # §5 Working from photographs
   - {id: depth-of-field, section: §5, fact: "Everything is in focus in a photo: there is no centre of interest.", rules: [detail-at-centre, less-detail-far-away]}
   - {id: value-clumping, section: §5, fact: "The camera crushes darks and lights; painters stretch the middle and find detail in the darks, never in both.", rules: [lift-crushed-darks-near-centre]}

@@ -12,6 +12,10 @@ parameters:
     default: 0
     range: [-1, 1]
     doc: Which value may dominate, -1 the dark (a low key) .. 0 the largest .. +1 the light (a high key).
+  planes.shading:
+    default: 0.5
+    range: [0, 1]
+    doc: Weight of the rule that darkens facial planes turned from the light (the light direction comes from the face's shading).
   coi.reach:
     default: 0.35
     range: [0.15, 0.6]

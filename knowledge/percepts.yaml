@@ -111,3 +111,18 @@ variables:
       cool:    {zmf: [-0.8, -0.2]}
       neutral: {trimf: [-0.5, 0, 0.5]}
       warm:    {smf: [0.2, 0.8]}
+  n_dot_l:
+    kind: input
+    range: [0, 1]
+    doc: How squarely a facial plane faces the light estimated from the face's shading (0.5 off the face).
+    terms: {turned_away: {zmf: [0.15, 0.45]}, facing: {smf: [0.55, 0.85]}}
+  plane_turn:
+    kind: input
+    range: [0, 1]
+    doc: How fast the facial planes turn (0 flat, 1 the sides of the nose).
+    terms: {gentle: {zmf: [0.2, 0.5]}, sharp: {smf: [0.4, 0.8]}}
+  down_facing:
+    kind: input
+    range: [0, 1]
+    doc: Planes turning down, under the chin and the nose.
+    terms: {low: {zmf: [0.1, 0.4]}, high: {smf: [0.3, 0.7]}}

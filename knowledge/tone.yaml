@@ -8,6 +8,22 @@ blocks:
         then: value_scale is darker
         source: KNOWLEDGE.md §1
         why: The side of the face turned away from the light is painted clearly darker than the lit side, about forty percent.
+      - id: planes-turned-from-the-light-darker
+        if: n_dot_l is turned_away and skin is present and not tone_light is high
+        then: value_scale is darker
+        weight: planes.shading
+        source: KNOWLEDGE.md §1
+        why: A plane of the face turned away from the light belongs to the shadow side, even where the photo lifts it.
+      - id: down-planes-borrow-colour
+        if: down_facing is high and tone_shadow is high
+        then: borrowed_colour is borrowed
+        source: KNOWLEDGE.md §3
+        why: Shadow on planes turning down (under the chin, under the nose) picks up the colour of the clothing or background below.
+      - id: other-shadows-keep-their-colour
+        if: down_facing is low
+        then: borrowed_colour is own
+        source: KNOWLEDGE.md §3
+        why: Only planes turning down catch the colour reflected from below.
       - id: light-keeps-its-value
         if: tone_light is high
         then: value_scale is same

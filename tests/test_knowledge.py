@@ -25,7 +25,8 @@ def percepts(kb, **over):
     base.update({"skin": np.ones(N), "background": np.zeros(N), "object": np.ones(N),
                  "tone_light": np.zeros(N), "tone_halftone": np.zeros(N), "tone_shadow": np.zeros(N),
                  "tone_cast_shadow": np.zeros(N), "tone_reflected_light": np.zeros(N),
-                 "tone_highlight": np.zeros(N), "tone_core": np.zeros(N), "edge_value_difference": np.full(N, 0.3),
+                 "tone_highlight": np.zeros(N), "tone_core": np.zeros(N), "plane_turn": np.zeros(N), "down_facing": np.zeros(N),
+                 "edge_value_difference": np.full(N, 0.3),
                  "coi_distance": np.full(N, 0.5), "light_warmth": np.ones(N), "chroma": np.full(N, 0.2)})
     base.update({k: np.broadcast_to(np.asarray(v, float), (N,)).copy() for k, v in over.items()})
     return base
@@ -87,6 +88,16 @@ def test_the_background_recedes_and_the_figure_does_not(kb):
     busy = kb.infer(percepts(kb, background=1.0, skin=0.0, busyness=1.0, coi_distance=0.5)).outputs
     assert fig.mean() < 0.25
     assert 0.4 < plain["background_treatment"].mean() < busy["background_treatment"].mean()
+
+
+def test_planes_turned_from_the_light_are_darker_and_down_planes_borrow_colour(kb):
+    lit_plane = lit(kb, n_dot_l=0.95)["value_scale"].mean()
+    turned = kb.infer(percepts(kb, tone_halftone=1.0, n_dot_l=0.05)).outputs["value_scale"].mean()
+    facing = kb.infer(percepts(kb, tone_halftone=1.0, n_dot_l=0.95)).outputs["value_scale"].mean()
+    assert turned < facing - 0.1 and lit_plane == pytest.approx(1.0, abs=0.05)
+    down = kb.infer(percepts(kb, tone_shadow=1.0, down_facing=1.0)).outputs["borrowed_colour"].mean()
+    front = kb.infer(percepts(kb, tone_shadow=1.0, down_facing=0.0)).outputs["borrowed_colour"].mean()
+    assert down > 0.6 > 0.2 > front
 
 
 def test_shadows_get_less_detail_and_chroma_than_the_light(kb):
