@@ -29,6 +29,8 @@ def run(args) -> int:
         save_arrays(args.output, annotations)
     if args.explain:
         report["summary"] = explain.summary(result, threshold=args.threshold)
+        if analysis:
+            report["summary"]["perception"] = {"notes": analysis.notes, "face": analysis.plan.get("face")}
         if dominance:
             report["summary"]["value_plan"] = {"dominant": dominance.dominant, "shares_before": dominance.before,
                                                "shares_after": dominance.after, "text": dominance.describe()}

@@ -68,7 +68,7 @@ def paint(args) -> int:
     def progress(layer, layers, count):
         print(f"  layer {layer + 1}/{layers}: {count:,} strokes", file=sys.stderr)
 
-    brushes = BrushPlan(ground=args.ground) if args.ground else BrushPlan()
+    brushes = BrushPlan(follow_planes=not args.no_planes, **({"ground": args.ground} if args.ground else {}))
     strokes = plan_strokes(analysis.rgb, analysis.percepts, annotations, seed=args.seed, plan=brushes,
                            palette=palette, mass_palettes=mass_palettes, drivers=drivers, progress=progress)
     strokes.meta["style"] = args.style or "default"
@@ -108,6 +108,8 @@ def register(sub) -> None:
     p.add_argument("-o", "--output", type=Path, required=True, metavar="PAINTING.png")
     p.add_argument("--size", type=int, metavar="PX", help="long side of the painting (default: the working size)")
     p.add_argument("--seed", type=int, default=0, help="the same inputs and seed give the same painting")
+    p.add_argument("--no-planes", action="store_true",
+                   help="strokes follow the image structure on the face too, not its planes (for comparison)")
     p.add_argument("--ground", type=_colour, metavar="#RRGGBB",
                    help="colour of the canvas ground showing between strokes (default: a warm off-white, #ede6d6)")
     p.add_argument("--strokes", type=Path, metavar="FILE.json", help="also write the stroke list")

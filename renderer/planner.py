@@ -6,7 +6,8 @@ covers the canvas: background strokes first, then the figure's gross masses one 
 shadow to light; each finer layer adds strokes only where the
 ``detail`` annotation admits that brush size *and* the canvas painted so far (rendered at
 half size) differs from the photo seen at that brush size (Hertzmann's criterion). A stroke starts at a jittered grid point,
-follows the ``orientation`` of the image structure (turned across it for a share of
+follows the facial planes on the face (``plane_orientation``, weighted by ``face_plane``) and
+the ``orientation`` of the image structure elsewhere (turned across it for a share of
 ``opposing_strokes``), grows up to a length set by ``stroke_length``, and stops where its
 colour no longer matches or where it meets a found edge (high ``edge_hardness`` on a
 strong edge); it may run across a lost one. It starts with ``start_pressure`` and thins
@@ -44,6 +45,8 @@ class BrushPlan:
     ground: tuple[float, float, float] = (0.93, 0.90, 0.84)  # a primed, warm off-white canvas
     core_chroma: float = 0.35   # chroma raised by this share at core_emphasis 1
     recession: float = 0.7      # how far background_treatment 1 moves the colour to the broad, greyed one
+    follow_planes: bool = True  # on the face, strokes follow its planes rather than the image structure
+    borrowing: float = 0.5      # how far borrowed_colour 1 moves a shadow's a*, b* to the clothing's
 
 
 def _lab(rgb):
@@ -54,13 +57,16 @@ def _rgb(lab):
     return np.clip(cv2.cvtColor(np.ascontiguousarray(lab, np.float32), cv2.COLOR_Lab2RGB), 0, 1)
 
 
-def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float, plan: BrushPlan) -> np.ndarray:
+def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float, plan: BrushPlan,
+                   borrow: np.ndarray | None = None) -> np.ndarray:
     """The colours to paint at one brush size: the photo seen at that size, adjusted by the annotations.
 
     Value: ``painted_value`` seen at that size (else the photo's value times ``value_scale``).
     Chroma: times ``chroma_scale``, raised in the core by ``core_emphasis``; hue pushed along
     the warm-cool axis by ``temperature``. ``background_treatment`` then moves the colour
     towards the photo seen at the largest brush, greyed: the background recedes.
+    ``borrowed_colour`` moves a* and b* towards ``borrow`` (the clothing's colour, else the
+    background's): shadows on planes turning down.
     """
     s = max(0.5, sigma)
     lab = _lab(cv2.GaussianBlur(rgb, (0, 0), s))
@@ -71,6 +77,9 @@ def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float,
     chroma = np.asarray(ann.get("chroma_scale", 1.0)) * (1 + plan.core_chroma * np.asarray(ann.get("core_emphasis", 0.0)))
     ab = lab[..., 1:] * chroma[..., None]
     ab += plan.temperature_shift * np.asarray(ann.get("temperature", 0.0))[..., None] * WARM_AXIS
+    if borrow is not None and "borrowed_colour" in ann:
+        t = plan.borrowing * np.asarray(ann["borrowed_colour"], np.float32)[..., None]
+        ab = (1 - t) * ab + t * borrow
     lab[..., 1:] = ab
     if "background_treatment" in ann:
         t = plan.recession * np.asarray(ann["background_treatment"], np.float32)[..., None]
@@ -78,6 +87,26 @@ def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float,
         broad[..., 1:] *= 0.6
         lab = (1 - t) * lab + t * broad
     return lab
+
+
+def borrowed_ab(rgb: np.ndarray, percepts: Mapping[str, np.ndarray]) -> np.ndarray | None:
+    """The mean a*, b* of the clothing (object code 3), else of the background; None if neither."""
+    obj = percepts.get("object")
+    if obj is None:
+        return None
+    for sel in (np.round(obj) == 3, np.round(obj) == 0):
+        if sel.sum() > 0.01 * sel.size:
+            return _lab(rgb)[sel][:, 1:].mean(axis=0).astype(np.float32)
+    return None
+
+
+def along_planes(orientation: np.ndarray, plane_orientation: np.ndarray, weight: np.ndarray) -> np.ndarray:
+    """Stroke directions: the facial planes' where ``weight`` is 1, the image structure's
+    where it is 0, blended between as axial directions (angles doubled)."""
+    w = np.clip(np.asarray(weight, np.float32), 0, 1)
+    c = (1 - w) * np.cos(2 * orientation) + w * np.cos(2 * plane_orientation)
+    s = (1 - w) * np.sin(2 * orientation) + w * np.sin(2 * plane_orientation)
+    return (0.5 * np.arctan2(s, c)).astype(np.float32)
 
 
 def palette_colour(lab: np.ndarray, choices: np.ndarray, pull: float) -> tuple[np.ndarray, int]:
@@ -115,6 +144,9 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
     shape = (h, w)
     ann = {k: np.broadcast_to(np.asarray(v, np.float32), shape) for k, v in annotations.items()}
     orient = percepts["orientation"]
+    borrow = borrowed_ab(rgb, percepts)
+    if plan.follow_planes and "plane_orientation" in percepts and "face_plane" in percepts:
+        orient = along_planes(orient, percepts["plane_orientation"], percepts["face_plane"])
     edge = percepts["edge_strength"]
     background = percepts.get("background", np.zeros(shape, np.float32))
     detail = ann.get("detail", np.full(shape, 0.5, np.float32))
@@ -131,7 +163,7 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
     strokes: list[Stroke] = []
     for layer in range(plan.layers):
         r = max(1.5, plan.largest * long / 2 ** layer)
-        target = target_colours(rgb, ann, r / 2, plan)
+        target = target_colours(rgb, ann, r / 2, plan, borrow)
         step = max(1.0, 0.9 * r)
         ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]
         xs = (xs + rng.uniform(-0.5, 0.5, xs.shape) * step).clip(0, w - 1).ravel()
@@ -158,7 +190,7 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
             order = order[np.argsort(key, kind="stable")]
         xs, ys = xs[order], ys[order]
         # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
-        guide = target_colours(rgb, ann, r / 6, plan)
+        guide = target_colours(rgb, ann, r / 6, plan, borrow)
         paths, alive_len = _trace(xs, ys, r, target, guide, orient, edge, hardness, length, opposing, plan, rng)
         for k in range(xs.size):
             n = alive_len[k]

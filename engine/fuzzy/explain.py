@@ -106,6 +106,13 @@ def summary_text(s: dict) -> str:
         lines.append(f"input {c['name']}: {c['below']:,} samples clipped up to its range, {c['above']:,} down")
     if "value_plan" in s:
         lines += ["", f"painted value (image-wide): {s['value_plan']['text']}"]
+    if "perception" in s:
+        face = s["perception"].get("face") or {}
+        if face:
+            planes = "no facial planes" if face["planes"] == "none" else f"planes from the {face['planes']}"
+            lines += ["", f"faces ({face['backend']}): {face['found']} found; {planes}; "
+                          f"light direction {face['light_direction']} (fit R² {face['light_fit']})"]
+        lines += [f"note: {n}" for n in s["perception"]["notes"]]
     return "\n".join(lines)
 
 
