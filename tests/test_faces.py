@@ -1,0 +1,172 @@
+"""Face semantics: facial planes, the light direction, the face backends against hand-drawn
+masks, and the hard cases (no face, several faces, profile, glasses, hat, greyscale)."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from skimage import data
+
+from kbpaint.cli.main import main
+from kbpaint.engine import KbpaintError
+from kbpaint.engine.perception import face_mesh, planes
+from kbpaint.engine.perception.analysis import Options, analyze
+from kbpaint.engine.perception.objects import Face
+from kbpaint.engine.perception.photo import Photo, read_photo
+from kbpaint.renderer.planner import along_planes
+
+from conftest import SHARED_PHOTOS
+from face_masks import measure, specs
+
+needs_photos = pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+needs_mesh = pytest.mark.skipif(not face_mesh.available(), reason="mediapipe is not installed (pip install 'kbpaint[mesh]')")
+
+FACE = Face((100, 80, 120, 140), [(135.0, 135.0), (185.0, 135.0)])
+SHAPE = (360, 320)
+
+
+def test_head_model_planes_face_where_a_head_does():
+    p = planes.from_head_model(SHAPE, FACE)
+    n = p.normals
+    assert p.weight[150, 160] == 1 and p.weight[5, 5] == 0
+    assert n[175, 112, 0] < -0.4 and n[175, 208, 0] > 0.4      # the cheeks' side planes turn away left and right
+    assert n[90, 160, 1] < -0.3                                  # the top of the forehead turns up
+    assert n[165, 150, 0] < -0.2 < 0.2 < n[165, 170, 0]          # the sides of the nose
+    pc = planes.percepts(p, np.array([0.0, 0.0, 1.0]))
+    assert pc["down_facing"][248:262, 150:170].mean() > 0.5      # under the chin
+    assert pc["down_facing"][130:160, 120:200].mean() < 0.2
+    assert pc["plane_turn"][150:180, 150:170].mean() > pc["plane_turn"][170:200, 110:130].mean()
+
+
+def test_plane_strokes_run_down_the_side_planes_and_across_the_forehead():
+    pc = planes.percepts(planes.from_head_model(SHAPE, FACE), np.array([0.0, 0.0, 1.0]))
+    o = pc["plane_orientation"]
+    assert abs(abs(o[175, 108]) - np.pi / 2) < 0.4               # side plane: vertical strokes
+    assert abs(o[95, 160]) < 0.3                                  # forehead: horizontal strokes
+    assert abs(o[140, 160]) < 0.3 or pc["face_plane"][140, 160] == 1
+
+
+@pytest.mark.parametrize("light", [(-0.6, -0.3, 0.74), (0.7, 0.0, 0.71), (0.0, -0.5, 0.87)])
+def test_the_light_direction_is_recovered_from_shading(light):
+    p = planes.from_head_model(SHAPE, FACE)
+    l_true = np.array(light) / np.linalg.norm(light)
+    value = 0.2 + 0.6 * np.clip(p.normals @ l_true, 0, None)
+    l, fit = planes.light_direction(value.astype(np.float32), p, np.ones(SHAPE, bool))
+    assert np.degrees(np.arccos(np.clip(l @ l_true, -1, 1))) < 15 and fit > 0.8
+
+
+def test_strokes_follow_the_planes_on_the_face_and_the_structure_elsewhere():
+    structure = np.zeros((2, 2), np.float32)
+    plane = np.full((2, 2), np.pi / 2 - 0.01, np.float32)
+    w = np.array([[1, 0], [0.5, 0]], np.float32)
+    got = along_planes(structure, plane, w)
+    assert abs(abs(got[0, 0]) - np.pi / 2) < 0.02 and got[0, 1] == 0 and got[1, 1] == 0
+
+
+def test_no_face_falls_back_and_says_so(capsys):
+    rng = np.random.default_rng(0)
+    noise = Photo(rng.uniform(0, 1, (200, 200, 3)).astype(np.float32), "noise", 8, False, False, False)
+    a = analyze(noise, options=Options(faces="opencv"))
+    assert not a.faces and a.plan["face"]["planes"] == "none" and a.percepts["face_plane"].max() == 0
+    assert any("no face found" in n for n in a.notes)
+
+
+def test_explain_says_when_no_face_was_found(tmp_path, capsys):
+    from PIL import Image
+
+    path = tmp_path / "noise.png"
+    Image.fromarray((np.random.default_rng(0).uniform(0, 1, (160, 160, 3)) * 255).astype(np.uint8)).save(path)
+    assert main(["infer", str(path), "--faces", "opencv", "--explain"]) == 0
+    out = capsys.readouterr().out
+    assert "faces (opencv): 0 found; no facial planes" in out and "note: no face found" in out
+
+
+def _two_faces(tmp_path):
+    from PIL import Image
+
+    img = data.astronaut()[:300, 100:400]
+    pair = np.concatenate([img, np.array(Image.fromarray(img).resize((200, 300)))[:, :, :]], axis=1)
+    path = tmp_path / "two.png"
+    Image.fromarray(pair).save(path)
+    return path
+
+
+def test_several_faces_largest_first_and_face_n_chooses(tmp_path, capsys):
+    path = _two_faces(tmp_path)
+    photo = read_photo(path)
+    first = analyze(photo, options=Options(faces="opencv"))
+    assert len(first.faces) == 2 and first.faces[0].box[2] > first.faces[1].box[2]
+    assert any("2 faces found" in n for n in first.notes)
+    second = analyze(photo, options=Options(faces="opencv", face_index=1))
+    assert second.plan["centre_of_interest"]["x"] > 0.6 > first.plan["centre_of_interest"]["x"]
+    assert main(["analyze", str(path), "--faces", "opencv", "--face", "5", "-o", str(tmp_path / "out")]) == 2
+    assert "only 2 face(s) found" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
+
+
+def test_an_unavailable_mesh_backend_is_a_clear_error(capsys):
+    if face_mesh.available():
+        pytest.skip("mediapipe is installed here")
+    assert main(["infer", "--demo", "--faces", "mesh", "--explain"]) == 2
+    assert "pip install 'kbpaint[mesh]'" in capsys.readouterr().err
+
+
+# -- the shared photos: hand-drawn masks, and the hard cases ----------------------------------
+
+#: Least IoU (skin, hair, background) and most eye error (% of the inter-ocular distance) per
+#: photo and backend; measured values in docs/faces.md, these leave a margin of about 0.05.
+EXPECT = {
+    ("elderly-overcast-soft.jpg", "opencv"): (0.85, 0.23, 0.72, None),
+    ("side-lit-shadowed-cheek.jpg", "opencv"): (0.64, 0.5, 0.7, 8),
+    ("warm-key-light-dark-background.jpg", "opencv"): (0.71, 0.07, None, None),
+    ("elderly-overcast-soft.jpg", "mesh"): (0.84, 0.21, 0.87, 8),
+    ("side-lit-shadowed-cheek.jpg", "mesh"): (0.65, 0.6, 0.83, 8),
+    ("warm-key-light-dark-background.jpg", "mesh"): (0.8, 0.52, 0.29, 25),
+}
+
+
+def _check(spec, backend):
+    a = analyze(read_photo(SHARED_PHOTOS / spec["photo"]), options=Options(faces=backend))
+    m = measure(spec, a.percepts["object"].round().astype(np.uint8), a.faces[0].eyes if a.faces else [])
+    skin, hair, ground, eye = EXPECT[(spec["photo"], backend)]
+    assert m["skin"] >= skin and m["hair"] >= hair, m
+    if ground is not None:
+        assert m["background"] >= ground, m
+    if eye is not None:
+        assert m["eye_error"] is not None and m["eye_error"] <= eye, m
+
+
+@needs_photos
+@pytest.mark.parametrize("spec", specs(), ids=lambda s: s["photo"])
+def test_opencv_object_map_against_hand_drawn_masks(spec):
+    _check(spec, "opencv")
+
+
+@needs_photos
+@needs_mesh
+@pytest.mark.parametrize("spec", specs(), ids=lambda s: s["photo"])
+def test_mesh_object_map_against_hand_drawn_masks(spec):
+    _check(spec, "mesh")
+
+
+@needs_photos
+def test_profile_with_a_hat_gets_a_face_and_planes():
+    a = analyze(read_photo(SHARED_PHOTOS / "profile-hat-directional-daylight.jpg"), options=Options(faces="opencv"))
+    assert a.faces and a.plan["face"]["planes"] == "head model"
+    assert a.percepts["face_plane"].mean() > 0.01
+
+
+@needs_photos
+def test_glasses_do_not_hide_the_eyes():
+    a = analyze(read_photo(SHARED_PHOTOS / "frontal-glasses-even-light.jpg"), options=Options(faces="opencv"))
+    x, y, w, h = a.faces[0].box
+    assert len(a.faces[0].eyes) >= 1
+    assert all(x <= ex <= x + w and y <= ey <= y + h / 2 + h / 8 for ex, ey in a.faces[0].eyes)
+
+
+@needs_photos
+def test_greyscale_photo_is_painted_neutral_and_says_what_it_found():
+    a = analyze(read_photo(SHARED_PHOTOS / "grayscale-black-and-white.jpg"), options=Options(faces="opencv"))
+    assert a.plan["colour"]["light_temperature"] == "neutral"
+    assert a.plan["face"]["found"] == len(a.faces)
+    if not a.faces:
+        assert any("no face found" in n for n in a.notes)
