@@ -10,6 +10,8 @@ from kbpaint.engine import load_knowledge, shipped_knowledge
 from kbpaint.engine.perception.analysis import analyze
 from kbpaint.engine.perception.photo import Photo
 
+from conftest import SHARED_PHOTOS
+
 N = 64
 STYLES = ["realist", "impressionistic", "expressionistic", "alla-prima", "low-key"]
 
@@ -233,3 +235,57 @@ def test_hue_offset_uses_munsell_like_complements():
     from_red, from_yellow = hue_offset(hue, red)[0], hue_offset(hue, yellow)[0]
     assert from_red[0] > from_red[1] + 0.2 and from_red[0] > 0.8
     assert from_yellow[2] > from_yellow[3] and from_yellow[2] > 0.85
+
+
+SHARED = ["side-lit-shadowed-cheek.jpg", "warm-key-light-dark-background.jpg", "elderly-overcast-soft.jpg",
+          "smiling-outdoor-daylight.jpg", "studio-official-portrait.jpg"]
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+@pytest.mark.parametrize("name", SHARED)
+def test_on_shared_photos_shadows_take_the_opposite_temperature_and_one_value_dominates(kb, name):
+    from kbpaint.engine.painted import annotate, shares
+    from kbpaint.engine.perception.photo import read_photo
+
+    a = analyze(read_photo(SHARED_PHOTOS / name))
+    out = kb.infer(a.percepts).outputs
+    skin = a.percepts["skin"] > 0.5
+    lit = skin & (a.percepts["tone_light"] > 0.7)
+    dark = skin & (a.percepts["tone_shadow"] > 0.7)
+    sign = {"warm": 1, "cool": -1, "neutral": 0}[a.plan["colour"]["light_temperature"]]
+    if sign and lit.sum() > 100 and dark.sum() > 100:
+        assert sign * (out["temperature"][lit].mean() - out["temperature"][dark].mean()) > 0.3
+    ann, _ = annotate(out, a.percepts, a.plan, kb.parameters)
+    got = shares(ann["painted_value"], tuple(a.plan["value_plan"]["thresholds"]))
+    top = max(got.values())
+    assert sum(got.values()) - top < 0.5 * top
+    assert out["detail"][skin].mean() > out["detail"][~skin].mean()  # detail at the sitter, not around
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_on_the_side_lit_photo_the_rules_fire_where_a_painter_would_expect(kb):
+    """Shadow rules lean to the shadowed (image-right) side of the face box, light rules to
+    the lit side, centre rules around the eye, background rules off the figure."""
+    from kbpaint.engine.perception.photo import read_photo
+
+    a = analyze(read_photo(SHARED_PHOTOS / "side-lit-shadowed-cheek.jpg"))
+    inf = kb.infer(a.percepts)
+    x, y, w, h = a.faces[0].box
+    face = (slice(y, y + h), slice(x, x + w))
+    half = w // 2
+
+    def share_right(rule):
+        f = inf.firing[rule][face]
+        return f[:, half:].sum() / max(f.sum(), 1e-9)
+
+    lit = share_right("warm-light-warms-the-lights")        # measured 0.39
+    assert lit < 0.45
+    assert share_right("warm-light-cools-the-shadows") > lit + 0.08   # 0.54
+    assert share_right("grey-the-shadows") > lit + 0.08
+    coi = a.plan["centre_of_interest"]
+    hh, ww = inf.shape
+    fired = inf.firing["detail-at-centre"] > 0.5
+    ys, xs = np.nonzero(fired)
+    assert abs(xs.mean() / ww - coi["x"]) < 0.1 and abs(ys.mean() / hh - coi["y"]) < 0.15
+    back = a.percepts["background"] > 0.5
+    assert inf.firing["background-recedes"][back].mean() > 0.5 > inf.firing["background-recedes"][~back].mean()

@@ -241,6 +241,8 @@ def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index
                 cv2.fillPoly(out, [np.round(polygon(face, name)).astype(np.int32)], code)
             return out, faces
         out[skin] = SKIN
+        # inside the face what is not skin-coloured is a feature of it (brows, nostrils, an open mouth)
+        out[_face_ellipse(out.shape, face, 0.8) & (out == HAIR)] = SKIN
         for ex, ey in face.eyes:
             cv2.ellipse(out, (int(ex), int(ey)), (max(2, fw // 12), max(1, fh // 24)), 0, 0, 360, EYES, -1)
         lab = cv2.cvtColor(rgb8, cv2.COLOR_RGB2Lab).astype(np.float32)

@@ -1,8 +1,8 @@
 """Pictures of the analysis for people: the maps as PNG-ready RGB arrays, and a contact sheet.
 
 Views (after the paper's Fig. 1): the source, the 3-tone gross map, the 9-value fine map,
-the object map with the centre of interest, the six tone types, the orientation field and
-the palette swatches.
+the object map with the centre of interest, the six tone types, the orientation field, the
+facial planes with the light direction, and the palette swatches.
 """
 from __future__ import annotations
 
@@ -80,6 +80,32 @@ def orientation_view(a: Analysis) -> np.ndarray:
     return img
 
 
+def planes_view(a: Analysis) -> np.ndarray:
+    """The facial planes: normals as colours over the faded photo (x red, y green, z blue),
+    ticks along the stroke direction they ask for, and an arrow pointing to the light."""
+    img = (a.rgb * 0.45 * 255 + 0.55 * 255).astype(np.float32)
+    if a.planes is None or a.planes.weight.max() == 0:
+        return img.astype(np.uint8)
+    w8 = a.planes.weight[..., None]
+    img = ((1 - 0.7 * w8) * img + 0.7 * w8 * (a.planes.normals * 0.5 + 0.5) * 255).astype(np.uint8).copy()
+    h, w = img.shape[:2]
+    step = max(6, max(h, w) // 64)
+    th = a.percepts["plane_orientation"]
+    for y in range(step // 2, h, step):
+        for x in range(step // 2, w, step):
+            if a.planes.weight[y, x] > 0.5:
+                dx, dy = 0.45 * step * np.cos(th[y, x]), 0.45 * step * np.sin(th[y, x])
+                cv2.line(img, (int(x - dx), int(y - dy)), (int(x + dx), int(y + dy)), (20, 20, 20), 1, cv2.LINE_AA)
+    ys, xs = np.nonzero(a.planes.weight > 0.5)
+    if xs.size:
+        cx, cy = int(xs.mean()), int(ys.mean())
+        lx, ly, _ = a.plan["face"]["light_direction"]
+        r = 0.5 * (xs.max() - xs.min())
+        tip = (int(cx + r * lx), int(cy + r * ly))
+        cv2.arrowedLine(img, (cx, cy), tip, (255, 230, 0), max(2, w // 250), cv2.LINE_AA, tipLength=0.25)
+    return img
+
+
 def palette_view(a: Analysis, width: int = 600) -> np.ndarray:
     """One row per mass (and overall); swatch widths are the colours' shares."""
     rows = []
@@ -110,7 +136,7 @@ def label(img: np.ndarray, text: str) -> np.ndarray:
 def views(a: Analysis) -> dict[str, np.ndarray]:
     return {"source": _u8(a.rgb), "gross-tone": gross_view(a), "fine-tone": fine_view(a),
             "objects": objects_view(a), "centre-of-interest": coi_view(a), "tone-types": tone_types_view(a),
-            "orientation": orientation_view(a), "palette": palette_view(a)}
+            "orientation": orientation_view(a), "facial-planes": planes_view(a), "palette": palette_view(a)}
 
 
 def contact_sheet(v: dict[str, np.ndarray], cell: int = 360) -> np.ndarray:
