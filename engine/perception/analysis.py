@@ -127,13 +127,7 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
         import cv2
 
         objs = cv2.resize(object_map, (shape[1], shape[0]), interpolation=cv2.INTER_NEAREST)
-        rgb8 = np.round(rgb * 255).astype(np.uint8)
-        if backend == "mesh":
-            from . import face_mesh
-
-            faces = face_mesh.detect(rgb8)
-        else:
-            faces = objects.detect_faces(cv2.cvtColor(rgb8, cv2.COLOR_RGB2GRAY))
+        faces = objects.find_faces(np.round(rgb * 255).astype(np.uint8), backend)
     if len(faces) > 1:
         notes.append(f"{len(faces)} faces found: painting face {opt.face_index} (largest first; choose with --face N)")
     if faces and opt.face_index >= len(faces):

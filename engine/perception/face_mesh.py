@@ -32,26 +32,15 @@ def _solutions():
 
 @lru_cache(maxsize=1)
 def _regions() -> dict[str, np.ndarray]:
-    """Landmark indices of the face oval, the lips, the eyes and the irises, each in the
-    order mediapipe's connection lists walk them (closed outlines)."""
+    """Landmark indices of the face oval, the lips, the eyes and the irises, and the mesh's triangles."""
     fm, _ = _solutions()
 
-    def ring(edges):
-        nxt = dict(edges)
-        start = next(iter(nxt))
-        out, cur = [start], nxt[start]
-        while cur != start and len(out) <= len(nxt):
-            out.append(cur)
-            cur = nxt.get(cur, start)
-        return np.array(out)
+    def points(edges):
+        return np.array(sorted({i for e in edges for i in e}))
 
-    lips = [(a, b) for a, b in fm.FACEMESH_LIPS]
-    outer = [e for e in lips if e[0] in (61, 146, 91, 181, 84, 17, 314, 405, 321, 375, 291, 185, 40, 39, 37, 0,
-                                        267, 269, 270, 409)]
-    return {"oval": ring(fm.FACEMESH_FACE_OVAL), "lips": ring(outer),
-            "left_eye": ring(fm.FACEMESH_LEFT_EYE), "right_eye": ring(fm.FACEMESH_RIGHT_EYE),
-            "left_iris": np.array(sorted({i for e in fm.FACEMESH_LEFT_IRIS for i in e})),
-            "right_iris": np.array(sorted({i for e in fm.FACEMESH_RIGHT_IRIS for i in e})),
+    return {"oval": points(fm.FACEMESH_FACE_OVAL), "lips": points(fm.FACEMESH_LIPS),
+            "left_eye": points(fm.FACEMESH_LEFT_EYE), "right_eye": points(fm.FACEMESH_RIGHT_EYE),
+            "left_iris": points(fm.FACEMESH_LEFT_IRIS), "right_iris": points(fm.FACEMESH_RIGHT_IRIS),
             "triangles": np.array(_triangles(fm.FACEMESH_TESSELATION))}
 
 
@@ -101,8 +90,21 @@ def person_mask(rgb8: np.ndarray) -> np.ndarray:
 
 
 def polygon(face: Face, name: str) -> np.ndarray:
-    """The outline of a face region (``oval``, ``lips``, ``left_eye``, ``right_eye``) in pixels."""
-    return face.landmarks[_regions()[name], :2]
+    """The outline of a face region (``oval``, ``lips``, ``left_eye``, ``right_eye``) in
+    pixels: the convex hull of its landmarks (eyes and lips are two chains, upper and lower)."""
+    import cv2
+
+    pts = face.landmarks[_regions()[name], :2].astype(np.float32)
+    return cv2.convexHull(pts).reshape(-1, 2)
+
+
+def region_mask(face: Face, name: str, shape: tuple[int, int]) -> np.ndarray:
+    """A face region (see :func:`polygon`) filled, as a boolean mask of ``shape``."""
+    import cv2
+
+    mask = np.zeros(shape, np.uint8)
+    cv2.fillPoly(mask, [np.round(polygon(face, name)).astype(np.int32)], 1)
+    return mask.astype(bool)
 
 
 def triangles() -> np.ndarray:

@@ -91,6 +91,17 @@ def detect_faces(grey: np.ndarray) -> list[Face]:
     return faces
 
 
+def find_faces(rgb8: np.ndarray, backend: str = "opencv") -> list[Face]:
+    """Faces, largest first, by the ``opencv`` or the ``mesh`` backend; the mesh misses true
+    profiles, so when it finds nothing the Haar cascades look."""
+    faces: list[Face] = []
+    if backend == "mesh":
+        from . import face_mesh
+
+        faces = face_mesh.detect(rgb8)
+    return faces or detect_faces(cv2.cvtColor(rgb8, cv2.COLOR_RGB2GRAY))
+
+
 def _detect(g: np.ndarray) -> list[Face]:
     min_size = max(24, int(0.06 * max(g.shape)))
     found = [Face(tuple(int(v) for v in b)) for b in
@@ -190,6 +201,28 @@ def _hair(rgb8: np.ndarray, face: Face, skin: np.ndarray, figure: np.ndarray) ->
     return zone & near
 
 
+def _chin(face: Face) -> float:
+    """The chin's row: the mesh's oval ends there; a Haar box ends a little above it."""
+    x, y, fw, fh = face.box
+    return y + (1.0 if face.landmarks is not None else 1.05) * fh
+
+
+def _below_chin(shape, face: Face) -> np.ndarray:
+    return np.broadcast_to((np.arange(shape[0]) >= _chin(face))[:, None], shape)
+
+
+def _head(shape, face: Face) -> np.ndarray:
+    """Where skin may be above the chin: the mesh's face oval widened by a fifth of the face
+    (the ears), else the face box's ellipse grown by a third."""
+    if face.landmarks is None:
+        return _face_ellipse(shape, face, 1.35)
+    from .face_mesh import region_mask
+
+    k = max(3, int(0.2 * face.box[2]) | 1)
+    oval = region_mask(face, "oval", shape).astype(np.uint8)
+    return cv2.dilate(oval, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))).astype(bool)
+
+
 def _face_ellipse(shape, face: Face, grow: float = 1.0) -> np.ndarray:
     """The face's ellipse (cheeks, forehead and chin), ``grow`` times the detected box."""
     h, w = shape
@@ -208,37 +241,32 @@ def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index
     mesh's own outlines.
     """
     rgb8 = np.round(np.clip(rgb, 0, 1) * 255).astype(np.uint8)
+    faces = find_faces(rgb8, backend)
     person = None
     if backend == "mesh":
         from . import face_mesh
 
-        faces = face_mesh.detect(rgb8)
         person = face_mesh.person_mask(rgb8) > 0.5
-    else:
-        faces = detect_faces(cv2.cvtColor(rgb8, cv2.COLOR_RGB2GRAY))
     face = faces[face_index] if len(faces) > face_index else None
     figure = person if person is not None and person.any() else _figure(rgb8, face)
     skin = _skin(rgb8, face, greyscale) & figure
+    if face is not None:  # above the chin, skin is the face and its ears: skin-coloured hair or hat is not
+        skin &= _below_chin(skin.shape, face) | _head(skin.shape, face)
     k = max(3, int(0.01 * max(rgb.shape[:2])) | 1)
     skin = cv2.morphologyEx(skin.astype(np.uint8), cv2.MORPH_OPEN, np.ones((k, k), np.uint8)).astype(bool)
     out = np.zeros(rgb.shape[:2], np.uint8)
     out[figure] = CLOTHES
     if face is not None:
         x, y, fw, fh = face.box
-        chin = y + (1.0 if face.landmarks is not None else 1.05) * fh
-        yy = np.arange(rgb.shape[0])[:, None]
-        out[figure & (yy < chin)] = HAIR
+        out[figure & ~_below_chin(out.shape, face)] = HAIR
         if person is None:  # GrabCut often leaves dark hair on a dark ground out; the person mask does not
             out[_hair(rgb8, face, skin, figure)] = HAIR
         if face.landmarks is not None:
-            from .face_mesh import polygon
+            from .face_mesh import region_mask
 
-            oval = np.zeros(out.shape, np.uint8)
-            cv2.fillPoly(oval, [np.round(polygon(face, "oval")).astype(np.int32)], 1)
-            skin |= oval.astype(bool)
-            out[skin] = SKIN
+            out[skin | region_mask(face, "oval", out.shape)] = SKIN
             for name, code in (("left_eye", EYES), ("right_eye", EYES), ("lips", LIPS)):
-                cv2.fillPoly(out, [np.round(polygon(face, name)).astype(np.int32)], code)
+                out[region_mask(face, name, out.shape)] = code
             return out, faces
         out[skin] = SKIN
         # inside the face what is not skin-coloured is a feature of it (brows, nostrils, an open mouth)
