@@ -28,7 +28,7 @@ class FacePlanes:
     source: str               # 'mesh' or 'head model'
 
 
-def _frame(face: Face) -> tuple[np.ndarray, float, float, float, float]:
+def _frame(face: Face) -> tuple[np.ndarray, float, float, float]:
     """Centre, unit (inter-ocular distance), roll and yaw of a face."""
     x, y, w, h = face.box
     eyes = face.eyes[:2]
@@ -47,7 +47,7 @@ def _frame(face: Face) -> tuple[np.ndarray, float, float, float, float]:
         yaw = 1.2 * (face.facing or 1)
     else:
         yaw = float(np.arcsin(np.clip(2.2 * (mid[0] - (x + w / 2)) / w, -0.8, 0.8)))
-    return mid, unit, roll, yaw, float(w)
+    return mid, unit, roll, yaw
 
 
 def _local(shape, mid, unit, roll):
@@ -95,27 +95,29 @@ def _labels(u, v, weight, n) -> np.ndarray:
     lab = np.zeros(u.shape, np.uint8)
     on = weight > 0.5
     lab[on & (v < -0.3)] = 1
-    lab[on & (v >= -0.3) & (v < 0.5)] = 4
-    lab[on & (v >= 0.5) & (v < 1.2)] = 4
+    lab[on & (v >= -0.3) & (v < 1.2)] = 4
     lab[on & (v >= -0.3) & (v < 1.2) & (np.abs(n[..., 0]) > 0.55)] = 5
     lab[on & (np.hypot((np.abs(u) - 0.5) / 0.4, v / 0.3) < 1)] = 2
     lab[on & (np.abs(u) < 0.2) & (v >= -0.15) & (v < 1.05)] = 3
     lab[on & (v >= 1.2)] = 6
-    under = (weight <= 0.5) & (np.abs(u) < 0.9) & (v > 1.6) & (v < 2.6)
-    lab[under & (n[..., 1] > 0.3)] = 7
+    lab[_under_chin(u, v, weight) & (n[..., 1] > 0.3)] = 7
     return lab
 
 
+def _under_chin(u, v, weight) -> np.ndarray:
+    """Off the face, below the jaw: the plane under the chin, which faces down."""
+    return (weight == 0) & (np.abs(u) < 0.9) & (v > 1.9) & (v < 2.6)
+
+
 def from_head_model(shape: tuple[int, int], face: Face) -> FacePlanes:
-    mid, unit, roll, yaw, _ = _frame(face)
+    mid, unit, roll, yaw = _frame(face)
     if face.profile:  # the eyes of a profile are not found: centre the head on its box
         x, y, w, h = face.box
         mid, unit = np.array([x + w / 2 + 0.15 * w * (face.facing or 1), y + 0.4 * h]), 0.42 * w
     u, v = _local(shape, mid, unit, roll)
     z, weight = head_depth(u, v)
     n = _turn(_normals_from_depth(z, unit), yaw)
-    # below the jaw the plane faces down: the head model's lower rim continued onto the neck
-    under = (weight == 0) & (np.abs(u) < 0.9) & (v > 1.9) & (v < 2.6)
+    under = _under_chin(u, v, weight)
     n[(weight == 0) & ~under] = (0.0, 0.0, 1.0)
     n[under] = (0.0, 0.8, 0.6)
     return FacePlanes(n.astype(np.float32), weight, _labels(u, v, weight, n), "head model")
@@ -136,14 +138,13 @@ def from_mesh(shape: tuple[int, int], face: Face, triangles: np.ndarray) -> Face
     depth = LinearNDInterpolator(pts[:, :2], -pts[:, 2])(xx, yy)
     z = np.zeros((h, w), np.float32)
     z[y0:y1, x0:x1] = np.nan_to_num(depth, nan=float(np.nanmin(depth)) if np.isfinite(depth).any() else 0)
-    mid, unit, roll, _, _ = _frame(face)
+    mid, unit, roll, _ = _frame(face)
     n = _normals_from_depth(z / unit, unit)
     weight = cv2.GaussianBlur(mask.astype(np.float32), (0, 0), max(1.0, 0.05 * unit))
     weight = np.clip(2 * weight - 0.5, 0, 1) * mask
     u, v = _local(shape, mid, unit, roll)
     n[weight == 0] = (0.0, 0.0, 1.0)
-    under = (weight == 0) & (np.abs(u) < 0.9) & (v > 1.6) & (v < 2.6)
-    n[under] = (0.0, 0.8, 0.6)
+    n[_under_chin(u, v, weight)] = (0.0, 0.8, 0.6)
     return FacePlanes(n.astype(np.float32), weight.astype(np.float32), _labels(u, v, weight, n), "mesh")
 
 
