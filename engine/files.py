@@ -13,8 +13,16 @@ import numpy as np
 from .errors import KbpaintError
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def write_atomic(path: str | os.PathLike, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same folder, then rename."""
+    """Write ``data`` to ``path`` through a temporary file in the same folder, then rename;
+    the file gets the permissions an ordinary write would (0666 less the umask), not the
+    temporary file's private 0600."""
     path = Path(path)
     if path.parent and not path.parent.exists():
         raise KbpaintError(f"{path}: folder {path.parent} does not exist")
@@ -22,6 +30,7 @@ def write_atomic(path: str | os.PathLike, data: bytes) -> None:
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
+        os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

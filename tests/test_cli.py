@@ -94,3 +94,16 @@ def test_user_errors_are_short_and_exit_2(case, tmp_path, percepts):
     lines = [line for line in r.stderr.splitlines() if line.strip()]
     assert 1 <= len(lines) <= 4, r.stderr  # message (+ hint); argparse adds its usage line
     assert not out.exists()
+
+
+def test_written_files_get_ordinary_permissions(tmp_path):
+    import os
+
+    from kbpaint.engine.files import write_atomic
+
+    old = os.umask(0o022)
+    try:
+        write_atomic(tmp_path / "a.png", b"x")
+    finally:
+        os.umask(old)
+    assert (tmp_path / "a.png").stat().st_mode & 0o777 == 0o644
