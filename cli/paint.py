@@ -68,7 +68,7 @@ def paint(args) -> int:
     def progress(layer, layers, count):
         print(f"  layer {layer + 1}/{layers}: {count:,} strokes", file=sys.stderr)
 
-    brushes = BrushPlan(follow_planes=not args.no_planes, **({"ground": args.ground} if args.ground else {}))
+    brushes = BrushPlan(follow_planes=not args.no_planes, ground=args.ground or BrushPlan.ground)
     strokes = plan_strokes(analysis.rgb, analysis.percepts, annotations, seed=args.seed, plan=brushes,
                            palette=palette, mass_palettes=mass_palettes, drivers=drivers, progress=progress)
     strokes.meta["style"] = args.style or "default"

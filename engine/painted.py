@@ -105,9 +105,8 @@ def annotate(outputs: dict[str, np.ndarray], percepts: dict[str, np.ndarray], pl
     """The annotations for the renderer: the rules' outputs, plus ``painted_value`` when the
     rules conclude ``value_scale`` and the percepts hold ``value`` (with the analysis plan's
     thresholds and painted range, and the parameters ``value_plan.dominance`` and
-    ``value_plan.key_bias``). Values move
-    into the dominant group at three times the cost near the centre of interest
-    (``importance``) and at twice it more on ``skin``."""
+    ``value_plan.key_bias``). Moving a value into the dominant group costs up to three
+    times more near the centre of interest (``importance``) and twice more on ``skin``."""
     if "value_scale" not in outputs or "value" not in percepts:
         return dict(outputs), None
     vp = plan["value_plan"]

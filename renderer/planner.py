@@ -58,13 +58,14 @@ def _rgb(lab):
 
 
 def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float, plan: BrushPlan,
-                   borrow: np.ndarray | None = None) -> np.ndarray:
+                   borrow: np.ndarray | None = None, broad: np.ndarray | None = None) -> np.ndarray:
     """The colours to paint at one brush size: the photo seen at that size, adjusted by the annotations.
 
     Value: ``painted_value`` seen at that size (else the photo's value times ``value_scale``).
     Chroma: times ``chroma_scale``, raised in the core by ``core_emphasis``; hue pushed along
     the warm-cool axis by ``temperature``. ``background_treatment`` then moves the colour
-    towards the photo seen at the largest brush, greyed: the background recedes.
+    towards ``broad`` (:func:`broad_colours`, computed here when not given): the background
+    recedes.
     ``borrowed_colour`` moves a* and b* towards ``borrow`` (the clothing's colour, else the
     background's): shadows on planes turning down.
     """
@@ -83,10 +84,16 @@ def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float,
     lab[..., 1:] = ab
     if "background_treatment" in ann:
         t = plan.recession * np.asarray(ann["background_treatment"], np.float32)[..., None]
-        broad = _lab(cv2.GaussianBlur(rgb, (0, 0), max(s, plan.largest * max(rgb.shape[:2]) / 2)))
-        broad[..., 1:] *= 0.6
-        lab = (1 - t) * lab + t * broad
+        lab = (1 - t) * lab + t * (broad_colours(rgb, plan) if broad is None else broad)
     return lab
+
+
+def broad_colours(rgb: np.ndarray, plan: BrushPlan) -> np.ndarray:
+    """The photo seen at the largest brush, its chroma reduced: what a receding background
+    merges into (CIELAB)."""
+    broad = _lab(cv2.GaussianBlur(rgb, (0, 0), max(0.5, plan.largest * max(rgb.shape[:2]) / 2)))
+    broad[..., 1:] *= 0.6
+    return broad
 
 
 def borrowed_ab(rgb: np.ndarray, percepts: Mapping[str, np.ndarray]) -> np.ndarray | None:
@@ -145,6 +152,7 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
     ann = {k: np.broadcast_to(np.asarray(v, np.float32), shape) for k, v in annotations.items()}
     orient = percepts["orientation"]
     borrow = borrowed_ab(rgb, percepts)
+    broad = broad_colours(rgb, plan) if "background_treatment" in ann else None
     if plan.follow_planes and "plane_orientation" in percepts and "face_plane" in percepts:
         orient = along_planes(orient, percepts["plane_orientation"], percepts["face_plane"])
     edge = percepts["edge_strength"]
@@ -163,7 +171,7 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
     strokes: list[Stroke] = []
     for layer in range(plan.layers):
         r = max(1.5, plan.largest * long / 2 ** layer)
-        target = target_colours(rgb, ann, r / 2, plan, borrow)
+        target = target_colours(rgb, ann, r / 2, plan, borrow, broad)
         step = max(1.0, 0.9 * r)
         ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]
         xs = (xs + rng.uniform(-0.5, 0.5, xs.shape) * step).clip(0, w - 1).ravel()
@@ -190,7 +198,7 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
             order = order[np.argsort(key, kind="stable")]
         xs, ys = xs[order], ys[order]
         # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
-        guide = target_colours(rgb, ann, r / 6, plan, borrow)
+        guide = target_colours(rgb, ann, r / 6, plan, borrow, broad)
         paths, alive_len = _trace(xs, ys, r, target, guide, orient, edge, hardness, length, opposing, plan, rng)
         for k in range(xs.size):
             n = alive_len[k]
@@ -213,7 +221,7 @@ def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotation
                                   pts / long, widths, press, colour, idx, opacity, rules))
         if progress:
             progress(layer, plan.layers, xs.size)
-    strokes += _highlights(rgb, ann, plan, long, len(strokes), drivers, rng)
+    strokes += _highlights(rgb, ann, plan, long, len(strokes), drivers, rng, broad)
     return StrokeList(w, h, plan.ground, strokes, {"seed": seed, "layers": plan.layers})
 
 
@@ -273,7 +281,7 @@ def _rules_at(drivers, y, x) -> list[str]:
     return out
 
 
-def _highlights(rgb, ann, plan: BrushPlan, long, first_id, drivers, rng) -> list[Stroke]:
+def _highlights(rgb, ann, plan: BrushPlan, long, first_id, drivers, rng, broad) -> list[Stroke]:
     hl = ann.get("highlight")
     if hl is None:
         return []
@@ -285,7 +293,7 @@ def _highlights(rgb, ann, plan: BrushPlan, long, first_id, drivers, rng) -> list
     if len(xs) > 200:  # sparse: the strongest few
         top = np.argsort(-hl[ys, xs], kind="stable")[:200]
         ys, xs = ys[top], xs[top]
-    target = target_colours(rgb, ann, 0.5, plan)
+    target = target_colours(rgb, ann, 0.5, plan, broad=broad)
     out = []
     for y, x in zip(ys, xs):
         lab = target[y, x].copy()

@@ -266,16 +266,16 @@ class KnowledgeBase:
         """Every output's values on one chunk, and how many of its samples some rule fired for."""
         memo: dict = {}
         strengths = [self.compiled.strength(i, x, memo) for i in range(len(self.compiled.rules))]
+        entries = {name: reduce_contributions(plan, [strengths[r] for r, _, _ in plan.contributions])
+                   for name, plan in self.compiled.outputs.items()}
         values, fired = {}, {}
         for name, plan in self.compiled.outputs.items():
             if plan.method != "sampled_centroid":
-                entries = reduce_contributions(plan, [strengths[r] for r, _, _ in plan.contributions])
-                values[name], mask = defuzzify(plan, entries, n)
+                values[name], mask = defuzzify(plan, entries[name], n)
                 fired[name] = int(np.count_nonzero(mask))
         sampled = self.compiled.sampled
         if sampled.plans:
-            v, f = sampled([reduce_contributions(p, [strengths[r] for r, _, _ in p.contributions])
-                            for p in sampled.plans], n)
+            v, f = sampled([entries[name] for name in sampled.names], n)
             values.update(v)
             fired.update(f)
         return values, fired

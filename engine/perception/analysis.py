@@ -133,6 +133,7 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
     if faces and opt.face_index >= len(faces):
         raise KbpaintError(f"--face {opt.face_index}: only {len(faces)} face(s) found",
                            hint=f"faces are numbered from 0, largest first: give 0..{len(faces) - 1}")
+    face = faces[opt.face_index] if faces else None
     step("objects")
     figure = objs != objects.BACKGROUND
     skin = np.isin(objs, (objects.SKIN, objects.EYES, objects.LIPS))
@@ -151,12 +152,11 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
                             surface=skin.astype(np.float32) if skin.any() else None)
     step("tone")
 
-    c = _centre(coi, rgb, shape, faces, opt)
+    c = _centre(coi, rgb, shape, face)
     if c.how == "saliency" and faces:
         notes.append("centre of interest from saliency")
     step("centre of interest")
 
-    face = faces[opt.face_index] if len(faces) > opt.face_index else None
     face_planes = planes.planes_for(shape, face)
     light, light_fit = planes.light_direction(value, face_planes, skin)
     if face is not None and light_fit < planes.LIGHT_FIT:
@@ -208,12 +208,11 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
     return Analysis(rgb, percepts, plan, faces, notes, timings, face_planes)
 
 
-def _centre(spec, rgb, shape, faces, opt) -> coi_mod.CentreOfInterest:
+def _centre(spec, rgb, shape, face) -> coi_mod.CentreOfInterest:
     if callable(spec):
         return spec(shape)
     if isinstance(spec, coi_mod.CentreOfInterest):
         return spec
-    face = faces[opt.face_index] if len(faces) > opt.face_index else None
     if face is not None and spec in (None, "auto", "eyes"):
         return coi_mod.from_point(face.eye_point, shape, "eyes" if face.eyes else "face")
     if face is not None and spec == "mouth":

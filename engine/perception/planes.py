@@ -16,16 +16,12 @@ import numpy as np
 
 from .objects import Face
 
-#: Plane labels, for views and documentation (0: not on the face).
-PLANES = ("none", "forehead", "eye ring", "nose", "cheek front", "cheek side", "mouth and chin", "under the chin")
-
-
 @dataclass
 class FacePlanes:
     normals: np.ndarray       # (H, W, 3) unit normals, (0, 0, 1) off the face
     weight: np.ndarray        # (H, W) 1 on the face .. 0 off it
-    labels: np.ndarray        # (H, W) uint8 index into PLANES
-    source: str               # 'mesh' or 'head model'
+    under_chin: np.ndarray    # (H, W) bool: off the face, the plane below the jaw (it faces down)
+    source: str               # 'mesh', 'head model' or 'none'
 
 
 def _frame(face: Face) -> tuple[np.ndarray, float, float, float]:
@@ -91,19 +87,6 @@ def _turn(n: np.ndarray, yaw: float) -> np.ndarray:
     return np.dstack([c * n[..., 0] + s * n[..., 2], n[..., 1], -s * n[..., 0] + c * n[..., 2]])
 
 
-def _labels(u, v, weight, n) -> np.ndarray:
-    lab = np.zeros(u.shape, np.uint8)
-    on = weight > 0.5
-    lab[on & (v < -0.3)] = 1
-    lab[on & (v >= -0.3) & (v < 1.2)] = 4
-    lab[on & (v >= -0.3) & (v < 1.2) & (np.abs(n[..., 0]) > 0.55)] = 5
-    lab[on & (np.hypot((np.abs(u) - 0.5) / 0.4, v / 0.3) < 1)] = 2
-    lab[on & (np.abs(u) < 0.2) & (v >= -0.15) & (v < 1.05)] = 3
-    lab[on & (v >= 1.2)] = 6
-    lab[_under_chin(u, v, weight) & (n[..., 1] > 0.3)] = 7
-    return lab
-
-
 def _under_chin(u, v, weight) -> np.ndarray:
     """Off the face, below the jaw: the plane under the chin, which faces down."""
     return (weight == 0) & (np.abs(u) < 0.9) & (v > 1.9) & (v < 2.6)
@@ -120,7 +103,7 @@ def from_head_model(shape: tuple[int, int], face: Face) -> FacePlanes:
     under = _under_chin(u, v, weight)
     n[(weight == 0) & ~under] = (0.0, 0.0, 1.0)
     n[under] = (0.0, 0.8, 0.6)
-    return FacePlanes(n.astype(np.float32), weight, _labels(u, v, weight, n), "head model")
+    return FacePlanes(n.astype(np.float32), weight, under, "head model")
 
 
 def from_mesh(shape: tuple[int, int], face: Face, triangles: np.ndarray) -> FacePlanes:
@@ -143,9 +126,10 @@ def from_mesh(shape: tuple[int, int], face: Face, triangles: np.ndarray) -> Face
     weight = cv2.GaussianBlur(mask.astype(np.float32), (0, 0), max(1.0, 0.05 * unit))
     weight = np.clip(2 * weight - 0.5, 0, 1) * mask
     u, v = _local(shape, mid, unit, roll)
+    under = _under_chin(u, v, weight)
     n[weight == 0] = (0.0, 0.0, 1.0)
-    n[_under_chin(u, v, weight)] = (0.0, 0.8, 0.6)
-    return FacePlanes(n.astype(np.float32), weight.astype(np.float32), _labels(u, v, weight, n), "mesh")
+    n[under] = (0.0, 0.8, 0.6)
+    return FacePlanes(n.astype(np.float32), weight.astype(np.float32), under, "mesh")
 
 
 def planes_for(shape: tuple[int, int], face: Face | None) -> FacePlanes:
@@ -154,7 +138,7 @@ def planes_for(shape: tuple[int, int], face: Face | None) -> FacePlanes:
     if face is None:
         n = np.zeros(shape + (3,), np.float32)
         n[..., 2] = 1
-        return FacePlanes(n, np.zeros(shape, np.float32), np.zeros(shape, np.uint8), "none")
+        return FacePlanes(n, np.zeros(shape, np.float32), np.zeros(shape, bool), "none")
     if face.landmarks is not None:
         from .face_mesh import triangles
 
@@ -205,7 +189,7 @@ def percepts(planes: FacePlanes, light: np.ndarray) -> dict[str, np.ndarray]:
              for i in range(3)) / 8
     scale = max(float(np.sqrt(max(planes.weight.sum(), 1.0))), 1.0)  # about the face's size in pixels
     turn = np.clip(dn * scale / 6, 0, 1) * (planes.weight > 0)
-    down = np.clip((ny - 0.3) / 0.4, 0, 1) * ((planes.weight > 0) | (planes.labels == 7))
+    down = np.clip((ny - 0.3) / 0.4, 0, 1) * ((planes.weight > 0) | planes.under_chin)
     return {"plane_orientation": orient.astype(np.float32), "face_plane": planes.weight.astype(np.float32),
             "n_dot_l": np.where(planes.weight > 0, ndl, 0.5).astype(np.float32),
             "plane_turn": turn.astype(np.float32), "down_facing": down.astype(np.float32)}
