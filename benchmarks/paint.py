@@ -9,7 +9,7 @@ import resource
 import time
 
 from kbpaint.engine import load_knowledge, shipped_knowledge
-from kbpaint.engine.painted import annotate
+from kbpaint.engine.annotations import annotate
 from kbpaint.engine.perception.analysis import Options, analyze
 from kbpaint.renderer.planner import plan_strokes
 from kbpaint.renderer.raster import encode_png, render
@@ -21,9 +21,9 @@ def paint_once(photo, kb, side: int):
     t = time.perf_counter()
     a = analyze(photo, options=Options(long_side=side))
     t_an = time.perf_counter()
-    ann, _ = annotate(kb.infer(a.percepts).outputs, a.percepts, a.plan, kb.parameters)
+    ann = annotate(a, kb.infer(a.percepts))
     t_inf = time.perf_counter()
-    strokes = plan_strokes(a.rgb, a.percepts, ann, seed=0)
+    strokes = plan_strokes(ann, seed=0)
     t_plan = time.perf_counter()
     encode_png(render(strokes, side))
     t_end = time.perf_counter()

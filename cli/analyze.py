@@ -3,18 +3,20 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from kbpaint.engine.files import save_arrays, write_png
-from kbpaint.engine.perception.plan import write_plan
-from kbpaint.engine.perception.views import contact_sheet, views
-
+from .options import add_knowledge_options, add_workers_option, load_kb, workers
 from .perceive import add_photo_options, perceive
 
 
 def run(args) -> int:
-    a = perceive(args)
+    from kbpaint.engine.files import write_png
+    from kbpaint.engine.perception.plan import write_plan
+    from kbpaint.engine.perception.views import contact_sheet, views
+
+    kb = load_kb(args)
+    a = perceive(args, kb.parameters, workers(args))
     out: Path = args.output
     out.mkdir(parents=True, exist_ok=True)
-    save_arrays(out / "percepts.npz", a.percepts)
+    a.save(out / "percepts.npz")
     write_plan(out / "plan.yaml", a.plan)
     pictures = views(a)
     for name, img in pictures.items():
@@ -34,7 +36,11 @@ def run(args) -> int:
 def register(sub) -> None:
     p = sub.add_parser("analyze", help="read a portrait photo into percepts, a plan and maps",
                        description="Perception: the painter's maps of a photo (gross and fine tone, objects, "
-                                   "centre of interest, tone types, orientation, palette) and the percepts.")
+                                   "centre of interest, tone types, orientation, palette) and the percepts "
+                                   "bundle DIR/percepts.npz that 'infer --percepts DIR' and 'paint --percepts DIR' "
+                                   "read. The knowledge options set perception's parameters (perception.*).")
     add_photo_options(p)
     p.add_argument("-o", "--output", type=Path, required=True, metavar="DIR", help="folder for the results")
+    add_workers_option(p)
+    add_knowledge_options(p)
     p.set_defaults(func=run)

@@ -2,38 +2,61 @@
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
-from kbpaint.engine import KbpaintError, load_knowledge
-from kbpaint.engine.files import colour_map, load_arrays, save_arrays, write_png
-from kbpaint.engine.fuzzy import explain
-from kbpaint.engine.painted import annotate
+from kbpaint.engine.errors import KbpaintError
 
-from .options import add_knowledge_options, knowledge_paths, point
-from .perceive import add_photo_options, perceive
+from .options import add_knowledge_options, add_workers_option, load_kb, point, stage_file, workers
+from .perceive import add_photo_options, perceive, refuse_photo_options
+
+FIRED = 0.1  # the default of --threshold: kbpaint.engine.fuzzy.explain.FIRED (checked by a test)
+
+
+def load_percepts(path: Path):
+    """A percepts bundle as an :class:`Analysis`, or bare percept arrays (a plain ``.npz``) as a dict."""
+    from kbpaint.engine.files import is_bundle, load_arrays
+    from kbpaint.engine.perception.analysis import Analysis
+
+    path = stage_file(path, "percepts.npz")
+    arrays = load_arrays(path)
+    if is_bundle(arrays):
+        return Analysis.load(path)
+    print(f"note: {path} holds bare percept arrays, not a percepts bundle: no plan, so no painted_value "
+          "(write a bundle with 'kbpaint analyze PHOTO -o DIR')", file=sys.stderr)
+    return arrays
 
 
 def run(args) -> int:
+    from kbpaint.engine.annotations import annotate
+    from kbpaint.engine.files import colour_map, save_arrays, write_png
+    from kbpaint.engine.fuzzy import explain
+
     if not (args.output or args.explain or args.at or args.maps):
         raise KbpaintError("nothing to do", hint="give -o FILE.npz, --explain, --at X,Y or --maps DIR")
-    kb = load_knowledge(knowledge_paths(args), style=args.style, params=dict(args.set))
-    if args.percepts and (args.photo or args.bracket or args.demo):
-        raise KbpaintError("give a photo or --percepts, not both")
-    analysis = None if args.percepts else perceive(args)
-    percepts = load_arrays(args.percepts) if args.percepts else analysis.percepts
-    result = kb.infer(percepts)
-    annotations, dominance = (annotate(result.outputs, percepts, analysis.plan, kb.parameters) if analysis
-                              else (result.outputs, None))
+    if args.percepts:
+        refuse_photo_options(args, "perception already ran: these do not apply to saved percepts (--percepts)")
+    kb = load_kb(args)
+    loaded = load_percepts(args.percepts) if args.percepts else perceive(args, kb.parameters, workers(args))
+    analysis = None if isinstance(loaded, dict) else loaded
+    percepts = loaded if analysis is None else analysis.percepts
+    result = kb.infer(percepts, workers=workers(args))
+    annotations = annotate(analysis, result, style=args.style) if analysis else None
     report = {}
     if args.output:
-        save_arrays(args.output, annotations)
+        if annotations:
+            annotations.save(args.output)
+        else:
+            save_arrays(args.output, result.outputs)
     if args.explain:
         report["summary"] = explain.summary(result, threshold=args.threshold)
+        context = report["summary"]["context"] = []
+        if annotations and "value_plan" in annotations.meta:
+            context.append({"name": "value_plan", **annotations.meta["value_plan"],
+                            "lines": [f"painted value (image-wide): {annotations.meta['value_plan']['text']}"]})
         if analysis:
-            report["summary"]["perception"] = {"notes": analysis.notes, "face": analysis.plan.get("face")}
-        if dominance:
-            report["summary"]["value_plan"] = {"dominant": dominance.dominant, "shares_before": dominance.before,
-                                               "shares_after": dominance.after, "text": dominance.describe()}
+            context.append({"name": "perception", "notes": analysis.notes, "face": analysis.plan.get("face"),
+                            "lines": analysis.describe()})
     if args.at:
         x, y = args.at
         if len(result.shape) != 2:
@@ -45,10 +68,10 @@ def run(args) -> int:
         report["trace"] = explain.trace(result, (y, x))
     if args.maps:
         maps = explain.activation_maps(result)
-        if "painted_value" in annotations and maps:
-            maps["painted_value"] = annotations["painted_value"]
         if not maps:
             raise KbpaintError(f"--maps needs two-dimensional percepts; these have shape {result.shape}")
+        if annotations and "painted_value" in annotations.values:
+            maps["painted_value"] = annotations.values["painted_value"]
         args.maps.mkdir(parents=True, exist_ok=True)
         for name, values in maps.items():
             write_png(args.maps / f"{name}.png", colour_map(values))
@@ -68,17 +91,21 @@ def run(args) -> int:
 def register(sub) -> None:
     p = sub.add_parser("infer", help="run the knowledge base on percepts and explain what fired",
                        description="Run the knowledge base on a photo (through perception) or on saved "
-                                   "percepts; write the annotations and explain which rules fired where.")
+                                   "percepts; write the annotations bundle and explain which rules fired where.")
     add_photo_options(p)
-    p.add_argument("--percepts", type=Path, metavar="FILE.npz",
-                   help="percept arrays by name, all of one shape (instead of a photo)")
-    p.add_argument("-o", "--output", type=Path, metavar="FILE.npz", help="write the annotations (float32)")
+    p.add_argument("--percepts", type=Path, metavar="DIR|FILE.npz",
+                   help="a percepts bundle from 'kbpaint analyze -o DIR' (the folder or its percepts.npz), "
+                        "or bare percept arrays by name, all of one shape (instead of a photo)")
+    p.add_argument("-o", "--output", type=Path, metavar="FILE.npz",
+                   help="write the annotations bundle ('kbpaint paint --annotations' reads it); "
+                        "from bare percepts, the bare output arrays")
     p.add_argument("--explain", action="store_true",
                    help="per rule: share fired, mean and max activation, where; per output: distribution")
     p.add_argument("--at", type=point, metavar="X,Y", help="trace one pixel (column X, row Y)")
     p.add_argument("--maps", type=Path, metavar="DIR", help="write one PNG map per rule and per output")
-    p.add_argument("--threshold", type=float, default=explain.FIRED,
-                   help=f"activation above which a rule counts as fired (default {explain.FIRED})")
+    p.add_argument("--threshold", type=float, default=FIRED,
+                   help=f"activation above which a rule counts as fired (default {FIRED})")
     p.add_argument("--format", choices=["text", "json"], default="text")
+    add_workers_option(p)
     add_knowledge_options(p)
     p.set_defaults(func=run)

@@ -5,9 +5,9 @@ import argparse
 import sys
 from importlib.metadata import PackageNotFoundError, version
 
-from kbpaint.engine import KbpaintError
+from kbpaint.engine.errors import KbpaintError
 
-from . import analyze, infer, paint, rules
+from . import analyze, infer, knowledge, paint, rules
 
 
 class _Parser(argparse.ArgumentParser):
@@ -29,6 +29,7 @@ def parser() -> argparse.ArgumentParser:
     analyze.register(sub)
     infer.register(sub)
     paint.register(sub)
+    knowledge.register(sub)
     return p
 
 

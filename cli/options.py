@@ -2,9 +2,10 @@
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
-from kbpaint.engine import shipped_knowledge
+from kbpaint.engine.errors import KbpaintError
 
 
 def setting(text: str) -> tuple[str, float]:
@@ -28,6 +29,16 @@ def point(text: str) -> tuple[int, int]:
     return x, y
 
 
+def positive_int(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, got '{text}'")
+    return n
+
+
 def add_knowledge_options(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("knowledge")
     g.add_argument("--knowledge", metavar="PATH", action="append", type=Path,
@@ -36,9 +47,52 @@ def add_knowledge_options(p: argparse.ArgumentParser) -> None:
                    help="knowledge file or directory to load after the shipped one (repeatable)")
     g.add_argument("--style", help="style name (see the knowledge's styles/ folder) or a style file")
     g.add_argument("--set", metavar="NAME=VALUE", action="append", type=setting, default=[],
-                   help="set a parameter, e.g. --set value_plan.shadow_darkening=0.5 (repeatable)")
+                   help="set a parameter, e.g. --set value_plan.shadow_darkening=0.5 (repeatable; "
+                        "'kbpaint rules show --parameters' lists them)")
+
+
+def add_workers_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--workers", type=positive_int, metavar="N",
+                   help=f"processes or threads to use (default: the machine's cores, {os.cpu_count() or 1} here)")
+
+
+def workers(args) -> int:
+    return args.workers or os.cpu_count() or 1
 
 
 def knowledge_paths(args) -> list[Path]:
+    from kbpaint.engine.fuzzy.knowledge_base import shipped_knowledge
+
     base = list(args.knowledge) if args.knowledge else [shipped_knowledge()]
     return base + list(args.extend or [])
+
+
+def settings(args) -> dict[str, float]:
+    """``--set`` values, after the shortcut options that stand for parameters (``--set`` wins)."""
+    out = {name: getattr(args, dest) for dest, name in SHORTCUTS.items() if getattr(args, dest, None) is not None}
+    out.update(dict(args.set))
+    return out
+
+
+def load_kb(args):
+    from kbpaint.engine.fuzzy.knowledge_base import load_knowledge
+
+    return load_knowledge(knowledge_paths(args), style=args.style, params=settings(args))
+
+
+#: Options that are shortcuts for knowledge parameters: option dest -> parameter.
+SHORTCUTS = {"mass_size": "perception.mass_size", "clumping": "perception.clumping",
+             "detail_side": "perception.detail_in_lights"}
+
+
+def refuse(args, options: dict[str, str], reason: str) -> None:
+    """Exit 2 naming each option of ``options`` (dest -> flag) that was given, with ``reason``."""
+    given = [flag for dest, flag in options.items()
+             if (v := getattr(args, dest, None)) is not None and v is not False and v != []]
+    if given:
+        raise KbpaintError(f"{', '.join(given)}: {reason}")
+
+
+def stage_file(path: Path, name: str) -> Path:
+    """A stage's file, given itself or the folder ``kbpaint analyze`` wrote it into."""
+    return path / name if path.is_dir() else path

@@ -1,28 +1,22 @@
-"""``kbpaint paint`` (photo -> painting) and ``kbpaint render`` (stroke list -> picture)."""
+"""``kbpaint paint`` (photo, percepts or annotations -> painting) and ``kbpaint render`` (stroke list -> picture)."""
 from __future__ import annotations
 
 import argparse
 import sys
 from pathlib import Path
 
-from kbpaint.engine import KbpaintError, load_knowledge
-from kbpaint.engine.files import write_atomic
-from kbpaint.engine.painted import annotate
-from kbpaint.engine.perception.plan import palette_rgb
-from kbpaint.engine.perception.tone import MASS_NAMES
-from kbpaint.renderer.model import StrokeList
-from kbpaint.renderer.planner import BrushPlan, dominant_rules, plan_strokes
-from kbpaint.renderer.raster import encode_png, render
-from kbpaint.renderer.svg import to_svg
-from kbpaint.renderer.timelapse import write_timelapse
-from kbpaint.renderer.xml_export import to_xml
+from kbpaint.engine.errors import KbpaintError
 
-from .options import add_knowledge_options, knowledge_paths
-from .perceive import add_photo_options, perceive
+from .options import add_knowledge_options, add_workers_option, load_kb, refuse, stage_file, workers
+from .perceive import add_photo_options, perceive, refuse_photo_options
+
+KNOWLEDGE_OPTIONS = {"knowledge": "--knowledge", "extend": "--extend", "style": "--style", "set": "--set"}
 
 
 def _colour(text: str) -> tuple[float, float, float]:
     """``#rrggbb`` as sRGB 0..1, for ``--ground``."""
+    from kbpaint.engine.perception.plan import hex_rgb
+
     try:
         return hex_rgb(text)
     except ValueError:
@@ -43,7 +37,37 @@ def _check_output(path: Path, suffix: str, option: str) -> None:
         raise KbpaintError(f"{option} {path}: folder {path.parent} does not exist")
 
 
+def annotations_for(args):
+    """The renderer's input: read from ``--annotations``, or made from ``--percepts`` or the photo."""
+    from kbpaint.engine.annotations import Annotations, annotate
+    from kbpaint.engine.perception.analysis import Analysis
+
+    if args.annotations:
+        if args.percepts:
+            raise KbpaintError("give --annotations or --percepts, not both")
+        reason = "the annotations bundle already holds perception's and the knowledge's results (--annotations)"
+        refuse_photo_options(args, reason)
+        refuse(args, KNOWLEDGE_OPTIONS, reason)
+        return Annotations.load(stage_file(args.annotations, "annotations.npz"))
+    if args.percepts:
+        refuse_photo_options(args, "perception already ran: these do not apply to saved percepts (--percepts)")
+    kb = load_kb(args)
+    analysis = (Analysis.load(stage_file(args.percepts, "percepts.npz")) if args.percepts
+                else perceive(args, kb.parameters, workers(args)))
+    annotations = annotate(analysis, kb.infer(analysis.percepts, workers=workers(args)), style=args.style)
+    if "value_plan" in annotations.meta:
+        print(f"  {annotations.meta['value_plan']['text']}", file=sys.stderr)
+    return annotations
+
+
 def paint(args) -> int:
+    from kbpaint.engine.files import write_atomic
+    from kbpaint.renderer.planner import BrushPlan, plan_strokes
+    from kbpaint.renderer.raster import encode_png, render
+    from kbpaint.renderer.svg import to_svg
+    from kbpaint.renderer.timelapse import write_timelapse
+    from kbpaint.renderer.xml_export import to_xml
+
     _check_output(args.output, ".png", "-o")
     if args.strokes:
         _check_output(args.strokes, ".json", "--strokes")
@@ -53,26 +77,15 @@ def paint(args) -> int:
         _check_output(args.xml, ".xml", "--xml")
     if args.timelapse and args.timelapse.suffix.lower() not in (".gif", "") and not args.timelapse.is_dir():
         raise KbpaintError(f"--timelapse {args.timelapse}: give a .gif file or a folder")
-    kb = load_knowledge(knowledge_paths(args), style=args.style, params=dict(args.set))
-    analysis = perceive(args)
-    result = kb.infer(analysis.percepts)
-    annotations, dominance = annotate(result.outputs, analysis.percepts, analysis.plan, kb.parameters)
-    if dominance:
-        print(f"  {dominance.describe()}", file=sys.stderr)
-    concludes = {r.id: {c.variable.text for c in r.consequents} for r in kb.rules}
-    drivers = dominant_rules(result.firing, concludes, ["detail", "edge_hardness", "temperature", "chroma_scale",
-                                                        "stroke_length"])
-    palette = palette_rgb(analysis.plan, "overall")
-    mass_palettes = {m: palette_rgb(analysis.plan, name) for m, name in enumerate(MASS_NAMES)}
+    annotations = annotations_for(args)
 
     def progress(layer, layers, count):
         print(f"  layer {layer + 1}/{layers}: {count:,} strokes", file=sys.stderr)
 
     brushes = BrushPlan(follow_planes=not args.no_planes, ground=args.ground or BrushPlan.ground)
-    strokes = plan_strokes(analysis.rgb, analysis.percepts, annotations, seed=args.seed, plan=brushes,
-                           palette=palette, mass_palettes=mass_palettes, drivers=drivers, progress=progress)
-    strokes.meta["style"] = args.style or "default"
-    size = _size(args, max(analysis.rgb.shape[:2]))
+    strokes = plan_strokes(annotations, seed=args.seed, plan=brushes, progress=progress)
+    strokes.meta["style"] = annotations.meta.get("style") or "default"
+    size = _size(args, max(annotations.shape))
     write_atomic(args.output, encode_png(render(strokes, size)))
     if args.strokes:
         write_atomic(args.strokes, strokes.to_json().encode())
@@ -89,6 +102,10 @@ def paint(args) -> int:
 
 
 def rerender(args) -> int:
+    from kbpaint.engine.files import write_atomic
+    from kbpaint.renderer.model import StrokeList
+    from kbpaint.renderer.raster import encode_png, render
+
     _check_output(args.output, ".png", "-o")
     path = args.strokes_file
     if not path.is_file():
@@ -103,8 +120,13 @@ def rerender(args) -> int:
 def register(sub) -> None:
     p = sub.add_parser("paint", help="paint a portrait photo with brush strokes",
                        description="Perception, the knowledge base and the stroke renderer, with the embedded "
-                                   "defaults unless told otherwise.")
+                                   "defaults unless told otherwise; or from a saved stage: --percepts (perception "
+                                   "done) or --annotations (the knowledge applied too).")
     add_photo_options(p)
+    p.add_argument("--percepts", type=Path, metavar="DIR|FILE.npz",
+                   help="paint from a percepts bundle ('kbpaint analyze -o DIR') instead of a photo")
+    p.add_argument("--annotations", type=Path, metavar="FILE.npz",
+                   help="paint from an annotations bundle ('kbpaint infer -o FILE.npz') instead of a photo")
     p.add_argument("-o", "--output", type=Path, required=True, metavar="PAINTING.png")
     p.add_argument("--size", type=int, metavar="PX", help="long side of the painting (default: the working size)")
     p.add_argument("--seed", type=int, default=0, help="the same inputs and seed give the same painting")
@@ -117,6 +139,7 @@ def register(sub) -> None:
     p.add_argument("--xml", type=Path, metavar="FILE.xml", help="also write the stroke list as XML")
     p.add_argument("--timelapse", type=Path, metavar="FILE.gif|DIR",
                    help="also write the painting as it grows: an animated GIF, or PNG frames in a folder")
+    add_workers_option(p)
     add_knowledge_options(p)
     p.set_defaults(func=paint)
     r = sub.add_parser("render", help="render a stroke list at any size")

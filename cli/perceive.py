@@ -5,12 +5,16 @@ import argparse
 import sys
 from pathlib import Path
 
-from kbpaint.engine import KbpaintError
-from kbpaint.engine.perception import coi as coi_mod
-from kbpaint.engine.perception.analysis import Analysis, Options, analyze
-from kbpaint.engine.perception.objects import read_object_map
-from kbpaint.engine.perception.photo import Photo, crop, distort, fuse_bracket, read_photo
-from kbpaint.engine.perception.plan import read_plan
+from kbpaint.engine.errors import KbpaintError
+
+from .options import refuse
+
+LONG_SIDE = 1024
+#: The photo options, dest -> flag: refused where a saved stage replaces perception.
+PHOTO_OPTIONS = {"photo": "PHOTO", "demo": "--demo", "bracket": "--bracket", "objects": "--objects", "coi": "--coi",
+                 "face": "--face", "faces": "--faces", "plan": "--plan", "crop": "--crop", "distort": "--distort",
+                 "long_side": "--long-side", "mass_size": "--mass-size", "clumping": "--clumping",
+                 "detail_side": "--detail-side"}
 
 
 def add_photo_options(p: argparse.ArgumentParser) -> None:
@@ -22,10 +26,10 @@ def add_photo_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--objects", type=Path, metavar="MAP.png",
                    help="hand-made object map (grey = 40 x class: 0 background, 40 skin, 80 hair, 120 clothes, "
                         "160 eyes, 200 lips)")
-    g.add_argument("--coi", default="auto", metavar="X,Y|eyes|mouth|auto|MATTE.png",
-                   help="centre of interest: a point (fractions 0..1 or photo pixels), a matte, or automatic")
-    g.add_argument("--face", type=int, default=0, metavar="N", help="which face, largest first (default 0)")
-    g.add_argument("--faces", choices=["auto", "opencv", "mesh"], default="auto",
+    g.add_argument("--coi", metavar="X,Y|eyes|mouth|auto|MATTE.png",
+                   help="centre of interest: a point (fractions 0..1 or photo pixels), a matte, or automatic (default)")
+    g.add_argument("--face", type=int, metavar="N", help="which face, largest first (default 0)")
+    g.add_argument("--faces", choices=["auto", "opencv", "mesh"],
                    help="face backend: OpenCV's Haar cascades, mediapipe's face mesh (pip install 'kbpaint[mesh]'), "
                         "or auto: the mesh when installed (default)")
     g.add_argument("--plan", type=Path, metavar="PLAN.yaml", help="an edited plan from 'kbpaint analyze'")
@@ -33,30 +37,51 @@ def add_photo_options(p: argparse.ArgumentParser) -> None:
                    help="pre-crop to this box, as fractions 0..1 of the photo (left, top, right, bottom)")
     g.add_argument("--distort", type=_fractions(3), metavar="SX,SY,SHEAR",
                    help="small pre-distortion: horizontal and vertical scale and horizontal shear, e.g. 1,1.05,0")
-    g.add_argument("--long-side", type=int, default=1024, metavar="PX", help="working resolution (default 1024)")
-    g.add_argument("--mass-size", type=float, default=0.03, metavar="F",
-                   help="squint: mass size as a fraction of the long side (default 0.03)")
-    g.add_argument("--clumping", type=float, default=0.3, metavar="S",
-                   help="value-clumping correction strength 0..1 (default 0.3)")
-    g.add_argument("--detail-side", choices=["darks", "lights"], default="darks",
-                   help="recover detail in the darks or the lights (never both)")
+    g.add_argument("--long-side", type=int, metavar="PX", help=f"working resolution (default {LONG_SIDE})")
+    g.add_argument("--mass-size", type=float, metavar="F",
+                   help="squint: mass size as a fraction of the long side (the parameter perception.mass_size)")
+    g.add_argument("--clumping", type=float, metavar="S",
+                   help="value-clumping correction strength 0..1 (the parameter perception.clumping)")
+    g.add_argument("--detail-side", type=lambda t: _side(t), metavar="{darks,lights}",
+                   help="recover detail in the darks or the lights, never both (perception.detail_in_lights)")
 
 
-def perceive(args) -> Analysis:
+def _side(text: str) -> float:
+    if text not in ("darks", "lights"):
+        raise argparse.ArgumentTypeError(f"expected darks or lights, got '{text}'")
+    return 1.0 if text == "lights" else 0.0
+
+
+def refuse_photo_options(args, reason: str) -> None:
+    refuse(args, PHOTO_OPTIONS, reason)
+    perception = [name for name, _ in args.set if name.startswith("perception.")]
+    if perception:
+        raise KbpaintError(f"--set {', '.join(perception)}: {reason}")
+
+
+def perceive(args, parameters: dict[str, float], workers: int):
+    """Perception of the photo the options name, with the knowledge's ``perception.*`` parameters."""
+    import cv2
+
+    from kbpaint.engine.perception import coi as coi_mod
+    from kbpaint.engine.perception.analysis import Options, analyze
+    from kbpaint.engine.perception.objects import read_object_map
+    from kbpaint.engine.perception.photo import crop, distort, fuse_bracket, photo_from_array, read_photo
+    from kbpaint.engine.perception.plan import read_plan
+    from kbpaint.engine.perception.settings import Perception
+
     if sum(map(bool, (args.bracket, args.photo, args.demo))) > 1:
         raise KbpaintError("give one of PHOTO, --bracket or --demo")
     if not (args.bracket or args.photo or args.demo):
         raise KbpaintError("no photo given", hint="kbpaint analyze PHOTO -o DIR (or --demo)")
-    if not 128 <= args.long_side <= 8192:
-        raise KbpaintError(f"--long-side {args.long_side} must lie in 128..8192")
-    if not 0.002 <= args.mass_size <= 0.2:
-        raise KbpaintError(f"--mass-size {args.mass_size} must lie in 0.002..0.2")
-    if not 0 <= args.clumping <= 1:
-        raise KbpaintError(f"--clumping {args.clumping} must lie in 0..1")
+    long_side = LONG_SIDE if args.long_side is None else args.long_side
+    if not 128 <= long_side <= 8192:
+        raise KbpaintError(f"--long-side {long_side} must lie in 128..8192")
+    cv2.setNumThreads(workers)
     if args.demo:
         from skimage import data
 
-        photo = Photo(data.astronaut().astype("float32") / 255, "astronaut (scikit-image)", 8, False, False, False)
+        photo = photo_from_array(data.astronaut(), "astronaut (scikit-image)")
     elif args.bracket:
         photo = fuse_bracket([read_photo(p) for p in args.bracket])
     else:
@@ -68,12 +93,12 @@ def perceive(args) -> Analysis:
         photo.rgb = distort(photo.rgb, scale_x=sx, scale_y=sy, shear=sh)
     full = photo.rgb.shape[:2]
     objs = read_object_map(args.objects, full) if args.objects else None
-    opts = Options(long_side=args.long_side, mass_size=args.mass_size, clumping=args.clumping,
-                   detail_side=args.detail_side, face_index=args.face, faces=args.faces)
-    scale = min(1.0, args.long_side / max(full))
-    coi = _coi(args.coi, full, scale)
+    opts = Options(long_side=long_side, face_index=args.face or 0, faces=args.faces or "auto")
+    scale = min(1.0, long_side / max(full))
+    coi = _coi(args.coi or "auto", full, scale, coi_mod)
     overrides = read_plan(args.plan) if args.plan else None
-    return analyze(photo, options=opts, object_map=objs, coi=coi, overrides=overrides, progress=_progress)
+    return analyze(photo, options=opts, settings=Perception.from_parameters(parameters), object_map=objs, coi=coi,
+                   overrides=overrides, progress=_progress)
 
 
 def _fractions(n: int):
@@ -88,15 +113,15 @@ def _fractions(n: int):
     return parse
 
 
-def _coi(spec: str, full, scale):
+def _coi(spec: str, full, scale, coi_mod):
     if spec in ("auto", "eyes", "mouth"):
         return spec
     if spec.lower().endswith(".png"):
-        return lambda shape: coi_mod.from_matte(spec, full, shape)
+        return lambda shape, falloff: coi_mod.from_matte(spec, full, shape, falloff=falloff)
     point = coi_mod.parse_point(spec, full)
     if point is None:
         raise KbpaintError(f"--coi {spec!r}: expected X,Y, eyes, mouth, auto or a matte .png")
-    return lambda shape: coi_mod.from_point((point[0] * scale, point[1] * scale), shape)
+    return lambda shape, falloff: coi_mod.from_point((point[0] * scale, point[1] * scale), shape, falloff=falloff)
 
 
 def _progress(step: str, seconds: float) -> None:

@@ -5,12 +5,25 @@ import json
 import sys
 from pathlib import Path
 
-from kbpaint.engine import check_knowledge, load_knowledge, shipped_knowledge
-from kbpaint.engine.fuzzy.schema import schema_text
+
+
+def _paths(args) -> list[Path]:
+    """The named knowledge (default: the shipped one), then the ``--extend`` overlays."""
+    from kbpaint.engine.fuzzy.knowledge_base import shipped_knowledge
+
+    return list(args.paths or [shipped_knowledge()]) + list(args.extend or [])
+
+
+def _load(args):
+    from kbpaint.engine.fuzzy.knowledge_base import load_knowledge
+
+    return load_knowledge(_paths(args), style=args.style, params=dict(args.set))
 
 
 def check(args) -> int:
-    paths = args.paths or [shipped_knowledge()]
+    from kbpaint.engine.fuzzy.knowledge_base import check_knowledge
+
+    paths = _paths(args)
     result = check_knowledge(paths, style=args.style, params=dict(args.set))
     problems, errors = result.problems, result.errors
     if args.format == "json":
@@ -34,12 +47,16 @@ def check(args) -> int:
 
 
 def schema(args) -> int:
+    from kbpaint.engine.fuzzy.schema import schema_text
+
     sys.stdout.write(schema_text())
     return 0
 
 
 def show(args) -> int:
-    kb = load_knowledge(args.paths or [shipped_knowledge()], style=args.style, params=dict(args.set))
+    kb = _load(args)
+    if args.parameters:
+        return _parameters(kb)
     for block in kb.knowledge.blocks.values():
         ops = ", ".join(f"{k}: {v}" for k, v in block.operators.items())
         print(f"block {block.name} ({ops})")
@@ -55,10 +72,26 @@ def show(args) -> int:
     return 0
 
 
+def _parameters(kb) -> int:
+    """Every parameter as a Markdown table: group, name, value (and its default when a style or
+    --set moved it), range, unit and meaning; a higher-level parameter also says what it combines."""
+    params = sorted(kb.knowledge.parameters.values(), key=lambda p: (p.group or "~", p.name))
+    print("| group | parameter | value | range | unit | meaning |")
+    print("|---|---|---|---|---|---|")
+    for p in params:
+        value = kb.parameters[p.name]
+        moved = f" (default {p.default:g})" if value != p.default else ""
+        rng = f"[{p.range[0]:g}, {p.range[1]:g}]" if p.range else ""
+        combines = ("; combines " + ", ".join(f"`{c}` x {k:g}" for c, k in p.combines.items())) if p.combines else ""
+        doc = (p.doc or "").replace("|", "\\|")
+        print(f"| {p.group or 'higher-level'} | `{p.name}` | {value:g}{moved} | {rng} | {p.unit or ''} | {doc}{combines} |")
+    return 0
+
+
 def coverage(args) -> int:
     from kbpaint.engine.fuzzy.resolve import coverage as facts_coverage
 
-    kb = load_knowledge(args.paths or [shipped_knowledge()], style=args.style, params=dict(args.set))
+    kb = _load(args)
     rows = facts_coverage(kb.knowledge)
     encoded = sum(1 for r in rows if r["rules"])
     justified = sum(1 for r in rows if not r["rules"] and r["not_encoded"])
@@ -75,6 +108,8 @@ def coverage(args) -> int:
 
 def styles(args) -> int:
     from kbpaint.engine.fuzzy.loader import list_styles
+
+    from kbpaint.engine.fuzzy.knowledge_base import shipped_knowledge
 
     dirs = [p for p in (args.paths or [shipped_knowledge()]) if p.is_dir()]
     found = list_styles(dirs)
@@ -97,14 +132,19 @@ def register(sub) -> None:
     rs = p.add_subparsers(dest="rules_command", required=True, metavar="{check,show,coverage,schema}")
     for name, fn, text in (("check", check, "load the knowledge and report every problem (exit 2 on errors)"),
                            ("show", show, "print the rules back as text, by block, with parameter values"),
-                           ("coverage", coverage, "print which facts of KNOWLEDGE.md the rules encode (Markdown)")):
+                           ("coverage", coverage, "print which facts of docs/painter-knowledge.md the rules encode (Markdown)")):
         c = rs.add_parser(name, help=text, description=text)
         c.add_argument("paths", nargs="*", type=Path, metavar="PATH",
-                       help="knowledge files or directories (default: the shipped knowledge)")
+                       help="knowledge files or directories instead of the shipped knowledge (default: the shipped one)")
+        c.add_argument("--extend", metavar="PATH", action="append", type=Path,
+                       help="an overlay to load after the knowledge, e.g. your own rule file (repeatable)")
         c.add_argument("--style", help="also load this style")
         c.add_argument("--set", metavar="NAME=VALUE", action="append", type=setting, default=[])
         if name == "check":
             c.add_argument("--format", choices=["text", "json"], default="text")
+        if name == "show":
+            c.add_argument("--parameters", action="store_true",
+                           help="list every parameter with its group, value, range, unit and meaning (Markdown)")
         c.set_defaults(func=fn)
     s = rs.add_parser("schema", help="print the JSON Schema of the knowledge language")
     s.set_defaults(func=schema)

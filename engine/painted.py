@@ -2,7 +2,7 @@
 
 The rules scale each region's value (``value_scale``); a painter then checks the whole
 picture: one of dark, middle and light must dominate, the other two together covering
-less than half of it (KNOWLEDGE.md §1, unequal dominant value), and the values are laid
+less than half of it (docs/painter-knowledge.md §1, unequal dominant value), and the values are laid
 in about nine steps, three in each mass. Pure functions of arrays.
 """
 from __future__ import annotations
@@ -12,8 +12,6 @@ from dataclasses import dataclass
 import numpy as np
 
 GROUPS = ("dark", "middle", "light")
-#: Share of the dominant group when the knowledge base sets no ``value_plan.dominance``.
-DOMINANCE = 0.7
 
 
 @dataclass(frozen=True)
@@ -40,9 +38,9 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
                       weight: np.ndarray | None = None, key_bias: float = 0.0) -> tuple[np.ndarray, Dominance]:
     """Move values into the dominant group until it covers ``share`` of them.
 
-    The dominant group is the one with the largest share plus ``key_bias`` / 4 for light
-    and minus it for dark: -1 makes a dark group of nearly the leader's size dominant (a
-    low key), +1 a light one.
+    The dominant group is the one with the largest share plus ``key_bias`` for light and
+    minus it for dark (a share): with ``key_bias`` -0.25 a dark group within a quarter of
+    the picture of the leader's size dominates (a low key), with +0.25 a light one.
 
     A painter masses the unimportant areas into the dominant value and leaves the
     modelling of the centre of interest alone: each value outside the dominant band costs
@@ -50,11 +48,11 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     move first. A moved value lands in the band's outer third next to where it came from,
     nearer ones deeper in, so the order among moved values is kept.
     """
-    if not 0.5 < share < 1:
+    if not 0.5 < share < 1:  # the other two together must cover less than half of the dominant one's
         raise ValueError("share must lie in (0.5, 1)")
     t1, t2 = thresholds
     before = shares(values, thresholds)
-    dom = max(GROUPS, key=lambda g: before[g] + key_bias / 4 * {"dark": -1, "middle": 0, "light": 1}[g])
+    dom = max(GROUPS, key=lambda g: before[g] + key_bias * {"dark": -1, "middle": 0, "light": 1}[g])
     need = int(np.ceil(share * values.size - before[dom] * values.size))
     if need <= 0:
         return values, Dominance(dom, before, before)
@@ -100,19 +98,16 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
     return (lo + (hi - lo) * nine_steps(v, thresholds)).astype(np.float32), report
 
 
-def annotate(outputs: dict[str, np.ndarray], percepts: dict[str, np.ndarray], plan: dict,
-             parameters: dict[str, float]) -> tuple[dict[str, np.ndarray], Dominance | None]:
-    """The annotations for the renderer: the rules' outputs, plus ``painted_value`` when the
-    rules conclude ``value_scale`` and the percepts hold ``value`` (with the analysis plan's
-    thresholds and painted range, and the parameters ``value_plan.dominance`` and
-    ``value_plan.key_bias``). Moving a value into the dominant group costs up to three
-    times more near the centre of interest (``importance``) and twice more on ``skin``."""
-    if "value_scale" not in outputs or "value" not in percepts:
-        return dict(outputs), None
+def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, plan: dict,
+                     parameters: dict[str, float]) -> tuple[np.ndarray, Dominance]:
+    """:func:`painted_value` of a perceived photo: the analysis plan's thresholds and painted
+    range, the knowledge's ``value_plan.*`` parameters. Moving a value into the dominant
+    group costs ``1 + value_plan.importance_cost x importance + value_plan.skin_cost x skin``
+    times its distance: the centre of interest and the skin keep their modelling longest."""
     vp = plan["value_plan"]
-    weight = 1 + 3 * np.asarray(percepts.get("importance", 0.0)) + 2 * np.asarray(percepts.get("skin", 0.0))
-    painted, report = painted_value(percepts["value"], outputs["value_scale"], tuple(vp["thresholds"]),
-                                    dominance=parameters.get("value_plan.dominance", DOMINANCE), weight=weight,
-                                    key_bias=parameters.get("value_plan.key_bias", 0.0),
-                                    painted_range=tuple(vp.get("painted_range", (0.0, 1.0))))
-    return {**outputs, "painted_value": painted}, report
+    weight = (1 + parameters["value_plan.importance_cost"] * np.asarray(percepts.get("importance", 0.0))
+              + parameters["value_plan.skin_cost"] * np.asarray(percepts.get("skin", 0.0)))
+    return painted_value(percepts["value"], value_scale, tuple(vp["thresholds"]),
+                         dominance=parameters["value_plan.dominance"], weight=weight,
+                         key_bias=parameters["value_plan.key_bias"] * parameters["value_plan.key_reach"],
+                         painted_range=tuple(vp.get("painted_range", (0.0, 1.0))))

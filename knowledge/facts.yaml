@@ -1,4 +1,4 @@
-# The facts of KNOWLEDGE.md §1-§8, in our words, with the rules that encode each one, or the
+# The facts of docs/painter-knowledge.md §1-§8, in our words, with the rules that encode each one, or the
 # reason none does. `kbpaint rules coverage` turns this into docs/coverage.md.
 facts:
   # §1 Tone comes first

@@ -3,62 +3,92 @@ parameters:
   value_plan.shadow_darkening:
     default: 0.4
     range: [0.1, 0.6]
-    doc: The shadow side is painted this much darker than it would be (KNOWLEDGE.md §1, about 40%).
+    unit: share of the value
+    doc: The shadow side is painted this much darker than it would be (docs/painter-knowledge.md §1, about 40%).
   value_plan.dominance:
     default: 0.7
     range: [0.67, 0.9]
-    doc: Least share of the picture the dominant value (dark, middle or light) covers; the other two together then cover less than half of it (KNOWLEDGE.md §1).
+    unit: share of the picture
+    doc: Least share of the picture the dominant value (dark, middle or light) covers; the other two together then cover less than half of it (docs/painter-knowledge.md §1).
   value_plan.key_bias:
     default: 0
     range: [-1, 1]
+    unit: -1 dark .. +1 light
     doc: Which value may dominate, -1 the dark (a low key) .. 0 the largest .. +1 the light (a high key).
+  value_plan.key_reach:
+    default: 0.25
+    range: [0, 0.5]
+    unit: share of the picture
+    doc: At key_bias -1 (or +1) the dark (or light) dominates when its share is within this of the largest group's.
+  value_plan.importance_cost:
+    default: 3
+    range: [0, 10]
+    unit: times the distance
+    doc: Moving a value into the dominant group costs this much more at the centre of interest, so its modelling is massed last (§1, §6).
+  value_plan.skin_cost:
+    default: 2
+    range: [0, 10]
+    unit: times the distance
+    doc: Moving a value into the dominant group costs this much more on skin, so the face keeps its modelling (§1).
   planes.shading:
     default: 0.5
     range: [0, 1]
+    unit: rule weight
     doc: Weight of the rule that darkens facial planes turned from the light (the light direction comes from the face's shading).
   coi.reach:
     default: 0.35
     range: [0.15, 0.6]
+    unit: share of the image's farthest distance
     doc: Distance from the centre of interest within which it counts as near.
   edges.equal_below:
     default: 0.08
     range: [0.04, 0.2]
+    unit: value (0..1)
     doc: A value difference below this reads as equal values, and the edge is lost.
   strokes.opposing:
     default: 0.6
     range: [0, 1]
+    unit: rule weight
     doc: Weight of the rules that break stroke direction with opposing strokes.
   colour.shadow_greying:
     default: 0.9
     range: [0, 1]
+    unit: rule weight
     doc: Weight of the rule that greys the shadows with their complement.
   colour.intensity:
     default: 0.3
     range: [0, 1]
+    unit: rule weight
     doc: Weight of the rule that pushes already vivid colour further.
   colour.complement_greying:
     default: 0.8
     range: [0, 1]
+    unit: rule weight
     doc: Weight of the rule that greys the dominant colour's complement away from the centre of interest.
   strokes.dabbing:
     default: 0.2
     range: [0, 1]
+    unit: rule weight
     doc: Weight of the rule that breaks the light into short dabs of colour.
   core.emphasis:
     default: 0.8
     range: [0, 1]
-    doc: Weight of the rule that stresses the core with its strongest colour (raise it to widen the core for effect, KNOWLEDGE.md §3).
+    unit: rule weight
+    doc: Weight of the rule that stresses the core with its strongest colour (raise it to widen the core for effect, docs/painter-knowledge.md §3).
   background.recession:
     default: 0.6
     range: [0, 1]
+    unit: rule weight
     doc: Weight of the rule that makes any background recede (busy and far backgrounds recede fully).
   drama:
     default: 0
     range: [-1, 1]
+    unit: -1 .. +1
     doc: Stronger light-shadow contrast and more broken strokes (a higher-level construct).
     combines: {value_plan.shadow_darkening: 0.15, strokes.opposing: 0.3, colour.intensity: 0.3}
   finish:
     default: 0
     range: [-1, 1]
+    unit: -1 .. +1
     doc: How far the centre of interest's detail reaches, and how finely equal values are told apart.
     combines: {coi.reach: 0.15, edges.equal_below: -0.03}

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from kbpaint.engine import KbpaintError
+from kbpaint.engine.errors import KbpaintError
 
 FORMAT, VERSION = "kbpaint-strokes", 1
 

@@ -27,10 +27,14 @@ from typing import Mapping
 import cv2
 import numpy as np
 
+from kbpaint.engine.annotations import Annotations
+from kbpaint.engine.colour import WARM_AXIS
+
 from .model import Stroke, StrokeList
 from .raster import render
 
-WARM_AXIS = np.array([np.cos(np.deg2rad(60)), np.sin(np.deg2rad(60))], np.float32)  # CIELAB a, b
+#: The annotations whose dominating rules a stroke records: its value, colour, size and edges.
+DRIVEN = ("value_scale", "temperature", "chroma_scale", "detail", "stroke_length", "edge_hardness")
 
 
 @dataclass
@@ -61,7 +65,7 @@ def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float,
                    borrow: np.ndarray | None = None, broad: np.ndarray | None = None) -> np.ndarray:
     """The colours to paint at one brush size: the photo seen at that size, adjusted by the annotations.
 
-    Value: ``painted_value`` seen at that size (else the photo's value times ``value_scale``).
+    Value: ``painted_value`` seen at that size.
     Chroma: times ``chroma_scale``, raised in the core by ``core_emphasis``; hue pushed along
     the warm-cool axis by ``temperature``. ``background_treatment`` then moves the colour
     towards ``broad`` (:func:`broad_colours`, computed here when not given): the background
@@ -71,20 +75,16 @@ def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float,
     """
     s = max(0.5, sigma)
     lab = _lab(cv2.GaussianBlur(rgb, (0, 0), s))
-    if "painted_value" in ann:
-        lab[..., 0] = cv2.GaussianBlur(np.ascontiguousarray(ann["painted_value"], np.float32), (0, 0), s) * 100
-    else:
-        lab[..., 0] = np.clip(lab[..., 0] * ann.get("value_scale", 1.0), 0, 100)
-    chroma = np.asarray(ann.get("chroma_scale", 1.0)) * (1 + plan.core_chroma * np.asarray(ann.get("core_emphasis", 0.0)))
+    lab[..., 0] = cv2.GaussianBlur(np.ascontiguousarray(ann["painted_value"], np.float32), (0, 0), s) * 100
+    chroma = np.asarray(ann["chroma_scale"]) * (1 + plan.core_chroma * np.asarray(ann["core_emphasis"]))
     ab = lab[..., 1:] * chroma[..., None]
-    ab += plan.temperature_shift * np.asarray(ann.get("temperature", 0.0))[..., None] * WARM_AXIS
-    if borrow is not None and "borrowed_colour" in ann:
+    ab += plan.temperature_shift * np.asarray(ann["temperature"])[..., None] * WARM_AXIS
+    if borrow is not None:
         t = plan.borrowing * np.asarray(ann["borrowed_colour"], np.float32)[..., None]
         ab = (1 - t) * ab + t * borrow
     lab[..., 1:] = ab
-    if "background_treatment" in ann:
-        t = plan.recession * np.asarray(ann["background_treatment"], np.float32)[..., None]
-        lab = (1 - t) * lab + t * (broad_colours(rgb, plan) if broad is None else broad)
+    t = plan.recession * np.asarray(ann["background_treatment"], np.float32)[..., None]
+    lab = (1 - t) * lab + t * (broad_colours(rgb, plan) if broad is None else broad)
     return lab
 
 
@@ -94,17 +94,6 @@ def broad_colours(rgb: np.ndarray, plan: BrushPlan) -> np.ndarray:
     broad = _lab(cv2.GaussianBlur(rgb, (0, 0), max(0.5, plan.largest * max(rgb.shape[:2]) / 2)))
     broad[..., 1:] *= 0.6
     return broad
-
-
-def borrowed_ab(rgb: np.ndarray, percepts: Mapping[str, np.ndarray]) -> np.ndarray | None:
-    """The mean a*, b* of the clothing (object code 3), else of the background; None if neither."""
-    obj = percepts.get("object")
-    if obj is None:
-        return None
-    for sel in (np.round(obj) == 3, np.round(obj) == 0):
-        if sel.sum() > 0.01 * sel.size:
-            return _lab(rgb)[sel][:, 1:].mean(axis=0).astype(np.float32)
-    return None
 
 
 def along_planes(orientation: np.ndarray, plane_orientation: np.ndarray, weight: np.ndarray) -> np.ndarray:
@@ -134,37 +123,35 @@ def palette_colour(lab: np.ndarray, choices: np.ndarray, pull: float) -> tuple[n
     return out, k
 
 
-def plan_strokes(rgb: np.ndarray, percepts: Mapping[str, np.ndarray], annotations: Mapping[str, np.ndarray],
-                 *, seed: int = 0, plan: BrushPlan | None = None, palette: list[tuple] | None = None,
-                 mass_palettes: Mapping[int, list[tuple]] | None = None,
-                 drivers: Mapping[str, tuple[np.ndarray, list[str]]] | None = None, progress=None) -> StrokeList:
-    """The stroke list for a working-size photo with its percepts and annotations.
+def plan_strokes(annotations: Annotations, *, seed: int = 0, plan: BrushPlan | None = None,
+                 progress=None) -> StrokeList:
+    """The stroke list for an annotated photo (:class:`~kbpaint.engine.annotations.Annotations`:
+    the working-size photo, the percepts the renderer reads, every annotation, the plan's
+    palettes and which rules dominated each annotation).
 
-    ``palette`` (sRGB triples) is the plan's overall palette, whose index each stroke
-    records; ``mass_palettes`` maps a gross mass (0 shadow, 1 halftone, 2 light) to the
-    palette its strokes draw their hue and chroma from.
+    Each stroke records the index of its colour in the overall palette and the rules
+    that dominated its :data:`DRIVEN` annotations where it starts; its hue and chroma
+    are drawn from its gross mass's palette.
     """
     plan = plan or BrushPlan()
     rng = np.random.default_rng(seed)
+    rgb, percepts = annotations.rgb, annotations.percepts
     h, w = rgb.shape[:2]
     long = max(h, w)
     shape = (h, w)
-    ann = {k: np.broadcast_to(np.asarray(v, np.float32), shape) for k, v in annotations.items()}
+    ann = {k: np.broadcast_to(np.asarray(v, np.float32), shape) for k, v in annotations.values.items()}
+    drivers = {k: annotations.dominant[k] for k in DRIVEN if k in annotations.dominant}
     orient = percepts["orientation"]
-    borrow = borrowed_ab(rgb, percepts)
-    broad = broad_colours(rgb, plan) if "background_treatment" in ann else None
+    borrow = None if annotations.borrow is None else np.asarray(annotations.borrow, np.float32)
+    broad = broad_colours(rgb, plan)
     if plan.follow_planes and "plane_orientation" in percepts and "face_plane" in percepts:
         orient = along_planes(orient, percepts["plane_orientation"], percepts["face_plane"])
     edge = percepts["edge_strength"]
     background = percepts.get("background", np.zeros(shape, np.float32))
-    detail = ann.get("detail", np.full(shape, 0.5, np.float32))
-    length = ann.get("stroke_length", np.full(shape, 0.5, np.float32))
-    opposing = ann.get("opposing_strokes", np.full(shape, 0.1, np.float32))
-    hardness = ann.get("edge_hardness", np.full(shape, 0.5, np.float32))
-    start_pressure = ann.get("start_pressure", np.full(shape, 0.5, np.float32))
-    lift_off = ann.get("lift_off", np.full(shape, 0.3, np.float32))
-    pal_lab = _palette_lab(palette)
-    mass_lab = {m: _palette_lab(p) for m, p in (mass_palettes or {}).items()}
+    detail, length, opposing = ann["detail"], ann["stroke_length"], ann["opposing_strokes"]
+    hardness, start_pressure, lift_off = ann["edge_hardness"], ann["start_pressure"], ann["lift_off"]
+    pal_lab = _palette_lab(annotations.palettes.get("overall"))
+    mass_lab = {m: _palette_lab(annotations.palettes.get(name)) for m, name in enumerate(("shadow", "halftone", "light"))}
     gross = percepts.get("gross_tone")
     masses = gross if gross is not None else np.zeros(shape, np.float32)
 
@@ -305,28 +292,4 @@ def _highlights(rgb, ann, plan: BrushPlan, long, first_id, drivers, rng, broad) 
         out.append(Stroke(first_id + len(out), plan.layers, first_id + len(out), "highlight", nodes,
                           np.array([1.2 * r, 0.6 * r]) / long, np.array([0.9, 0.3]), colour, -1, 0.95,
                           _rules_at(drivers, y, x) if drivers else []))
-    return out
-
-
-def dominant_rules(firing: Mapping[str, np.ndarray], concludes: Mapping[str, set[str]],
-                   names: list[str]) -> dict[str, tuple[np.ndarray, list[str]]]:
-    """For each annotation in ``names``, the index of the rule with the highest activation at each
-    pixel (-1 where none fires) and the list of those rules' ids."""
-    out = {}
-    for name in names:
-        ids = [rid for rid, outs in concludes.items() if name in outs]
-        if not ids:
-            continue
-        best = None
-        index = None
-        for i, rid in enumerate(ids):
-            a = np.asarray(firing[rid], np.float32)
-            if best is None:
-                best = a.copy()
-                index = np.where(a > 0, 0, -1).astype(np.int16)
-            else:
-                better = a > best
-                index[better] = i
-                np.maximum(best, a, out=best)
-        out[name] = (index, ids)
     return out

@@ -13,16 +13,10 @@ import random
 import numpy as np
 import skia
 
+from .geometry import directions
 from .model import Stroke, StrokeList
 
 BRISTLES = 4
-
-
-def _directions(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Unit tangents and unit normals at the nodes."""
-    d = np.gradient(pts, axis=0)
-    d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-9)
-    return d, np.stack([-d[:, 1], d[:, 0]], axis=1)
 
 
 def _outline(pts: np.ndarray, widths: np.ndarray, d: np.ndarray, unit_normal: np.ndarray) -> skia.Path:
@@ -94,7 +88,7 @@ def frames(strokes: StrokeList, long_side: int, count: int = 30):
 def _draw(c: skia.Canvas, s: Stroke, scale: float, body: skia.Paint, streak: skia.Paint, texture: bool) -> None:
     pts = s.nodes * scale
     widths = np.maximum(s.widths * scale, 0.6)
-    d, nrm = _directions(pts)
+    d, nrm = directions(pts)
     body.setColor4f(_colour(s.colour, s.opacity))
     c.drawPath(_outline(pts, widths, d, nrm), body)
     if not texture or s.brush == "highlight" or widths.max() < 3:

@@ -5,6 +5,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from .geometry import directions
 from .model import StrokeList
 
 
@@ -13,15 +14,18 @@ def _hex(rgb) -> str:
 
 
 def _outline_d(pts: np.ndarray, widths: np.ndarray) -> str:
-    d = np.gradient(pts, axis=0)
-    d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-9)
-    nrm = np.stack([-d[:, 1], d[:, 0]], axis=1) * (widths[:, None] / 2)
+    """The stroke's outline: along one side, a round cap bulging forward past the last node,
+    back along the other side, a round cap bulging backward past the first node. The caps
+    turn from the +normal side to the -normal side, against SVG's positive angle direction
+    (sweep flag 0)."""
+    _, unit = directions(pts)
+    nrm = unit * (widths[:, None] / 2)
     left, right = pts + nrm, pts - nrm
     f = lambda p: f"{p[0]:.2f},{p[1]:.2f}"  # noqa: E731
     parts = [f"M{f(left[0])}"] + [f"L{f(p)}" for p in left[1:]]
-    parts.append(f"A{widths[-1] / 2:.2f},{widths[-1] / 2:.2f} 0 0 1 {f(right[-1])}")
+    parts.append(f"A{widths[-1] / 2:.2f},{widths[-1] / 2:.2f} 0 0 0 {f(right[-1])}")
     parts += [f"L{f(p)}" for p in right[::-1][1:]]
-    parts.append(f"A{widths[0] / 2:.2f},{widths[0] / 2:.2f} 0 0 1 {f(left[0])}Z")
+    parts.append(f"A{widths[0] / 2:.2f},{widths[0] / 2:.2f} 0 0 0 {f(left[0])}Z")
     return "".join(parts)
 
 

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from kbpaint.engine import KbpaintError
+from kbpaint.engine.errors import KbpaintError
 from kbpaint.engine.files import write_atomic
 
 from .model import StrokeList

@@ -10,7 +10,7 @@ from kbpaint.cli.main import main
 from kbpaint.engine import KbpaintError
 from kbpaint.engine.perception import face_mesh, planes
 from kbpaint.engine.perception.analysis import Options, analyze
-from kbpaint.engine.perception.objects import Face
+from kbpaint.engine.perception.face import Face
 from kbpaint.engine.perception.photo import Photo, read_photo
 from kbpaint.renderer.planner import along_planes
 

@@ -1,6 +1,8 @@
 """The shipped knowledge does what its rules say, on synthetic percepts and on real photos."""
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 from skimage import data
@@ -10,7 +12,7 @@ from kbpaint.engine import load_knowledge, shipped_knowledge
 from kbpaint.engine.perception.analysis import analyze
 from kbpaint.engine.perception.photo import Photo
 
-from conftest import SHARED_PHOTOS
+from conftest import FIXTURES, SHARED_PHOTOS
 
 N = 64
 STYLES = ["realist", "impressionistic", "expressionistic", "alla-prima", "low-key"]
@@ -141,14 +143,16 @@ def test_on_the_astronaut_detail_is_highest_at_the_face(kb, astronaut):
 def test_painted_values_have_one_unequal_dominant_on_the_astronaut(kb, astronaut):
     """One of dark / middle / light covers at least 70% (value_plan.dominance) of the painted
     values, so the other two together cover less than half of it; values fall on nine steps."""
-    from kbpaint.engine.painted import annotate, shares
+    from kbpaint.engine.annotations import annotate
+    from kbpaint.engine.painted import shares
 
-    ann, report = annotate(kb.infer(astronaut.percepts).outputs, astronaut.percepts, astronaut.plan, kb.parameters)
-    got = shares(ann["painted_value"], tuple(astronaut.plan["value_plan"]["thresholds"]))
+    ann = annotate(astronaut, kb.infer(astronaut.percepts))
+    report = ann.meta["value_plan"]
+    got = shares(ann.values["painted_value"], tuple(astronaut.plan["value_plan"]["thresholds"]))
     top = max(got.values())
     assert top >= 0.7 and sum(got.values()) - top < 0.5 * top
-    assert got == pytest.approx(report.after, abs=1e-6) and report.dominant == max(got, key=got.get)
-    assert np.unique(ann["painted_value"]).size <= 9
+    assert got == pytest.approx(report["shares_after"], abs=1e-6) and report["dominant"] == max(got, key=got.get)
+    assert np.unique(ann.values["painted_value"]).size <= 9
 
 
 @pytest.mark.parametrize("style", STYLES)
@@ -207,13 +211,14 @@ def test_every_output_is_documented_in_annotations_md(kb):
 
 
 def test_low_key_lowers_the_dominant_painted_value(kb, astronaut):
-    from kbpaint.engine.painted import annotate
+    from kbpaint.engine.annotations import annotate
 
     low = load_knowledge([shipped_knowledge()], style="low-key")
-    base, b = annotate(kb.infer(astronaut.percepts).outputs, astronaut.percepts, astronaut.plan, kb.parameters)
-    dark, d = annotate(low.infer(astronaut.percepts).outputs, astronaut.percepts, astronaut.plan, low.parameters)
-    assert d.dominant == "dark" and d.after["dark"] >= 0.7
-    assert np.median(dark["painted_value"]) < np.median(base["painted_value"]) - 0.2
+    base = annotate(astronaut, kb.infer(astronaut.percepts))
+    dark = annotate(astronaut, low.infer(astronaut.percepts))
+    d = dark.meta["value_plan"]
+    assert d["dominant"] == "dark" and d["shares_after"]["dark"] >= 0.7
+    assert np.median(dark.values["painted_value"]) < np.median(base.values["painted_value"]) - 0.2
 
 
 def test_the_dominants_complement_is_greyed_except_as_an_accent_at_the_centre(kb):
@@ -231,7 +236,7 @@ def test_hue_offset_uses_munsell_like_complements():
 
     red, yellow = (0.8, 0.1, 0.15), (0.9, 0.85, 0.1)
     blue_green, green, purple_blue, violet = (0.0, 0.55, 0.5), (0.1, 0.6, 0.1), (0.35, 0.3, 0.8), (0.5, 0.2, 0.8)
-    hue = colour(np.array([[blue_green, green, purple_blue, violet]], np.float32))[1]
+    hue = colour(np.array([[blue_green, green, purple_blue, violet]], np.float32), saturation=30)[1]
     from_red, from_yellow = hue_offset(hue, red)[0], hue_offset(hue, yellow)[0]
     assert from_red[0] > from_red[1] + 0.2 and from_red[0] > 0.8
     assert from_yellow[2] > from_yellow[3] and from_yellow[2] > 0.85
@@ -244,19 +249,20 @@ SHARED = ["side-lit-shadowed-cheek.jpg", "warm-key-light-dark-background.jpg", "
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 @pytest.mark.parametrize("name", SHARED)
 def test_on_shared_photos_shadows_take_the_opposite_temperature_and_one_value_dominates(kb, name):
-    from kbpaint.engine.painted import annotate, shares
+    from kbpaint.engine.annotations import annotate
+    from kbpaint.engine.painted import shares
     from kbpaint.engine.perception.photo import read_photo
 
     a = analyze(read_photo(SHARED_PHOTOS / name))
-    out = kb.infer(a.percepts).outputs
+    result = kb.infer(a.percepts)
+    out = result.outputs
     skin = a.percepts["skin"] > 0.5
     lit = skin & (a.percepts["tone_light"] > 0.7)
     dark = skin & (a.percepts["tone_shadow"] > 0.7)
     sign = {"warm": 1, "cool": -1, "neutral": 0}[a.plan["colour"]["light_temperature"]]
     if sign and lit.sum() > 100 and dark.sum() > 100:
         assert sign * (out["temperature"][lit].mean() - out["temperature"][dark].mean()) > 0.3
-    ann, _ = annotate(out, a.percepts, a.plan, kb.parameters)
-    got = shares(ann["painted_value"], tuple(a.plan["value_plan"]["thresholds"]))
+    got = shares(annotate(a, result).values["painted_value"], tuple(a.plan["value_plan"]["thresholds"]))
     top = max(got.values())
     assert sum(got.values()) - top < 0.5 * top
     assert out["detail"][skin].mean() > out["detail"][~skin].mean()  # detail at the sitter, not around
@@ -289,3 +295,18 @@ def test_on_the_side_lit_photo_the_rules_fire_where_a_painter_would_expect(kb):
     assert abs(xs.mean() / ww - coi["x"]) < 0.1 and abs(ys.mean() / hh - coi["y"]) < 0.15
     back = a.percepts["background"] > 0.5
     assert inf.firing["background-recedes"][back].mean() > 0.5 > inf.firing["background-recedes"][~back].mean()
+
+
+def test_every_rule_source_names_a_section_of_the_painters_knowledge_and_every_fact_is_stated(kb):
+    doc = (FIXTURES.parents[1] / "docs" / "painter-knowledge.md").read_text()
+    sections = {}
+    for part in doc.split("\n## ")[1:]:
+        head, _, body = part.partition("\n")
+        sections[head.split()[0]] = body
+    for rule in kb.knowledge.rules:
+        refs = re.findall(r"docs/painter-knowledge\.md ((?:§\d+(?:, )?)+)", rule.source or "")
+        assert refs, f"{rule.id}: source {rule.source!r} names no section of docs/painter-knowledge.md"
+        for ref in refs[0].split(", "):
+            assert ref in sections, f"{rule.id}: {ref} is not a section of docs/painter-knowledge.md"
+    for fact in kb.knowledge.facts.values():
+        assert f"- {fact.text} (`{fact.id}`)" in sections[fact.section], fact.id

@@ -21,7 +21,7 @@ def test_example_loads_as_written():
     assert k.variables["value"].terms["dark"].params == (0, 0, 0.25, 0.45)
     assert k.variables["coi_distance"].terms["near"].function == "zmf"
     r1, r2 = kb.rules
-    assert (r1.id, r1.source, r1.weight) == ("sharp-at-centre", "KNOWLEDGE.md §6", 1.0)
+    assert (r1.id, r1.source, r1.weight) == ("sharp-at-centre", "docs/painter-knowledge.md §6", 1.0)
     assert r1.text == "if coi_distance is near and value is not mid then edge_hardness is hard"
     assert r2.weight == 0.8 and r2.why.startswith("Away from")
     assert k.blocks["edges"].operators == {"and": "min", "or": "max", "implication": "min", "aggregation": "max"}

@@ -134,10 +134,11 @@ def test_clumping_correction_stretches_without_detail_in_both():
     rng = np.random.default_rng(0)
     v = np.clip(np.concatenate([rng.normal(0.08, 0.03, 5000), rng.normal(0.92, 0.03, 5000)]), 0, 1)
     img = v.reshape(100, 100).astype(np.float32)
-    out = tone.correct_clumping(img, strength=0.5)
+    side = dict(detail_side="darks", detail_scale=0.01, darks_below=0.3, lights_above=0.7)
+    out = tone.correct_clumping(img, strength=0.5, **side)
     assert np.mean((out > 0.25) & (out < 0.75)) > np.mean((img > 0.25) & (img < 0.75))
     with pytest.raises(ValueError):
-        tone.correct_clumping(img, strength=2)
+        tone.correct_clumping(img, strength=2, **side)
 
 
 def test_plan_round_trip_moves_the_masses(tmp_path, astronaut):
@@ -164,10 +165,10 @@ def test_coi_points_and_mattes(tmp_path):
     matte = np.zeros((100, 200), np.uint8)
     matte[40:60, 140:160] = 255
     cv2.imwrite(str(tmp_path / "m.png"), matte)
-    c = coi.from_matte(tmp_path / "m.png", (100, 200), (50, 100))
+    c = coi.from_matte(tmp_path / "m.png", (100, 200), (50, 100), falloff=0.25)
     assert c.how == "matte" and abs(c.point[0] - 75) < 2 and abs(c.point[1] - 25) < 2
     with pytest.raises(KbpaintError, match="matte is 200x100"):
-        coi.from_matte(tmp_path / "m.png", (100, 300), (50, 100))
+        coi.from_matte(tmp_path / "m.png", (100, 300), (50, 100), falloff=0.25)
 
 
 def test_analyze_command_writes_maps_and_percepts(tmp_path, capsys):

@@ -13,7 +13,8 @@ from skimage import data
 from kbpaint.cli.main import main
 from kbpaint.engine import KbpaintError
 from kbpaint.renderer.model import StrokeList
-from kbpaint.renderer.planner import plan_strokes
+from kbpaint.engine.annotations import Annotations
+from kbpaint.renderer.planner import plan_strokes as plan
 from kbpaint.renderer.raster import render
 
 
@@ -25,6 +26,11 @@ def _fields(h=240, w=320):  # big enough that no brush hits the 1.5 px floor
                 "background": (xx > 0.8 * w).astype(np.float32)}
     ann = {"detail": (1 - xx / w).astype(np.float32), "stroke_length": np.full((h, w), 0.8, np.float32)}
     return rgb, percepts, ann
+
+
+def plan_strokes(rgb, percepts, values, **kw):
+    """The planner on annotations made by hand: the rest of the contract at its defaults."""
+    return plan(Annotations.of(rgb, values, percepts), **kw)
 
 
 def test_same_seed_same_strokes_other_seed_other_strokes():

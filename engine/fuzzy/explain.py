@@ -3,6 +3,8 @@
 A rule *fired* at a sample when its activation exceeds :data:`FIRED` (default 0.1);
 its share, mean and location are taken over those samples. Both functions return
 plain dicts (ready for JSON); :func:`summary_text` and :func:`trace_text` print them.
+Whoever ran the inference may add sections of its own to a summary under ``context``
+(a list of ``{"name", "lines", ...}``), printed after the rules and outputs.
 """
 from __future__ import annotations
 
@@ -10,7 +12,7 @@ import numpy as np
 
 from .compiled import membership
 from .defuzzify import reduce_contributions
-from .knowledge_base import Inference
+from .knowledge_base import Inference, dominant_rules
 
 FIRED = 0.1
 
@@ -61,6 +63,7 @@ def trace(inf: Inference, index: tuple[int, ...]) -> dict:
         inputs.append({"name": var.name, "value": value,
                        "memberships": {t: float(membership(var, t, x[var.name])[0]) for t in var.terms}})
     acts = [float(comp.strength(i, x)[0]) for i in range(len(comp.rules))]
+    top = dominant_rules(comp, lambda r: np.array([acts[r]]))
     rules = [{"id": r.id, "block": r.block, "text": r.text, "source": r.source, "weight": r.weight,
               "activation": acts[i], "why": r.why} for i, r in enumerate(comp.rules)]
     outputs = []
@@ -70,11 +73,10 @@ def trace(inf: Inference, index: tuple[int, ...]) -> dict:
         levels = {}
         for act, s, _ in entries:
             levels[plan.shapes[s].label] = max(levels.get(plan.shapes[s].label, 0.0), float(act[0]))
-        top = max(contrib, key=lambda c: c[2]) if contrib else None
         outputs.append({"name": name, "value": float(inf.outputs[name].ravel()[flat]),
                         "defuzzify": plan.method, "aggregation": plan.aggregation, "term_levels": levels,
                         "fired": any(a > 0 for _, _, a in contrib),
-                        "dominating_rule": top[0] if top and top[2] > 0 else None})
+                        "dominating_rule": top[name].at(0) if name in top else None})
     at = {"x": int(index[1]), "y": int(index[0])} if len(index) == 2 else {"index": [int(i) for i in index]}
     return {"at": at, "inputs": inputs, "rules": rules, "outputs": outputs}
 
@@ -104,15 +106,8 @@ def summary_text(s: dict) -> str:
             lines.append(f"    {lo:7.3f} .. {hi:7.3f} {'#' * int(round(30 * count / peak)):<30} {count:,}")
     for c in s["clipped_inputs"]:
         lines.append(f"input {c['name']}: {c['below']:,} samples clipped up to its range, {c['above']:,} down")
-    if "value_plan" in s:
-        lines += ["", f"painted value (image-wide): {s['value_plan']['text']}"]
-    if "perception" in s:
-        face = s["perception"].get("face") or {}
-        if face:
-            planes = "no facial planes" if face["planes"] == "none" else f"planes from the {face['planes']}"
-            lines += ["", f"faces ({face['backend']}): {face['found']} found; {planes}; "
-                          f"light direction {face['light_direction']} (fit R² {face['light_fit']})"]
-        lines += [f"note: {n}" for n in s["perception"]["notes"]]
+    for section in s.get("context", []):
+        lines += [""] + section["lines"]
     return "\n".join(lines)
 
 

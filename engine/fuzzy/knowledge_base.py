@@ -1,4 +1,4 @@
-"""The public face of the fuzzy core: load a knowledge base, infer on arrays of percepts.
+"""The fuzzy core's public API: load a knowledge base, infer on arrays of percepts.
 
 >>> kb = load_knowledge([shipped_knowledge()])
 >>> result = kb.infer({"value": value_image, "coi_distance": distance_image})
@@ -11,6 +11,7 @@ import os
 from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 from queue import Empty
@@ -32,14 +33,31 @@ FORK_FROM = 250_000
 
 
 def _can_fork() -> bool:
+    """Forked workers are possible: the platform forks, and this process is no daemon (a
+    ``multiprocessing.Pool`` worker, say, which may not have children)."""
     import multiprocessing as mp
 
-    return "fork" in mp.get_all_start_methods()
+    return "fork" in mp.get_all_start_methods() and not mp.current_process().daemon
 
 
 def shipped_knowledge() -> Path:
     """The directory of the knowledge base that ships with kbpaint."""
     return Path(str(resources.files("kbpaint.knowledge")))
+
+
+@lru_cache(maxsize=1)
+def _shipped() -> "KnowledgeBase":
+    return load_knowledge([shipped_knowledge()])
+
+
+def shipped_parameters() -> dict[str, float]:
+    """The shipped knowledge's parameter values, loaded once per process."""
+    return _shipped().parameters
+
+
+def shipped_outputs() -> dict[str, tuple[float, tuple[float, float]]]:
+    """The shipped knowledge's outputs (the annotations contract): name -> (default, range)."""
+    return {v.name: (v.default, v.range) for v in _shipped().outputs}
 
 
 def _read(paths, style, params) -> tuple[Knowledge, ProblemLog, Compiled | None]:
@@ -120,6 +138,11 @@ class KnowledgeBase:
         self.compiled = compiled
         self.warnings = warnings
 
+    def __repr__(self) -> str:
+        style = f", style {self.knowledge.style}" if self.knowledge.style else ""
+        return (f"<KnowledgeBase: {len(self.rules)} rules, {len(self.inputs)} inputs, {len(self.outputs)} outputs, "
+                f"{len(self.knowledge.parameters)} parameters{style}>")
+
     @property
     def rules(self) -> list[Rule]:
         """The enabled rules, in evaluation order."""
@@ -143,6 +166,9 @@ class KnowledgeBase:
 
         Inputs outside a variable's range are clipped and counted; a NaN is an error.
         Where no rule fires an output takes its ``default`` (counted in ``unfired``).
+        ``workers`` (default: the cores) share large inputs among forked processes, or
+        among threads where forking is impossible (inside a daemonic process such as a
+        ``multiprocessing.Pool`` worker); the numbers do not depend on it.
         """
         x, shape, reports = self._inputs(percepts)
         n = int(np.prod(shape)) if shape else 1
@@ -281,6 +307,43 @@ class KnowledgeBase:
         return values, fired
 
 
+@dataclass(frozen=True)
+class DominantRules:
+    """For one output: at each sample the index into ``ids`` of the rule with the highest
+    activation among those concluding it (the first of equals), -1 where none fires."""
+
+    index: np.ndarray
+    ids: list[str]
+
+    def at(self, flat: int) -> str | None:
+        i = int(self.index.ravel()[flat])
+        return self.ids[i] if i >= 0 else None
+
+
+def dominant_rules(compiled: Compiled, strength, names=None) -> dict[str, DominantRules]:
+    """:class:`DominantRules` of each output in ``names`` (default: all), each rule's
+    activation computed once by ``strength(rule_index)``, so the memory held is one
+    activation and a best-so-far per output, not every rule's map."""
+    names = list(compiled.outputs) if names is None else [n for n in names if n in compiled.outputs]
+    ids = {n: list(dict.fromkeys(r for r, _, _ in compiled.outputs[n].contributions)) for n in names}
+    best: dict[str, np.ndarray] = {}
+    index: dict[str, np.ndarray] = {}
+    for r in sorted({r for rules in ids.values() for r in rules}):
+        a = np.asarray(strength(r), np.float32)
+        for n in names:
+            if r not in ids[n]:
+                continue
+            k = ids[n].index(r)
+            if n not in best:
+                best[n] = a.copy()
+                index[n] = np.where(a > 0, k, -1).astype(np.int16)
+            else:
+                better = a > best[n]
+                index[n][better] = k
+                np.maximum(best[n], a, out=best[n])
+    return {n: DominantRules(index[n], [compiled.rules[r].id for r in ids[n]]) for n in names if n in index}
+
+
 class Firing(Mapping):
     """Rule id -> activation array, computed on access from the percepts given to ``infer``
     (each access recomputes it; so leave those arrays unchanged while you use the result)."""
@@ -321,4 +384,15 @@ class Inference:
 
     def __post_init__(self):
         self.firing = Firing(self)
+
+    def __repr__(self) -> str:
+        return (f"<Inference of {len(self.knowledge_base.rules)} rules on {self.shape}: "
+                f"outputs {', '.join(self.outputs)}>")
+
+    def dominant_rules(self, names=None) -> dict[str, DominantRules]:
+        """Per output (default: every output), which rule dominated it at each sample,
+        as :class:`DominantRules` in the percepts' shape."""
+        comp = self.knowledge_base.compiled
+        out = dominant_rules(comp, lambda r: comp.strength(r, self.inputs), names)
+        return {n: DominantRules(d.index.reshape(self.shape), d.ids) for n, d in out.items()}
 

@@ -172,7 +172,8 @@ class Reader:
             self.log.error(f"parameter '{name}' is already defined at {first}", src.at(key=True))
             return
         rng = tuple(float(v) for v in spec["range"]) if "range" in spec else None
-        param = Parameter(name, float(spec["default"]), src, rng, dict(spec.get("combines", {})), spec.get("doc"))
+        param = Parameter(name, float(spec["default"]), src, rng, dict(spec.get("combines", {})), spec.get("doc"),
+                          spec.get("unit"))
         if rng and not rng[0] <= param.default <= rng[1]:
             self.log.error(f"default {param.default:g} of '{name}' lies off its range [{rng[0]:g}, {rng[1]:g}]",
                            src.at("default"))

@@ -42,7 +42,7 @@ class Term:
     name: str
     function: str
     raw: list[Number]
-    src: Src
+    src: Src = field(repr=False)
     doc: str | None = None
     params: tuple[float, ...] = ()
 
@@ -53,7 +53,7 @@ class Variable:
     kind: str
     range: tuple[float, float]
     terms: dict[str, Term]
-    src: Src
+    src: Src = field(repr=False)
     resolution: int | None = None
     defuzzify: str | None = None
     raw_default: Number | None = None
@@ -69,10 +69,16 @@ class Variable:
 class Parameter:
     name: str
     default: float
-    src: Src
+    src: Src = field(repr=False)
     range: tuple[float, float] | None = None
     combines: dict[str, float] = field(default_factory=dict)
     doc: str | None = None
+    unit: str | None = None
+
+    @property
+    def group(self) -> str:
+        """The part of the name before its last dot (``brush`` of ``brush.largest``), or '' for a top-level one."""
+        return self.name.rpartition(".")[0]
 
 
 @dataclass
@@ -81,7 +87,7 @@ class Rule:
     block: str
     antecedent: Expr
     consequents: list[Clause]
-    src: Src
+    src: Src = field(repr=False)
     text_key: str              # 'rule' or 'if' (where the antecedent text is)
     then_key: str              # 'rule' or 'then' (where the consequent text is)
     raw_weight: Number = 1.0
@@ -102,20 +108,20 @@ class Block:
     name: str
     operators: dict[str, str]
     rules: list[Rule]
-    src: Src
+    src: Src = field(repr=False)
     doc: str | None = None
 
 
 @dataclass
 class Fact:
-    """A domain fact (KNOWLEDGE.md), with the rules that encode it or the reason none does."""
+    """A domain fact (docs/painter-knowledge.md), with the rules that encode it or the reason none does."""
 
     id: str
     section: str
     text: str
     rules: list[str]
     reason: str | None
-    src: Src
+    src: Src = field(repr=False)
 
 
 @dataclass
@@ -144,6 +150,10 @@ class Knowledge:
     broken_terms: set[tuple[str, str]] = field(default_factory=set)
     failed_rules: int = 0
     values: dict[str, float] = field(default_factory=dict)
+
+    def __repr__(self) -> str:
+        return (f"<Knowledge: {len(self.files)} files, {len(self.variables)} variables, {len(self.rules)} rules, "
+                f"{len(self.parameters)} parameters>")
 
     @property
     def rules(self) -> list[Rule]:

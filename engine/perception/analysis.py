@@ -12,6 +12,8 @@ from . import features, objects, planes, tone
 from ..errors import KbpaintError
 from .photo import Photo, working_copy
 from .plan import hex_rgb, make_plan
+from .settings import Perception
+from .settings import shipped as shipped_settings
 
 #: The percepts, with their ranges (the knowledge's input variables name these).
 PERCEPTS = {
@@ -54,18 +56,27 @@ PERCEPTS = {
 
 @dataclass
 class Options:
+    """How to run perception (not what a painter sees: that is :class:`.settings.Perception`)."""
+
     long_side: int = 1024          # working resolution for analysis
-    mass_size: float = 0.03        # squint: mass size as a fraction of the long side
-    fine_size: float = 0.008       # scale of the fine values
-    clumping: float = 0.3          # value-clumping correction strength, 0 off
-    detail_side: str = "darks"     # recover detail in the darks or the lights, never both
     face_index: int = 0
     faces: str = "auto"            # face backend: opencv, mesh (optional extra) or auto (mesh when installed)
     seed: int = 0
 
 
+BUNDLE, BUNDLE_VERSION = "kbpaint-percepts", 1
+PHOTO = "__photo__"  # the bundle's working-size photo; every other array is a percept, by its name
+
+
 @dataclass
 class Analysis:
+    """Perception's output: the working-size photo, the percepts, the plan, and what was found.
+
+    Saved and read back as a percepts bundle (:meth:`save`, :meth:`load`); ``faces`` are
+    :class:`~.face.Face` objects after :func:`analyze` and their plain description
+    (:meth:`~.face.Face.describe`) after :meth:`load`; ``planes`` is not saved.
+    """
+
     rgb: np.ndarray                                  # working copy, float32 sRGB
     percepts: dict[str, np.ndarray]
     plan: dict
@@ -73,6 +84,64 @@ class Analysis:
     notes: list[str] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
     planes: planes.FacePlanes | None = None
+    parameters: dict[str, float] = field(default_factory=dict)   # the perception.* values used
+    source: str = ""
+
+    def __repr__(self) -> str:
+        h, w = self.rgb.shape[:2]
+        face = self.plan.get("face", {})
+        return (f"<Analysis of {self.source or 'a photo'}: {w}x{h}, {len(self.percepts)} percepts, "
+                f"{face.get('found', len(self.faces))} face(s), key {self.plan['value_plan']['key']}>")
+
+    def _repr_png_(self) -> bytes:
+        from ..files import png_bytes
+
+        return png_bytes(np.round(np.clip(self.rgb, 0, 1) * 255).astype(np.uint8))
+
+    def map(self, name: str):
+        """One percept as a :class:`~kbpaint.engine.files.Picture` (viridis over its range from
+        :data:`PERCEPTS`, else its own min..max) that a notebook shows."""
+        from ..files import Picture, colour_map
+
+        if name not in self.percepts:
+            raise KbpaintError(f"no percept '{name}'", hint="one of: " + ", ".join(sorted(self.percepts)))
+        v = self.percepts[name]
+        lo, hi = PERCEPTS[name][0] if name in PERCEPTS else (float(v.min()), float(v.max()))
+        return Picture(colour_map((v - lo) / max(hi - lo, 1e-9)), name)
+
+    def describe(self) -> list[str]:
+        """What perception found, as lines for a report: faces, planes, light, notes."""
+        face = self.plan.get("face") or {}
+        lines = []
+        if face:
+            where = "no facial planes" if face["planes"] == "none" else f"planes from the {face['planes']}"
+            lines.append(f"faces ({face['backend']}): {face['found']} found; {where}; "
+                         f"light direction {face['light_direction']} (fit R² {face['light_fit']})")
+        return lines + [f"note: {n}" for n in self.notes]
+
+    def save(self, path) -> None:
+        """Write the percepts bundle: one ``.npz`` whose arrays are the percepts by name (so
+        ``numpy.load`` reads them as before), the working-size photo as ``__photo__``, and the
+        plan, faces, notes and perception parameters as JSON in ``__meta__``."""
+        from ..files import save_bundle
+
+        faces = [f.describe() if hasattr(f, "describe") else f for f in self.faces]
+        save_bundle(path, BUNDLE, BUNDLE_VERSION,
+                    {PHOTO: self.rgb.astype(np.float32), **self.percepts},
+                    {"plan": self.plan, "faces": faces, "notes": self.notes, "parameters": self.parameters,
+                     "source": self.source, "timings": {k: round(v, 3) for k, v in self.timings.items()}})
+
+    @classmethod
+    def load(cls, path) -> "Analysis":
+        """Read a percepts bundle written by :meth:`save` (a clear error for any other file)."""
+        from ..files import load_bundle
+
+        arrays, meta = load_bundle(path, BUNDLE, BUNDLE_VERSION, what="a percepts bundle")
+        if PHOTO not in arrays:
+            raise KbpaintError(f"{path}: the percepts bundle has no photo")
+        photo = arrays.pop(PHOTO)
+        return cls(photo, arrays, meta["plan"], meta.get("faces", []), meta.get("notes", []),
+                   meta.get("timings", {}), None, meta.get("parameters", {}), meta.get("source", ""))
 
 
 def face_backend(name: str) -> str:
@@ -88,17 +157,20 @@ def face_backend(name: str) -> str:
     return name
 
 
-def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndarray | None = None,
-            coi: coi_mod.CentreOfInterest | Callable | str | None = None, overrides: dict | None = None,
-            progress: Callable[[str, float], None] | None = None) -> Analysis:
+def analyze(photo: Photo, *, options: Options | None = None, settings: Perception | None = None,
+            object_map: np.ndarray | None = None, coi: coi_mod.CentreOfInterest | Callable | str | None = None,
+            overrides: dict | None = None, progress: Callable[[str, float], None] | None = None) -> Analysis:
     """Run perception on a photo.
 
-    ``object_map`` is a hand-made map at the photo's size (see :mod:`.objects`), else one
-    is computed. ``coi`` is ``'auto'`` / ``'eyes'`` / ``'mouth'`` / None (automatic), or a
-    callable taking the working shape and returning a :class:`CentreOfInterest`.
-    ``overrides`` holds the editable parts of a plan file (see :func:`.plan.read_plan`).
+    ``settings`` are the knowledge's ``perception.*`` parameters (the shipped ones when
+    None). ``object_map`` is a hand-made map at the photo's size (see :mod:`.objects`),
+    else one is computed. ``coi`` is ``'auto'`` / ``'eyes'`` / ``'mouth'`` / None
+    (automatic), or a callable taking the working shape and the importance fall-off and
+    returning a :class:`CentreOfInterest`. ``overrides`` holds the editable parts of a
+    plan file (see :func:`.plan.read_plan`).
     """
     opt = options or Options()
+    st = settings or shipped_settings()
     if opt.face_index < 0:
         raise KbpaintError(f"--face {opt.face_index}: faces are numbered from 0, largest first")
     overrides = overrides or {}
@@ -139,20 +211,21 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
     skin = np.isin(objs, (objects.SKIN, objects.EYES, objects.LIPS))
 
     value = tone.lightness(rgb)
-    if opt.clumping > 0:
-        value = tone.correct_clumping(value, strength=opt.clumping, detail_side=opt.detail_side, mask=figure)
-    squinted = tone.squint(value, opt.mass_size)
-    vp = tone.value_plan(squinted, figure, thresholds=overrides.get("thresholds"),
+    if st.clumping > 0:
+        value = tone.correct_clumping(value, strength=st.clumping, detail_side=st.detail_side,
+                                      detail_scale=st.detail_scale, darks_below=st.detail_darks_below,
+                                      lights_above=st.detail_lights_above, mask=figure)
+    squinted = tone.squint(value, st.mass_size)
+    vp = tone.value_plan(squinted, figure, key_bounds=(st.key_low, st.key_high), thresholds=overrides.get("thresholds"),
                          painted_range=overrides.get("painted_range", (0.0, 1.0)))
-    gross = tone.gross_masses(squinted, vp, mass_size=opt.mass_size)
-    fine_v = tone.squint(value, opt.fine_size)
+    gross = tone.gross_masses(squinted, vp, mass_size=st.mass_size)
+    fine_v = tone.squint(value, st.fine_size)
     fine_map = tone.fine_values(fine_v, gross)
-    chroma, hue, temperature = features.colour(rgb)
-    tones = tone.tone_types(value, squinted, chroma, vp, mass_size=opt.mass_size,
-                            surface=skin.astype(np.float32) if skin.any() else None)
+    chroma, hue, temperature = features.colour(rgb, saturation=st.chroma_saturation)
+    tones = tone.tone_types(value, squinted, chroma, vp, st, surface=skin.astype(np.float32) if skin.any() else None)
     step("tone")
 
-    c = _centre(coi, rgb, shape, face)
+    c = _centre(coi, rgb, shape, face, st.importance_falloff)
     if c.how == "saliency" and faces:
         notes.append("centre of interest from saliency")
     step("centre of interest")
@@ -172,12 +245,12 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
         "object": objs.astype(np.float32), "skin": skin.astype(np.float32),
         "background": (~figure).astype(np.float32),
         "coi_distance": c.distance, "importance": c.importance,
-        "contrast": features.local_contrast(value, opt.mass_size),
+        "contrast": features.local_contrast(value, st.mass_size),
         "edge_strength": strength, "edge_value_difference": diff,
         "orientation": orientation, "coherence": coherence,
         "chroma": chroma, "temperature": temperature,
-        "form_turn": features.form_turn(squinted, vp.thresholds, opt.mass_size),
-        "busyness": features.busyness(value, ~figure, opt.mass_size),
+        "form_turn": features.form_turn(squinted, vp.thresholds, st.mass_size),
+        "busyness": features.busyness(value, ~figure, st.mass_size),
         **planes.percepts(face_planes, light),
     }
     percepts = {k: np.ascontiguousarray(v, dtype=np.float32) for k, v in percepts.items()}
@@ -189,7 +262,7 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
     coi_info = {"x": round(c.point[0] / max(shape[1] - 1, 1), 4), "y": round(c.point[1] / max(shape[0] - 1, 1), 4),
                 "how": c.how}
     plan = make_plan(vp, rgb, gross, figure, skin if skin.any() else figure, temperature, tones, squinted,
-                     photo.greyscale, coi_info, notes, seed=opt.seed)
+                     photo.greyscale, coi_info, notes, st, seed=opt.seed)
     plan["face"] = face_info
     if "light_temperature" in overrides:
         lt = overrides["light_temperature"]
@@ -205,16 +278,16 @@ def analyze(photo: Photo, *, options: Options | None = None, object_map: np.ndar
     percepts["light_warmth"] = np.full(shape, warmth, np.float32)
     percepts["key"] = np.full(shape, {"low": 0.0, "middle": 0.5, "high": 1.0}[vp.key], np.float32)
     step("plan")
-    return Analysis(rgb, percepts, plan, faces, notes, timings, face_planes)
+    return Analysis(rgb, percepts, plan, faces, notes, timings, face_planes, st.as_parameters(), photo.source)
 
 
-def _centre(spec, rgb, shape, face) -> coi_mod.CentreOfInterest:
+def _centre(spec, rgb, shape, face, falloff: float) -> coi_mod.CentreOfInterest:
     if callable(spec):
-        return spec(shape)
+        return spec(shape, falloff)
     if isinstance(spec, coi_mod.CentreOfInterest):
         return spec
     if face is not None and spec in (None, "auto", "eyes"):
-        return coi_mod.from_point(face.eye_point, shape, "eyes" if face.eyes else "face")
+        return coi_mod.from_point(face.eye_point, shape, "eyes" if face.eyes else "face", falloff=falloff)
     if face is not None and spec == "mouth":
-        return coi_mod.from_point(face.mouth_point, shape, "mouth")
-    return coi_mod.from_point(coi_mod.saliency_point(rgb), shape, "saliency")
+        return coi_mod.from_point(face.mouth_point, shape, "mouth", falloff=falloff)
+    return coi_mod.from_point(coi_mod.saliency_point(rgb), shape, "saliency", falloff=falloff)

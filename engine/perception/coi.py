@@ -1,8 +1,8 @@
 """The centre of interest: a point, a matte, an importance matte, or found automatically.
 
 Percepts derived from it: ``coi_distance`` (0 at the centre of interest .. 1 at the
-farthest point of the image) and ``importance`` (1 at it, falling off with distance,
-or the given greyscale matte).
+farthest point of the image) and ``importance`` (1 at it, falling off with distance as
+exp(-(distance / falloff)^2), ``perception.importance_falloff``, or the given greyscale matte).
 """
 from __future__ import annotations
 
@@ -13,9 +13,6 @@ import cv2
 import numpy as np
 
 from ..errors import KbpaintError
-
-FALLOFF = 0.25  # importance = exp(-(distance / FALLOFF)^2) for points and hard mattes
-
 
 @dataclass
 class CentreOfInterest:
@@ -43,17 +40,19 @@ def parse_point(spec: str, shape: tuple[int, int], scale: float = 1.0) -> tuple[
     return x, y
 
 
-def from_point(point: tuple[float, float], shape: tuple[int, int], how: str = "point") -> CentreOfInterest:
+def from_point(point: tuple[float, float], shape: tuple[int, int], how: str = "point", *,
+               falloff: float) -> CentreOfInterest:
     h, w = shape
     yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
     x, y = point
     d = np.hypot(xx - x, yy - y)
     far = max(np.hypot(cx - x, cy - y) for cx in (0, w - 1) for cy in (0, h - 1)) or 1.0
     dist = (d / far).astype(np.float32)
-    return CentreOfInterest(dist, np.exp(-(dist / FALLOFF) ** 2).astype(np.float32), (float(x), float(y)), how)
+    return CentreOfInterest(dist, np.exp(-(dist / falloff) ** 2).astype(np.float32), (float(x), float(y)), how)
 
 
-def from_matte(path: str | Path, photo_shape: tuple[int, int], shape: tuple[int, int]) -> CentreOfInterest:
+def from_matte(path: str | Path, photo_shape: tuple[int, int], shape: tuple[int, int], *,
+               falloff: float) -> CentreOfInterest:
     """A matte PNG the size of the photo: black and white (the white is the centre of
     interest) or greyscale importance (brighter matters more)."""
     img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE | cv2.IMREAD_IGNORE_ORIENTATION)
@@ -70,7 +69,7 @@ def from_matte(path: str | Path, photo_shape: tuple[int, int], shape: tuple[int,
     dist = (d / max(d.max(), 1.0)).astype(np.float32)
     ys, xs = np.nonzero(core)
     point = (float(xs.mean()), float(ys.mean()))
-    importance = np.exp(-(dist / FALLOFF) ** 2).astype(np.float32) if hard else m / m.max()
+    importance = np.exp(-(dist / falloff) ** 2).astype(np.float32) if hard else m / m.max()
     return CentreOfInterest(dist, importance.astype(np.float32), point, "matte" if hard else "importance matte")
 
 

@@ -9,7 +9,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .objects import Face
+from .face import Face
 
 
 def available() -> bool:

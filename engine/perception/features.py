@@ -7,6 +7,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from ..colour import WARM_HUE
 from .filters import blur
 
 
@@ -55,15 +56,15 @@ def structure(value: np.ndarray, scale: float = 0.004, integration: float = 0.01
     return along.astype(np.float32), np.clip(coherence, 0, 1).astype(np.float32)
 
 
-def colour(rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def colour(rgb: np.ndarray, *, saturation: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Chroma (CIE C*/100 clipped to [0, 1]), hue angle (radians, CIELAB) and hue temperature
-    (+1 warm at the orange of CIELAB hue 60 degrees .. -1 cool at 240 degrees, weighted by
-    chroma so greys are neutral)."""
+    (+1 warm at the orange of CIELAB hue 60 degrees .. -1 cool at 240 degrees, see
+    :mod:`kbpaint.engine.colour`, weighted by chroma up to C* = ``saturation`` so greys are neutral)."""
     lab = cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
     a, b = lab[..., 1], lab[..., 2]
     c = np.hypot(a, b)
     hue = np.arctan2(b, a)
-    temperature = np.cos(hue - np.deg2rad(60)) * np.clip(c / 30, 0, 1)
+    temperature = np.cos(hue - WARM_HUE) * np.clip(c / saturation, 0, 1)
     return np.clip(c / 100, 0, 1).astype(np.float32), hue.astype(np.float32), temperature.astype(np.float32)
 
 

@@ -13,41 +13,17 @@ lips come from mediapipe's models instead (docs/faces.md).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import cv2
 import numpy as np
 
 from ..errors import KbpaintError
+from .face import Face
 
 BACKGROUND, SKIN, HAIR, CLOTHES, EYES, LIPS = range(6)
 NAMES = ("background", "skin", "hair", "clothes", "eyes", "lips")
 LEVEL = 40
-
-
-@dataclass
-class Face:
-    box: tuple[int, int, int, int]                 # x, y, w, h in working pixels
-    eyes: list[tuple[float, float]] = field(default_factory=list)
-    profile: bool = False
-    facing: int = 0                                # a profile's nose points image-left (-1) or right (+1)
-    landmarks: np.ndarray | None = None            # (N, 3) x, y, z pixels from a mesh backend (z < 0 nearer)
-    mouth: tuple[float, float] | None = None
-
-    @property
-    def eye_point(self) -> tuple[float, float]:
-        x, y, w, h = self.box
-        if len(self.eyes) >= 2:
-            return (float(np.mean([e[0] for e in self.eyes[:2]])), float(np.mean([e[1] for e in self.eyes[:2]])))
-        return (x + w / 2, y + 0.4 * h)
-
-    @property
-    def mouth_point(self) -> tuple[float, float]:
-        if self.mouth is not None:
-            return self.mouth
-        x, y, w, h = self.box
-        return (x + w / 2, y + 0.78 * h)
 
 
 def read_object_map(path: str | Path, shape: tuple[int, int]) -> np.ndarray:

@@ -76,6 +76,25 @@ def read_photo(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> Photo:
     return _to_rgb(pixels, path, icc)
 
 
+def photo_from_array(array, source: str = "array", *, max_pixels: int = MAX_PIXELS) -> Photo:
+    """A photo held as an array, as scikit-image and OpenCV users hold them (RGB order):
+    (H, W) grey, (H, W, 3) RGB or (H, W, 4) RGBA; uint8, uint16, or floats in [0, 1]."""
+    a = np.asarray(array)
+    if a.ndim not in (2, 3) or (a.ndim == 3 and a.shape[2] not in (3, 4)) or min(a.shape[:2], default=0) < 1:
+        raise KbpaintError(f"{source}: an array of shape {a.shape} is no photo",
+                           hint="give (H, W) grey, (H, W, 3) RGB or (H, W, 4) RGBA pixels")
+    if a.shape[0] * a.shape[1] > max_pixels:
+        raise KbpaintError(f"{source}: {a.shape[1]}x{a.shape[0]} is more than the {max_pixels / 1e6:.0f} "
+                           "megapixels allowed", hint="scale the photo down first")
+    if a.dtype.kind == "f":
+        if not np.isfinite(a).all() or a.min() < 0 or a.max() > 1:
+            raise KbpaintError(f"{source}: floating-point pixels must be finite and lie in [0, 1]")
+        a = a.astype(np.float32)
+    elif a.dtype not in (np.uint8, np.uint16):
+        raise KbpaintError(f"{source}: pixel type {a.dtype} is not supported", hint="use uint8, uint16 or floats in [0, 1]")
+    return _to_rgb(a, source, None)
+
+
 def _decode(data: bytes, path: Path, mode: str) -> np.ndarray:
     import cv2
 

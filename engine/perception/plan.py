@@ -10,6 +10,7 @@ import yaml
 
 from ..errors import KbpaintError
 from ..files import write_atomic
+from .settings import Perception
 from .tone import MASS_NAMES, ValuePlan
 
 EDITABLE = ("value_plan.thresholds", "value_plan.painted_range", "colour.light_temperature", "edge_plan.gain",
@@ -53,8 +54,10 @@ def palette_rgb(plan: dict, name: str) -> list[tuple[float, float, float]]:
 
 
 def temperature_plan(temperature: np.ndarray, tones: dict[str, np.ndarray], mask: np.ndarray,
-                     greyscale: bool) -> dict:
-    """Is the light warm or cool (hence the shadows the other)? From the lit surface's hue."""
+                     greyscale: bool, *, margin: float, warm_above: float) -> dict:
+    """Is the light warm or cool (hence the shadows the other)? From the lit surface's hue:
+    warm when the light is ``margin`` warmer than the shadow or warmer than ``warm_above``,
+    cool when it is ``margin`` cooler, else neutral."""
     w_light = tones["light"] * mask
     w_shadow = tones["shadow"] * mask
     light = float((temperature * w_light).sum() / max(w_light.sum(), 1e-6))
@@ -62,7 +65,8 @@ def temperature_plan(temperature: np.ndarray, tones: dict[str, np.ndarray], mask
     if greyscale:
         kind = "neutral"
     else:
-        kind = "warm" if light > shadow + 0.02 or light > 0.15 else "cool" if light < shadow - 0.02 else "neutral"
+        kind = ("warm" if light > shadow + margin or light > warm_above
+                else "cool" if light < shadow - margin else "neutral")
     opposite = {"warm": "cool", "cool": "warm", "neutral": "neutral"}[kind]
     return {"light_temperature": kind, "shadow_temperature": opposite,
             "light_mean": round(light, 3), "shadow_mean": round(shadow, 3)}
@@ -70,19 +74,23 @@ def temperature_plan(temperature: np.ndarray, tones: dict[str, np.ndarray], mask
 
 def make_plan(vp: ValuePlan, rgb: np.ndarray, gross: np.ndarray, figure: np.ndarray, surface: np.ndarray,
               temperature: np.ndarray, tones: dict[str, np.ndarray], squinted: np.ndarray, greyscale: bool,
-              coi: dict, notes: list[str], seed: int = 0) -> dict:
+              coi: dict, notes: list[str], settings: Perception, seed: int = 0) -> dict:
     fig_vals = squinted[figure] if figure.any() else squinted.ravel()
     contrast = float(np.std(fig_vals))
-    overall = palette(rgb, figure if figure.any() else np.ones(figure.shape, bool), 5, seed=seed)
+    k_all, k_mass = int(round(settings.palette_colours)), int(round(settings.mass_palette_colours))
+    overall = palette(rgb, figure if figure.any() else np.ones(figure.shape, bool), k_all, seed=seed)
     return {
         "value_plan": {"thresholds": [round(t, 4) for t in vp.thresholds],
                        "painted_range": [round(v, 4) for v in vp.painted_range], "key": vp.key,
                        "dominant": vp.dominant, "shares": {k: round(v, 3) for k, v in vp.shares.items()}},
         "colour": {"dominant": overall[0]["srgb"] if overall else None,
-                   **temperature_plan(temperature, tones, surface, greyscale)},
+                   **temperature_plan(temperature, tones, surface, greyscale, margin=settings.warm_light_margin,
+                                      warm_above=settings.warm_light_above)},
         "palette": {"overall": overall,
-                    **{name: palette(rgb, (gross == m) & figure, 4, seed=seed) for m, name in enumerate(MASS_NAMES)}},
-        "edge_plan": {"contrast": round(contrast, 4), "gain": round(float(np.clip(contrast / 0.2, 0.5, 1.5)), 3)},
+                    **{name: palette(rgb, (gross == m) & figure, k_mass, seed=seed)
+                       for m, name in enumerate(MASS_NAMES)}},
+        "edge_plan": {"contrast": round(contrast, 4),
+                      "gain": round(float(np.clip(contrast / settings.edge_contrast_norm, 0.5, 1.5)), 3)},
         "centre_of_interest": coi,
         "notes": notes,
     }

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from .objects import Face
+from .face import Face
 
 @dataclass
 class FacePlanes:

@@ -14,6 +14,7 @@ import numpy as np
 from skimage.filters import threshold_multiotsu
 
 from .filters import blur
+from .settings import Perception
 
 SHADOW, HALFTONE, LIGHT = 0, 1, 2
 MASS_NAMES = ("shadow", "halftone", "light")
@@ -33,14 +34,16 @@ def squint(value: np.ndarray, mass_size: float) -> np.ndarray:
     return np.clip(cv2.ximgproc.guidedFilter(v, v, r, 1e-3), 0, 1)
 
 
-def correct_clumping(value: np.ndarray, *, strength: float = 0.3, detail_side: str = "darks",
-                     mask: np.ndarray | None = None) -> np.ndarray:
+def correct_clumping(value: np.ndarray, *, strength: float, detail_side: str, detail_scale: float,
+                     darks_below: float, lights_above: float, mask: np.ndarray | None = None) -> np.ndarray:
     """Stretch values the camera clumped, and recover detail on one side only.
 
     The value moves ``strength`` of the way to its rank among the figure's values
     (histogram equalisation spreads what piles up at the extremes into the middle);
-    then local detail (value minus its surroundings) is amplified by ``strength`` in the
-    darks (``detail_side='darks'``) or the lights, never both.
+    then local detail (value minus its surroundings at ``detail_scale``, a fraction of the
+    long side) is amplified by ``strength`` in the darks (``detail_side='darks'``: fully
+    below ``darks_below``, fading out by 0.5) or the lights (fully above ``lights_above``,
+    fading in from 0.5), never both.
     """
     if not 0 <= strength <= 1:
         raise ValueError("strength must lie in [0, 1]")
@@ -51,9 +54,9 @@ def correct_clumping(value: np.ndarray, *, strength: float = 0.3, detail_side: s
     cdf = np.cumsum(hist) / max(hist.sum(), 1)
     ranked = np.interp(value, edges[1:], cdf)
     out = (1 - strength) * value + strength * ranked
-    sigma = max(1.0, 0.01 * max(value.shape))
+    sigma = max(1.0, detail_scale * max(value.shape))
     detail = value - blur(value.astype(np.float32), sigma)
-    side = 1 - _smoothstep(0.3, 0.5, value) if detail_side == "darks" else _smoothstep(0.5, 0.7, value)
+    side = 1 - _smoothstep(darks_below, 0.5, value) if detail_side == "darks" else _smoothstep(0.5, lights_above, value)
     return np.clip(out + strength * detail * side, 0, 1).astype(np.float32)
 
 
@@ -93,17 +96,17 @@ class ValuePlan:
 
 
 def value_plan(squinted: np.ndarray, figure: np.ndarray | None = None,
-               *, thresholds: tuple[float, float] | None = None,
+               *, key_bounds: tuple[float, float], thresholds: tuple[float, float] | None = None,
                painted_range: tuple[float, float] = (0.0, 1.0)) -> ValuePlan:
     """Thresholds of the three masses (multi-Otsu on the figure's squinted values unless
-    given), the key (median figure value above 0.62 high, below 0.38 low) and the
-    dominant value (the mass with the largest share of the figure)."""
+    given), the key (median figure value below ``key_bounds[0]`` low, above
+    ``key_bounds[1]`` high) and the dominant value (the mass with the largest share of the figure)."""
     fig = squinted[figure] if figure is not None and figure.any() else squinted.ravel()
     t1, t2 = thresholds if thresholds is not None else _three_levels(fig)
     masses = np.digitize(fig, [t1, t2])
     shares = {name: float(np.mean(masses == i)) for i, name in enumerate(MASS_NAMES)}
     median = float(np.median(fig))
-    key = "high" if median > 0.62 else "low" if median < 0.38 else "middle"
+    key = "high" if median > key_bounds[1] else "low" if median < key_bounds[0] else "middle"
     dominant = ("dark", "middle", "light")[int(np.argmax([shares[n] for n in MASS_NAMES]))]
     return ValuePlan((float(t1), float(t2)), key, dominant, shares, painted_range)
 
@@ -160,26 +163,29 @@ def class_values(fine: np.ndarray, fine_map: np.ndarray, plan: ValuePlan) -> np.
 
 
 def tone_types(value: np.ndarray, squinted: np.ndarray, chroma: np.ndarray, plan: ValuePlan,
-               *, mass_size: float, surface: np.ndarray | None = None,
-               core_width: float = 0.02) -> dict[str, np.ndarray]:
-    """Memberships in [0, 1] of the six tone types, and of the core.
+               settings: Perception, *, surface: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """Memberships in [0, 1] of the six tone types, and of the core (``settings``: the
+    ``perception.*`` parameters, knowledge/perception.yaml).
 
-    light / halftone / shadow: soft versions of the gross masses (transition width 0.04
-    in value around each threshold). cast_shadow: shadow within a mass size of a *hard*
-    shadow-to-light boundary (light and shadow values both within a small radius, and a
-    steep fine-scale gradient between them). reflected_light: shadow that is locally
-    lighter than the shadow around it. highlight: small, near-white, low-chroma spots
-    (a white top-hat of the value). core: halftone next to the shadow mass, fading with
-    the distance to it over ``core_width`` (fraction of the long side); only on
-    ``surface`` when given.
+    light / halftone / shadow: soft versions of the gross masses (``tone_transition`` in
+    value either side of each threshold). cast_shadow: shadow within a mass size of a
+    *hard* shadow-to-light boundary (light and shadow values both within
+    ``hard_edge_radius``, and a steep fine-scale gradient between them).
+    reflected_light: shadow lighter than the shadow around it, fully at
+    ``reflected_lift``. highlight: small (``highlight_size``), near-white
+    (``highlight_value``), low-chroma (below ``highlight_chroma``) spots standing
+    ``highlight_contrast`` above their surroundings (a white top-hat of the value).
+    core: halftone next to the shadow mass, fading with the distance to it over
+    ``core_width``; only on ``surface`` when given.
     """
+    mass_size = settings.mass_size
     t1, t2 = plan.thresholds
-    d = 0.04
+    d = settings.tone_transition
     shadow = 1 - _smoothstep(t1 - d, t1 + d, squinted)
     light = _smoothstep(t2 - d, t2 + d, squinted)
     halftone = np.clip(1 - shadow - light, 0, 1)
     size = max(value.shape)
-    r = max(1, int(round(0.006 * size)))
+    r = max(1, int(round(settings.hard_edge_radius * size)))
     disk = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
     near_light = cv2.dilate(squinted, disk) > t2
     near_shadow = cv2.erode(squinted, disk) < t1
@@ -195,14 +201,16 @@ def tone_types(value: np.ndarray, squinted: np.ndarray, chroma: np.ndarray, plan
     sigma = max(1.0, mass_size * size)
     w = blur(shadow, sigma)
     local = blur(value * shadow, sigma) / np.maximum(w, 1e-3)
-    reflected = shadow * np.clip((value - local) / 0.08, 0, 1)
-    rh = max(1, int(round(0.004 * size)))
+    reflected = shadow * np.clip((value - local) / settings.reflected_lift, 0, 1)
+    rh = max(1, int(round(settings.highlight_size * size)))
     small = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * rh + 1, 2 * rh + 1))
     tophat = value - cv2.morphologyEx(value, cv2.MORPH_OPEN, small)
-    highlight = np.clip((tophat - 0.04) / 0.08, 0, 1) * _smoothstep(0.72, 0.88, value) * (1 - np.clip(chroma / 0.3, 0, 1))
+    hc, hv = settings.highlight_contrast, settings.highlight_value
+    highlight = (np.clip((tophat - hc) / (2 * hc), 0, 1) * _smoothstep(hv - 0.08, hv + 0.08, value)
+                 * (1 - np.clip(chroma / settings.highlight_chroma, 0, 1)))
     # the core: halftone on the turn into the shadow mass, fading over a core width
     to_shadow = cv2.distanceTransform((squinted >= t1).astype(np.uint8), cv2.DIST_L2, 5)
-    core = halftone * np.exp(-to_shadow / max(1.0, core_width * size)) * (squinted < t2)
+    core = halftone * np.exp(-to_shadow / max(1.0, settings.core_width * size)) * (squinted < t2)
     if surface is not None:
         core = core * surface
     return {k: v.astype(np.float32) for k, v in (("light", light), ("halftone", halftone), ("shadow", shadow),

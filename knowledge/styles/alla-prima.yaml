@@ -10,12 +10,12 @@ blocks:
       - id: sketch-in-long-strokes
         if: not coi_distance is near
         then: stroke_length is long
-        source: KNOWLEDGE.md §7
+        source: docs/painter-knowledge.md §7
         why: Painted in one sitting, the masses are laid in with long, direct strokes and left alone.
   - name: detail
     rules:
       - id: sketch-leaves-detail-out
         if: not coi_distance is near
         then: detail is coarse
-        source: KNOWLEDGE.md §6
+        source: docs/painter-knowledge.md §6
         why: A sketch finishes only the centre of interest.

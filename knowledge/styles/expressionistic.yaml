@@ -13,5 +13,5 @@ blocks:
         if: not chroma is grey
         then: chroma_scale is intense
         weight: 0.8
-        source: KNOWLEDGE.md §2
+        source: docs/painter-knowledge.md §2
         why: Expressionism overrides the photograph's colour; the palette is pushed towards full intensity.

@@ -13,5 +13,5 @@ blocks:
         if: not coi_distance is near and not tone_highlight is high
         then: value_scale is darker
         weight: 0.8
-        source: KNOWLEDGE.md §1
+        source: docs/painter-knowledge.md §1
         why: A low-key painting uses the dark end of the value scale; only the centre of interest keeps its light.
