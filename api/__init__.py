@@ -124,7 +124,8 @@ def render(annotations, *, seed: int = 0, size: int | None = None, follow_planes
     """The renderer alone: strokes planned from :class:`Annotations` and rasterised at
     ``size`` (long side, default the working size)."""
     from kbpaint.engine.errors import KbpaintError
-    from kbpaint.renderer.planner import BrushPlan, plan_strokes
+    from kbpaint.renderer.brush import Brush
+    from kbpaint.renderer.planner import plan_strokes
     from kbpaint.renderer.raster import render as rasterise
 
     if not isinstance(seed, int) or seed < 0:
@@ -132,8 +133,8 @@ def render(annotations, *, seed: int = 0, size: int | None = None, follow_planes
     size = size or max(annotations.shape)
     if not 64 <= size <= 16384:
         raise KbpaintError(f"size {size} must lie in 64..16384 pixels")
-    plan = BrushPlan(follow_planes=follow_planes, ground=ground or BrushPlan.ground)
-    strokes = plan_strokes(annotations, seed=seed, plan=plan)
+    brush = Brush.from_parameters(annotations.parameters, ground=ground, follow_planes=follow_planes)
+    strokes = plan_strokes(annotations, seed=seed, brush=brush)
     strokes.meta["style"] = annotations.meta.get("style") or "default"
     return Painting(rasterise(strokes, size), strokes, annotations)
 

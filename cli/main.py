@@ -7,7 +7,7 @@ from importlib.metadata import PackageNotFoundError, version
 
 from kbpaint.engine.errors import KbpaintError
 
-from . import analyze, infer, knowledge, paint, rules
+from . import analyze, critique, infer, knowledge, paint, rules, strokes
 
 
 class _Parser(argparse.ArgumentParser):
@@ -29,7 +29,9 @@ def parser() -> argparse.ArgumentParser:
     analyze.register(sub)
     infer.register(sub)
     paint.register(sub)
+    critique.register(sub)
     knowledge.register(sub)
+    strokes.register(sub)
     return p
 
 

@@ -62,7 +62,8 @@ def annotations_for(args):
 
 def paint(args) -> int:
     from kbpaint.engine.files import write_atomic
-    from kbpaint.renderer.planner import BrushPlan, plan_strokes
+    from kbpaint.renderer.brush import Brush
+    from kbpaint.renderer.planner import plan_strokes
     from kbpaint.renderer.raster import encode_png, render
     from kbpaint.renderer.svg import to_svg
     from kbpaint.renderer.timelapse import write_timelapse
@@ -82,8 +83,8 @@ def paint(args) -> int:
     def progress(layer, layers, count):
         print(f"  layer {layer + 1}/{layers}: {count:,} strokes", file=sys.stderr)
 
-    brushes = BrushPlan(follow_planes=not args.no_planes, ground=args.ground or BrushPlan.ground)
-    strokes = plan_strokes(annotations, seed=args.seed, plan=brushes, progress=progress)
+    brush = Brush.from_parameters(annotations.parameters, ground=args.ground, follow_planes=not args.no_planes)
+    strokes = plan_strokes(annotations, seed=args.seed, brush=brush, progress=progress)
     strokes.meta["style"] = annotations.meta.get("style") or "default"
     size = _size(args, max(annotations.shape))
     write_atomic(args.output, encode_png(render(strokes, size)))
@@ -133,7 +134,8 @@ def register(sub) -> None:
     p.add_argument("--no-planes", action="store_true",
                    help="strokes follow the image structure on the face too, not its planes (for comparison)")
     p.add_argument("--ground", type=_colour, metavar="#RRGGBB",
-                   help="colour of the canvas ground showing between strokes (default: a warm off-white, #ede6d6)")
+                   help="colour of the canvas ground showing between strokes (default: the knowledge's "
+                        "canvas.ground_*, a warm off-white)")
     p.add_argument("--strokes", type=Path, metavar="FILE.json", help="also write the stroke list")
     p.add_argument("--svg", type=Path, metavar="FILE.svg", help="also write the strokes as SVG")
     p.add_argument("--xml", type=Path, metavar="FILE.xml", help="also write the stroke list as XML")

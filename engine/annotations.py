@@ -70,7 +70,8 @@ class Annotations:
            **fields) -> "Annotations":
         """Annotations made by hand (for a study or a test): annotations of the shipped
         contract missing from ``values`` take their documented default, ``painted_value``
-        the photo's own lightness; the other fields (``palettes``, ``parameters``, ...) may be given."""
+        the photo's own lightness, ``parameters`` the shipped knowledge's; the other fields
+        (``palettes``, ``dominant``, ...) may be given."""
         import cv2
 
         shape = rgb.shape[:2]
@@ -79,7 +80,9 @@ class Annotations:
         if "painted_value" not in values:
             lab = cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
             values["painted_value"] = lab[..., 0] / 100
-        base = {"dominant": {}, "palettes": {}, "borrow": None, "parameters": {}, "meta": {}}
+        from .fuzzy.knowledge_base import shipped_parameters
+
+        base = {"dominant": {}, "palettes": {}, "borrow": None, "parameters": shipped_parameters(), "meta": {}}
         return cls(np.asarray(rgb, np.float32), values, dict(percepts or {}), **{**base, **fields})
 
     @classmethod
@@ -106,7 +109,7 @@ def annotate(analysis, inference, *, style: str | None = None) -> Annotations:
     Outputs of the shipped contract (``knowledge/annotations.yaml``) that this knowledge
     does not conclude take their documented default everywhere, and the meta says so.
     """
-    from .painted import painted_value_of
+    from .painted import painted_value_of, step_values
 
     kb = inference.knowledge_base
     params = kb.parameters
@@ -127,8 +130,13 @@ def annotate(analysis, inference, *, style: str | None = None) -> Annotations:
     meta = {"style": style, "source": analysis.source, "knowledge": list(kb.knowledge.files), "ranges": ranges,
             "notes": notes}
     if report is not None:
+        vp = analysis.plan["value_plan"]
+        lo, hi = vp.get("painted_range", (0.0, 1.0))
         meta["value_plan"] = {"dominant": report.dominant, "shares_before": report.before,
-                              "shares_after": report.after, "text": report.describe()}
+                              "shares_after": report.after, "text": report.describe(),
+                              "cuts": [lo + (hi - lo) * t for t in vp["thresholds"]],
+                              "steps": [lo + (hi - lo) * v for v in
+                                        step_values(tuple(vp["thresholds"]), params["value_plan.dark_range"])]}
     return Annotations(analysis.rgb, values, percepts, dominant, palettes, borrowed_ab(analysis), params, meta)
 
 

@@ -35,7 +35,8 @@ def shares(values: np.ndarray, thresholds: tuple[float, float]) -> dict[str, flo
 
 
 def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share: float,
-                      weight: np.ndarray | None = None, key_bias: float = 0.0) -> tuple[np.ndarray, Dominance]:
+                      weight: np.ndarray | None = None, key_bias: float = 0.0,
+                      reach: float | np.ndarray = 1.0) -> tuple[np.ndarray, Dominance]:
     """Move values into the dominant group until it covers ``share`` of them.
 
     The dominant group is the one with the largest share plus ``key_bias`` for light and
@@ -43,8 +44,9 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     the picture of the leader's size dominates (a low key), with +0.25 a light one.
 
     A painter masses the unimportant areas into the dominant value and leaves the
-    modelling of the centre of interest alone: each value outside the dominant band costs
-    its distance to the band times ``weight`` (e.g. higher on the face), and the cheapest
+    modelling of the centre of interest alone: each value outside the dominant band, and
+    at most ``reach`` from it, costs its distance to the band times ``weight`` (e.g. higher
+    on the face), and the cheapest
     move first. A moved value lands in the band's outer third next to where it came from,
     nearer ones deeper in, so the order among moved values is kept.
     """
@@ -61,7 +63,8 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     above = np.clip(values - hi, 0, None) if dom != "light" else np.zeros_like(values)
     dist = below + above
     cost = dist * (1.0 if weight is None else weight)
-    outside = np.flatnonzero(dist.ravel() > 0)
+    reach = np.broadcast_to(np.asarray(reach, np.float32), values.shape).ravel()
+    outside = np.flatnonzero((dist.ravel() > 0) & (dist.ravel() <= reach))  # a dark shirt is not painted light
     order = outside[np.argsort(cost.ravel()[outside], kind="stable")[:need]]
     moved = np.zeros(values.size, bool)
     moved[order] = True
@@ -76,38 +79,59 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     return out, Dominance(dom, before, shares(out, thresholds))
 
 
-def nine_steps(values: np.ndarray, thresholds: tuple[float, float]) -> np.ndarray:
-    """Snap values to nine steps, three in each of the dark, middle and light bands
-    (each band cut in equal thirds, a value snapped to its third's middle)."""
+def step_values(thresholds: tuple[float, float], dark_range: float = 1.0) -> list[float]:
+    """The nine values :func:`nine_steps` snaps to, dark to light: the middle of each third of
+    each band, the dark band's three drawn together around its middle to ``dark_range`` of
+    their spread (the shadows' narrower range of values)."""
+    t1, t2 = thresholds
+    out = [lo + (k + 0.5) * (hi - lo) / 3 for lo, hi in ((0.0, t1), (t1, t2), (t2, 1.0)) for k in range(3)]
+    out[0], out[2] = out[1] - dark_range * (out[1] - out[0]), out[1] + dark_range * (out[2] - out[1])
+    return out
+
+
+def nine_steps(values: np.ndarray, thresholds: tuple[float, float], dark_range: float = 1.0) -> np.ndarray:
+    """Snap values to nine steps, three in each of the dark, middle and light bands (each
+    band cut in equal thirds, a value snapped to its third's step, :func:`step_values`)."""
     t1, t2 = thresholds
     edges = np.array([0.0, t1, t2, 1.0])
     g = np.clip(np.digitize(values, [t1, t2]), 0, 2)
     lo, width = edges[g], (edges[g + 1] - edges[g])
-    third = np.clip(np.floor((values - lo) / np.maximum(width, 1e-9) * 3), 0, 2)
-    return (lo + (third + 0.5) * width / 3).astype(values.dtype)
+    third = np.clip(np.floor((values - lo) / np.maximum(width, 1e-9) * 3), 0, 2).astype(int)
+    return np.asarray(step_values(thresholds, dark_range), np.float64)[3 * g + third].astype(values.dtype)
 
 
 def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[float, float], *,
                   dominance: float, weight: np.ndarray | None = None, key_bias: float = 0.0,
+                  contrast: float = 0.0, reach: float | np.ndarray = 1.0, dark_range: float = 1.0,
                   painted_range: tuple[float, float] = (0.0, 1.0)) -> tuple[np.ndarray, Dominance]:
-    """The value to paint (0..1): the percept ``value`` times ``value_scale``, with one
-    dominant group (:func:`unequal_dominance`), in nine steps, on the plan's painted range."""
-    v = np.clip(np.asarray(value, np.float32) * np.asarray(value_scale, np.float32), 0, 1)
-    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias)
+    """The value to paint (0..1): the percept ``value`` times ``value_scale``, spread
+    away from the middle of the halftone band by ``contrast`` (0 as seen, 0.3 a third
+    wider, negative narrower), with one dominant group (:func:`unequal_dominance`), in
+    nine steps, on the plan's painted range."""
+    v = np.asarray(value, np.float32) * np.asarray(value_scale, np.float32)
+    middle = (thresholds[0] + thresholds[1]) / 2
+    v = np.clip(middle + (v - middle) * (1 + contrast), 0, 1).astype(np.float32)
+    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach)
     lo, hi = painted_range
-    return (lo + (hi - lo) * nine_steps(v, thresholds)).astype(np.float32), report
+    return (lo + (hi - lo) * nine_steps(v, thresholds, dark_range)).astype(np.float32), report
 
 
 def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, plan: dict,
                      parameters: dict[str, float]) -> tuple[np.ndarray, Dominance]:
     """:func:`painted_value` of a perceived photo: the analysis plan's thresholds and painted
-    range, the knowledge's ``value_plan.*`` parameters. Moving a value into the dominant
+    range, the knowledge's ``value_plan.*`` parameters (``contrast``, ``dominance``, ``key_bias``). Moving a value into the dominant
     group costs ``1 + value_plan.importance_cost x importance + value_plan.skin_cost x skin``
-    times its distance: the centre of interest and the skin keep their modelling longest."""
+    times its distance: the centre of interest and the skin keep their modelling longest; a
+    value moves at most ``value_plan.massing_reach`` (on the skin ``value_plan.skin_reach``):
+    the sitter's face is not repainted in another key."""
     vp = plan["value_plan"]
+    skin = np.asarray(percepts.get("skin", 0.0)) > 0.5
+    reach = np.where(skin, parameters["value_plan.skin_reach"], parameters["value_plan.massing_reach"])
     weight = (1 + parameters["value_plan.importance_cost"] * np.asarray(percepts.get("importance", 0.0))
               + parameters["value_plan.skin_cost"] * np.asarray(percepts.get("skin", 0.0)))
     return painted_value(percepts["value"], value_scale, tuple(vp["thresholds"]),
                          dominance=parameters["value_plan.dominance"], weight=weight,
                          key_bias=parameters["value_plan.key_bias"] * parameters["value_plan.key_reach"],
+                         contrast=parameters["value_plan.contrast"], reach=reach,
+                         dark_range=parameters["value_plan.dark_range"],
                          painted_range=tuple(vp.get("painted_range", (0.0, 1.0))))

@@ -4,10 +4,20 @@ blocks:
     doc: How fine the brushes go, region by region.
     rules:
       - id: detail-at-centre
-        if: coi_distance is near and not background is present
+        if: coi_distance is near and not background is present and not tone_shadow is high and not object is skin
         then: detail is fine
         source: docs/painter-knowledge.md §6
-        why: The painter creates the centre of interest; detail belongs there.
+        why: Detail is spent where the eye should rest, at the centre of interest; the skin's planes there stay simplified (skin-planes-simplified).
+      - id: features-drawn-at-centre
+        if: coi_distance is near and (object is skin or object is eyes) and edge_value_difference is different
+        then: detail is fine
+        source: docs/painter-knowledge.md §6
+        why: Near the centre of interest the features are drawn with the brush where the values change sharply, the lid lines, the nostrils, the line between the lips, in the shadow too (an eye in its socket's shadow is still drawn).
+      - id: skin-planes-simplified
+        if: coi_distance is near and object is skin and not tone_shadow is high
+        then: detail is medium
+        source: docs/painter-knowledge.md §1, §6
+        why: Even at the centre of interest the planes of the face are laid in with few strokes; the features, not the pores, carry the detail.
       - id: eyes-and-lips-get-detail
         if: (object is eyes or object is lips) and not coi_distance is far
         then: detail is fine
@@ -19,7 +29,7 @@ blocks:
         source: docs/painter-knowledge.md §6
         why: Away from the centre of interest detail is reduced.
       - id: no-detail-in-shadow
-        if: tone_shadow is high and not coi_distance is near
+        if: tone_shadow is high and not (coi_distance is near and edge_value_difference is different)
         then: detail is coarse
         source: docs/painter-knowledge.md §3
         why: Shadows carry no texture and no detail.

@@ -14,7 +14,7 @@ blocks:
         source: docs/painter-knowledge.md §4
         why: An edge is lost where the two shapes have the same value; the brush lifts off there.
       - id: found-where-values-differ
-        if: edge_value_difference is different and not coi_distance is near
+        if: edge_value_difference is different and not coi_distance is near and not background is present
         then: edge_hardness is found and start_pressure is pressed
         weight: 0.7
         source: docs/painter-knowledge.md §4

@@ -43,7 +43,7 @@ facts:
   - {id: distortion, section: §5, fact: "Photographs distort colour and perspective.", not_encoded: "Handled before the rules: perception's pre-crop and pre-distortion options."}
   - {id: create-centre, section: §5, fact: "The painter must create the centre of interest.", rules: [detail-at-centre, sharp-at-centre]}
   # §6 Centre of interest
-  - {id: personality, section: §6, fact: "A chosen centre of interest (a smirk, a gaze) carries the sitter's personality.", rules: [eyes-and-lips-get-detail]}
+  - {id: personality, section: §6, fact: "A chosen centre of interest (a smirk, a gaze) carries the sitter's personality.", rules: [eyes-and-lips-get-detail, features-drawn-at-centre, detail-at-centre]}
   - {id: edges-lead-to-centre, section: §6, fact: "Less sharp edges lead the eye towards the centre; softest where the eye should glide.", rules: [soft-away-from-centre, found-where-values-differ]}
   - {id: away-reduce, section: §6, fact: "Away from it: soften edges, reduce contrast, brightness and detail, leave out intense colour.", rules: [soft-away-from-centre, less-detail-far-away, far-values-recede, quiet-colour-far-away]}
   # §7 Brush strokes

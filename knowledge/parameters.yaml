@@ -6,7 +6,7 @@ parameters:
     unit: share of the value
     doc: The shadow side is painted this much darker than it would be (docs/painter-knowledge.md §1, about 40%).
   value_plan.dominance:
-    default: 0.7
+    default: 0.8
     range: [0.67, 0.9]
     unit: share of the picture
     doc: Least share of the picture the dominant value (dark, middle or light) covers; the other two together then cover less than half of it (docs/painter-knowledge.md §1).
@@ -15,6 +15,26 @@ parameters:
     range: [-1, 1]
     unit: -1 dark .. +1 light
     doc: Which value may dominate, -1 the dark (a low key) .. 0 the largest .. +1 the light (a high key).
+  value_plan.contrast:
+    default: 0
+    range: [-0.6, 1]
+    unit: share of the value range
+    doc: The painted values spread this much farther from the middle value than the photo's (negative, closer), before they are massed; the light-shadow contrast a painter plays up or down (§1).
+  value_plan.massing_reach:
+    default: 0.45
+    range: [0.05, 1]
+    unit: value (0..1)
+    doc: Massing moves a value into the dominant group only from this close to it; a value farther off keeps its group (a dark coat is not painted light to make the light dominate).
+  value_plan.skin_reach:
+    default: 0.1
+    range: [0, 1]
+    unit: value (0..1)
+    doc: On the skin massing moves a value only from this close to the dominant group; the face keeps its light and its modelling (respect for the sitter).
+  value_plan.dark_range:
+    default: 0.4
+    range: [0, 1]
+    unit: share of the dark steps' spread
+    doc: The dark group, where the shadows lie, is painted in this share of its three steps' spread, drawn together around its middle step; the shadows' narrower range of values (§3).
   value_plan.key_reach:
     default: 0.25
     range: [0, 0.5]
@@ -26,7 +46,7 @@ parameters:
     unit: times the distance
     doc: Moving a value into the dominant group costs this much more at the centre of interest, so its modelling is massed last (§1, §6).
   value_plan.skin_cost:
-    default: 2
+    default: 6
     range: [0, 10]
     unit: times the distance
     doc: Moving a value into the dominant group costs this much more on skin, so the face keeps its modelling (§1).
@@ -85,10 +105,16 @@ parameters:
     range: [-1, 1]
     unit: -1 .. +1
     doc: Stronger light-shadow contrast and more broken strokes (a higher-level construct).
-    combines: {value_plan.shadow_darkening: 0.15, strokes.opposing: 0.3, colour.intensity: 0.3}
+    combines: {value_plan.shadow_darkening: 0.15, value_plan.contrast: 0.45, strokes.opposing: 0.3, colour.intensity: 0.3}
   finish:
     default: 0
     range: [-1, 1]
     unit: -1 .. +1
     doc: How far the centre of interest's detail reaches, and how finely equal values are told apart.
     combines: {coi.reach: 0.15, edges.equal_below: -0.03}
+  looseness:
+    default: 0
+    range: [-1, 1]
+    unit: -1 .. +1
+    doc: Looser painting, strokes that run on across colour changes and lost edges, melt more and leave more unrefined (+1), or tighter (-1) (a higher-level construct).
+    combines: {brush.stop_delta_e: 8, edges.lost_reach: 8, edges.melt: 0.1, layers.last_detail: 0.25, brush.curvature_memory: 0.15}

@@ -73,6 +73,7 @@ variables:
     range: [0, 5]
     doc: The object class (0 background, 1 skin, 2 hair, 3 clothes, 4 eyes, 5 lips).
     terms:
+      skin:    {trimf: [0.5, 1, 1.5]}
       hair:    {trimf: [1.5, 2, 2.5]}
       clothes: {trimf: [2.5, 3, 3.5]}
       eyes:    {trimf: [3.5, 4, 4.5]}
@@ -103,6 +104,13 @@ variables:
     range: [0, 1]
     doc: How clearly the image structure has one direction.
     terms: {scattered: {zmf: [0.1, 0.4]}, aligned: {smf: [0.3, 0.7]}}
+  shadow_contrast:
+    kind: input
+    range: [0, 1]
+    doc: The plan's shadow contrast on the skin, the same everywhere, 1 - (shadow side's mean value / lit side's); 0 where the photo shows no shadow side.
+    terms:
+      flat:     {trapmf: [0, 0, "value_plan.shadow_darkening - 0.1", "value_plan.shadow_darkening"]}
+      modelled: {trapmf: ["value_plan.shadow_darkening - 0.1", "value_plan.shadow_darkening", 1, 1]}
   light_warmth:
     kind: input
     range: [-1, 1]

@@ -4,12 +4,12 @@ blocks:
     doc: Values of the masses, and where the camera's values are not the painter's.
     rules:
       - id: shadow-side-darker
-        if: tone_shadow is high and skin is present
+        if: tone_shadow is high and skin is present and shadow_contrast is flat
         then: value_scale is darker
         source: docs/painter-knowledge.md §1
-        why: The side of the face turned away from the light is painted clearly darker than the lit side, about forty percent.
+        why: The side of the face turned away from the light is painted clearly darker than the lit side, about forty percent; where the photo's shadow side is already that much darker, it stays as it is.
       - id: planes-turned-from-the-light-darker
-        if: n_dot_l is turned_away and skin is present and not tone_light is high
+        if: n_dot_l is turned_away and skin is present and not tone_light is high and shadow_contrast is flat
         then: value_scale is darker
         weight: planes.shading
         source: docs/painter-knowledge.md §1

@@ -1,7 +1,21 @@
-"""Geometry of a stroke's path shared by the rasteriser and the SVG export."""
+"""The marks of a stroke as geometry, shared by the rasteriser (Skia) and the SVG export,
+so that both draw the same shapes: the body's outline, its bristle streaks, its melt and
+how its paint runs out.
+
+Paths are lists of commands on pixel coordinates: ``("M", p)``, ``("L", p)``,
+``("Q", control, p)`` and ``("A", corner, p, r)``, a quarter circle of radius ``r``
+to ``p`` whose tangents meet at ``corner`` (a conic of weight √2/2 in Skia, an arc in SVG).
+"""
 from __future__ import annotations
 
+import random
+from dataclasses import dataclass
+
 import numpy as np
+
+MIN_PX = 0.6       # no mark is drawn thinner than this many output pixels (it would vanish in anti-aliasing)
+TEXTURE_PX = 3.0   # strokes narrower than this at the output size get no bristle streaks
+MIN_BLUR_PX = 0.3  # a melt narrower than this many output pixels is invisible: the outline stays sharp
 
 
 def directions(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -9,3 +23,67 @@ def directions(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     d = np.gradient(pts, axis=0)
     d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-9)
     return d, np.stack([-d[:, 1], d[:, 0]], axis=1)
+
+
+def smooth(pts: np.ndarray) -> list[tuple]:
+    """Through ``pts`` (after the first): quadratic segments through the midpoints, the nodes as controls."""
+    if len(pts) == 2:
+        return [("L", pts[1])]
+    out = []
+    for i in range(1, len(pts) - 1):
+        mid = (pts[i] + pts[i + 1]) / 2
+        out.append(("Q", pts[i], mid if i < len(pts) - 2 else pts[i + 1]))
+    return out
+
+
+def outline(pts: np.ndarray, widths: np.ndarray) -> list[tuple]:
+    """The body's outline: along one side, a round cap past the last node, back along the
+    other side, a round cap before the first node."""
+    d, unit = directions(pts)
+    nrm = unit * (widths[:, None] / 2)
+    left, right = pts + nrm, pts - nrm
+    end, r_end = pts[-1], widths[-1] / 2
+    start, r0 = pts[0], widths[0] / 2
+    tip, tail = end + d[-1] * r_end, start - d[0] * r0
+    return ([("M", left[0])] + smooth(left)
+            + [("A", tip + nrm[-1], tip, r_end), ("A", tip - nrm[-1], right[-1], r_end)]
+            + smooth(right[::-1])
+            + [("A", tail - nrm[0], tail, r0), ("A", tail + nrm[0], left[0], r0)])
+
+
+@dataclass(frozen=True)
+class Marks:
+    """One stroke's marks at an output scale: everything either renderer needs."""
+
+    body: list[tuple]          # outline commands
+    colour: tuple              # sRGB 0..1
+    opacity: float
+    blur: float                # Gaussian sigma of the melted outline, pixels (0: crisp)
+    fade: tuple | None         # (start point, end point, end opacity, from): the paint running out
+    streaks: list[tuple]       # (commands, width px, sRGB colour, opacity) per bristle streak
+
+
+def marks(s, scale: float, paint: dict, *, texture: bool = True) -> Marks:
+    """The marks of stroke ``s`` (:class:`.model.Stroke`) at ``scale`` pixels per long side,
+    with the stroke list's ``paint`` record (bristles, spread, shade, width, opacity, dry_from)."""
+    pts = s.nodes * scale
+    widths = np.maximum(s.widths * scale, MIN_PX)
+    _, nrm = directions(pts)
+    sigma = s.softness * float(widths.mean()) / 2
+    fade = None
+    if s.dryness > 0 and float(np.linalg.norm(pts[-1] - pts[0])) > 1:
+        fade = (tuple(pts[0]), tuple(pts[-1]), s.opacity * (1 - s.dryness), paint["dry_from"])
+    streaks = []
+    count = int(paint.get("bristles", 0))
+    if texture and s.brush != "highlight" and widths.max() >= TEXTURE_PX and count and s.texture > 0:
+        spread, tint = paint["bristle_spread"], paint["bristle_shade"]
+        rng = random.Random(s.id)  # the same streaks for the same stroke, at any size
+        for _ in range(count):
+            off = rng.uniform(-spread, spread)
+            shade = rng.uniform(-tint, tint)
+            thickness = rng.uniform(0.4, 1.0) * paint["bristle_width"]
+            line = pts + nrm * (off * widths[:, None])
+            colour = tuple(min(1.0, max(0.0, float(c) * (1 + shade))) for c in s.colour)
+            streaks.append(([("M", line[0])] + smooth(line), float(max(MIN_PX, widths.mean() * thickness)), colour,
+                            paint["bristle_opacity"] * s.texture * s.opacity))
+    return Marks(outline(pts, widths), s.colour, s.opacity, sigma if sigma >= MIN_BLUR_PX else 0.0, fade, streaks)

@@ -1,49 +1,24 @@
 """Rasterising a stroke list with Skia: anti-aliased variable-width strokes with bristle streaks.
 
 Each stroke is filled as an outline built from its width profile (round ends, smooth
-sides through the nodes), at its opacity; then a few bristle streaks run along it, a
-little lighter and darker than its colour, so that the eye reads paint rather than
-flat shapes. Everything scales with the output size; the same stroke list gives the
-same pixels every time.
+sides through the nodes), at its opacity. A stroke on a lost edge has its outline
+melted (a blur of ``softness`` half-widths); one that lifts off dry loses ``dryness`` of
+its paint towards its end (its opacity falls along it), leaving its bristle marks
+broken over the canvas. Then bristle streaks run along it (the stroke list's ``paint``
+record: how many, how spread, how much lighter and darker than its colour, how opaque),
+so that the eye reads paint rather than flat shapes. The shapes come from
+:mod:`.geometry`, which the SVG export draws too. Everything scales with the output
+size; the same stroke list gives the same pixels every time.
 """
 from __future__ import annotations
-
-import random
 
 import numpy as np
 import skia
 
-from .geometry import directions
-from .model import Stroke, StrokeList
+from .geometry import marks
+from .model import StrokeList
 
-BRISTLES = 4
-
-
-def _outline(pts: np.ndarray, widths: np.ndarray, d: np.ndarray, unit_normal: np.ndarray) -> skia.Path:
-    nrm = unit_normal * (widths[:, None] / 2)
-    left, right = pts + nrm, pts - nrm
-    path = skia.Path()
-    path.moveTo(*left[0])
-    _smooth(path, left)
-    end, r_end = pts[-1], widths[-1] / 2
-    path.conicTo(*(end + d[-1] * r_end + nrm[-1]), *(end + d[-1] * r_end), 0.7071)
-    path.conicTo(*(end + d[-1] * r_end - nrm[-1]), *right[-1], 0.7071)
-    _smooth(path, right[::-1])
-    start, r0 = pts[0], widths[0] / 2
-    path.conicTo(*(start - d[0] * r0 - nrm[0]), *(start - d[0] * r0), 0.7071)
-    path.conicTo(*(start - d[0] * r0 + nrm[0]), *left[0], 0.7071)
-    path.close()
-    return path
-
-
-def _smooth(path: skia.Path, pts: np.ndarray) -> None:
-    """Quadratic segments through the midpoints, with the nodes as control points."""
-    if len(pts) == 2:
-        path.lineTo(*pts[1])
-        return
-    for i in range(1, len(pts) - 1):
-        mid = (pts[i] + pts[i + 1]) / 2
-        path.quadTo(*pts[i], *(mid if i < len(pts) - 2 else pts[i + 1]))
+CONIC = 0.7071067811865476  # the weight of a conic that is a quarter circle
 
 
 def _colour(rgb, alpha: float) -> skia.Color4f:
@@ -51,60 +26,69 @@ def _colour(rgb, alpha: float) -> skia.Color4f:
     return skia.Color4f(r, g, b, float(alpha))
 
 
-def _canvas(strokes: StrokeList, long_side: int):
+def _path(commands) -> skia.Path:
+    path = skia.Path()
+    for op, *args in commands:
+        if op == "M":
+            path.moveTo(*args[0])
+        elif op == "L":
+            path.lineTo(*args[0])
+        elif op == "Q":
+            path.quadTo(*args[0], *args[1])
+        else:  # "A": a quarter circle through its corner
+            path.conicTo(*args[0], *args[1], CONIC)
+    return path
+
+
+def _surface(strokes: StrokeList, long_side: int) -> skia.Surface:
     aw, ah = strokes.aspect
     surface = skia.Surface(max(1, round(aw * long_side)), max(1, round(ah * long_side)))
     surface.getCanvas().clear(skia.Color4f(*strokes.ground, 1.0))
-    body = skia.Paint(AntiAlias=True, Style=skia.Paint.kFill_Style)
-    streak = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style, StrokeCap=skia.Paint.kRound_Cap)
-    return surface, body, streak
+    return surface
 
 
 def render(strokes: StrokeList, long_side: int, *, upto: int | None = None, texture: bool = True) -> np.ndarray:
     """RGBA uint8 image of the strokes (the first ``upto`` of them), long side ``long_side`` pixels;
     without ``texture`` the bristle streaks are left out (a quick look at the colours)."""
-    surface, body, streak = _canvas(strokes, long_side)
+    surface = _surface(strokes, long_side)
     c = surface.getCanvas()
     for s in strokes.strokes[:upto]:
-        _draw(c, s, long_side, body, streak, texture)
+        _draw(c, marks(s, long_side, strokes.paint, texture=texture))
     return surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
 
 
 def frames(strokes: StrokeList, long_side: int, count: int = 30):
     """The painting as it grows: ``count`` RGBA images at evenly spaced numbers of strokes,
     drawn on one canvas (the last is the finished painting)."""
-    surface, body, streak = _canvas(strokes, long_side)
+    surface = _surface(strokes, long_side)
     c = surface.getCanvas()
     n = len(strokes.strokes)
-    marks = sorted({max(1, round(n * (k + 1) / count)) for k in range(count)}) if n else [0]
+    stops = sorted({max(1, round(n * (k + 1) / count)) for k in range(count)}) if n else [0]
     done = 0
-    for mark in marks:
-        for s in strokes.strokes[done:mark]:
-            _draw(c, s, long_side, body, streak, True)
-        done = mark
+    for stop in stops:
+        for s in strokes.strokes[done:stop]:
+            _draw(c, marks(s, long_side, strokes.paint))
+        done = stop
         yield surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
 
 
-def _draw(c: skia.Canvas, s: Stroke, scale: float, body: skia.Paint, streak: skia.Paint, texture: bool) -> None:
-    pts = s.nodes * scale
-    widths = np.maximum(s.widths * scale, 0.6)
-    d, nrm = directions(pts)
-    body.setColor4f(_colour(s.colour, s.opacity))
-    c.drawPath(_outline(pts, widths, d, nrm), body)
-    if not texture or s.brush == "highlight" or widths.max() < 3:
-        return
-    rng = random.Random(s.id)  # the same streaks for the same stroke, at any size
-    for b in range(BRISTLES):
-        off = rng.uniform(-0.38, 0.38)
-        shade = rng.uniform(-0.09, 0.07)
-        thickness = rng.uniform(0.05, 0.12)
-        line = pts + nrm * (off * widths[:, None])
-        path = skia.Path()
-        path.moveTo(*line[0])
-        _smooth(path, line)
-        streak.setStrokeWidth(float(max(0.6, widths.mean() * thickness)))
-        streak.setColor4f(_colour(np.asarray(s.colour) * (1 + shade), 0.35 * s.opacity))
-        c.drawPath(path, streak)
+def _draw(c: skia.Canvas, m) -> None:
+    body = skia.Paint(AntiAlias=True, Style=skia.Paint.kFill_Style)
+    if m.blur:
+        body.setMaskFilter(skia.MaskFilter.MakeBlur(skia.kNormal_BlurStyle, m.blur))
+    if m.fade:
+        p0, p1, end_alpha, start = m.fade
+        full, end = _colour(m.colour, m.opacity).toColor(), _colour(m.colour, end_alpha).toColor()
+        body.setShader(skia.GradientShader.MakeLinear([skia.Point(*p0), skia.Point(*p1)], [full, full, end],
+                                                      [0.0, start, 1.0]))
+    else:
+        body.setColor4f(_colour(m.colour, m.opacity))
+    c.drawPath(_path(m.body), body)
+    for commands, width, colour, alpha in m.streaks:
+        streak = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style, StrokeCap=skia.Paint.kRound_Cap,
+                            StrokeWidth=width)
+        streak.setColor4f(_colour(colour, alpha))
+        c.drawPath(_path(commands), streak)
 
 
 def encode_png(rgba: np.ndarray) -> bytes:

@@ -1,11 +1,14 @@
-"""SVG export: one path per stroke (its outline), one group per layer; opens in browsers and Inkscape."""
+"""SVG export: the same marks as the rasteriser (:mod:`.geometry`): each stroke's body (its
+outline, melted by a Gaussian blur filter, its paint running out as a gradient of
+opacity) and its bristle streaks, one group per stroke, one layer group per layer; opens
+in browsers and Inkscape and matches the PNG."""
 from __future__ import annotations
 
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from .geometry import directions
+from .geometry import marks
 from .model import StrokeList
 
 
@@ -13,40 +16,58 @@ def _hex(rgb) -> str:
     return "#" + "".join(f"{int(round(float(np.clip(c, 0, 1)) * 255)):02x}" for c in rgb)
 
 
-def _outline_d(pts: np.ndarray, widths: np.ndarray) -> str:
-    """The stroke's outline: along one side, a round cap bulging forward past the last node,
-    back along the other side, a round cap bulging backward past the first node. The caps
-    turn from the +normal side to the -normal side, against SVG's positive angle direction
-    (sweep flag 0)."""
-    _, unit = directions(pts)
-    nrm = unit * (widths[:, None] / 2)
-    left, right = pts + nrm, pts - nrm
+def _d(commands) -> str:
     f = lambda p: f"{p[0]:.2f},{p[1]:.2f}"  # noqa: E731
-    parts = [f"M{f(left[0])}"] + [f"L{f(p)}" for p in left[1:]]
-    parts.append(f"A{widths[-1] / 2:.2f},{widths[-1] / 2:.2f} 0 0 0 {f(right[-1])}")
-    parts += [f"L{f(p)}" for p in right[::-1][1:]]
-    parts.append(f"A{widths[0] / 2:.2f},{widths[0] / 2:.2f} 0 0 0 {f(left[0])}Z")
-    return "".join(parts)
+    out = []
+    for op, *args in commands:
+        if op in "ML":
+            out.append(f"{op}{f(args[0])}")
+        elif op == "Q":
+            out.append(f"Q{f(args[0])} {f(args[1])}")
+        else:  # a quarter circle: the caps turn against SVG's positive angle direction (sweep flag 0)
+            r = args[2]
+            out.append(f"A{r:.2f},{r:.2f} 0 0 0 {f(args[1])}")
+    return "".join(out) + "Z" if commands and commands[-1][0] == "A" else "".join(out)
 
 
 def to_svg(strokes: StrokeList, long_side: int = 1024) -> str:
     aw, ah = strokes.aspect
     W, H = round(aw * long_side), round(ah * long_side)
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" viewBox="0 0 {W} {H}">',
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" '
+           f'width="{W}" height="{H}" viewBox="0 0 {W} {H}">',
            f'<rect width="{W}" height="{H}" fill="{_hex(strokes.ground)}"/>']
+    defs: list[str] = []
+    body: list[str] = []
     layer = None
     for s in strokes.strokes:
         if s.layer != layer:
             if layer is not None:
-                out.append("</g>")
+                body.append("</g>")
             layer = s.layer
-            out.append(f'<g id="layer-{layer}" inkscape:groupmode="layer" '
-                       f'xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape">')
-        d = _outline_d(s.nodes * long_side, np.maximum(s.widths * long_side, 0.6))
-        rules = quoteattr(" ".join(s.rules))
-        out.append(f'<path id="s{s.id}" d="{d}" fill="{_hex(s.colour)}" fill-opacity="{s.opacity:.3f}" '
-                   f'data-rules={rules}/>')
+            body.append(f'<g id="layer-{layer}" inkscape:groupmode="layer" inkscape:label="layer {layer}">')
+        m = marks(s, long_side, strokes.paint)
+        attrs = f'fill="{_hex(m.colour)}" fill-opacity="{m.opacity:.3f}"'
+        if m.fade:
+            (x0, y0), (x1, y1), end, start = m.fade
+            defs.append(f'<linearGradient id="g{s.id}" gradientUnits="userSpaceOnUse" x1="{x0:.2f}" y1="{y0:.2f}" '
+                        f'x2="{x1:.2f}" y2="{y1:.2f}"><stop offset="0" stop-color="{_hex(m.colour)}" '
+                        f'stop-opacity="{m.opacity:.3f}"/><stop offset="{start:.3f}" stop-color="{_hex(m.colour)}" '
+                        f'stop-opacity="{m.opacity:.3f}"/><stop offset="1" stop-color="{_hex(m.colour)}" '
+                        f'stop-opacity="{end:.3f}"/></linearGradient>')
+            attrs = f'fill="url(#g{s.id})"'
+        if m.blur:  # the filter region: the outline's box and four sigmas around it
+            pts = np.array([c[-2] if c[0] == "A" else c[-1] for c in m.body], float)
+            (x0, y0), (x1, y1) = pts.min(axis=0) - 4 * m.blur, pts.max(axis=0) + 4 * m.blur
+            defs.append(f'<filter id="b{s.id}" filterUnits="userSpaceOnUse" x="{x0:.1f}" y="{y0:.1f}" '
+                        f'width="{x1 - x0:.1f}" height="{y1 - y0:.1f}"><feGaussianBlur stdDeviation="{m.blur:.2f}"/>'
+                        f'</filter>')
+            attrs += f' filter="url(#b{s.id})"'
+        streaks = "".join(f'<path d="{_d(c)}" fill="none" stroke="{_hex(col)}" stroke-opacity="{a:.3f}" '
+                          f'stroke-width="{w:.2f}" stroke-linecap="round"/>' for c, w, col, a in m.streaks)
+        body.append(f'<g id="s{s.id}" data-rules={quoteattr(" ".join(s.rules))}><path d="{_d(m.body)}" {attrs}/>'
+                    f'{streaks}</g>')
     if layer is not None:
-        out.append("</g>")
-    out.append("</svg>")
-    return "\n".join(out)
+        body.append("</g>")
+    if defs:
+        out.append("<defs>" + "".join(defs) + "</defs>")
+    return "\n".join(out + body + ["</svg>"])

@@ -31,7 +31,8 @@ def percepts(kb, **over):
                  "tone_cast_shadow": np.zeros(N), "tone_reflected_light": np.zeros(N),
                  "tone_highlight": np.zeros(N), "tone_core": np.zeros(N), "plane_turn": np.zeros(N), "down_facing": np.zeros(N),
                  "edge_value_difference": np.full(N, 0.3),
-                 "coi_distance": np.full(N, 0.5), "light_warmth": np.ones(N), "chroma": np.full(N, 0.2)})
+                 "coi_distance": np.full(N, 0.5), "light_warmth": np.ones(N), "chroma": np.full(N, 0.2),
+                 "shadow_contrast": np.zeros(N)})
     base.update({k: np.broadcast_to(np.asarray(v, float), (N,)).copy() for k, v in over.items()})
     return base
 
@@ -92,6 +93,13 @@ def test_the_background_recedes_and_the_figure_does_not(kb):
     busy = kb.infer(percepts(kb, background=1.0, skin=0.0, busyness=1.0, coi_distance=0.5)).outputs
     assert fig.mean() < 0.25
     assert 0.4 < plain["background_treatment"].mean() < busy["background_treatment"].mean()
+
+
+def test_the_shadow_side_is_darkened_only_where_the_photo_has_not_modelled_it_already(kb):
+    """About 40% darker than the lit side: a photo whose shadows are already that dark keeps them."""
+    flat = shadowed(kb, shadow_contrast=0.0)["value_scale"].mean()
+    modelled = shadowed(kb, shadow_contrast=0.6)["value_scale"].mean()
+    assert flat < 0.8 and modelled == pytest.approx(1.0, abs=0.05)
 
 
 def test_planes_turned_from_the_light_are_darker_and_down_planes_borrow_colour(kb):

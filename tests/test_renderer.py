@@ -94,7 +94,9 @@ def test_paint_and_render_commands(tmp_path):
     assert doc["format"] == "kbpaint-strokes" and doc["strokes"]
     assert any(s["rules"] for s in doc["strokes"])  # strokes name the rules that drove them
     root = ET.fromstring(svg.read_text())
-    assert root.tag.endswith("svg") and len(root.findall(".//{http://www.w3.org/2000/svg}path")) == len(doc["strokes"])
+    ns = "{http://www.w3.org/2000/svg}"
+    groups = [g for g in root.iter(ns + "g") if g.get("id", "").startswith("s")]
+    assert root.tag.endswith("svg") and len(groups) == len(doc["strokes"])  # a group per stroke: body and streaks
     again = tmp_path / "again.png"
     assert main(["render", str(strokes), "-o", str(again)]) == 0
     assert hashlib.sha256(again.read_bytes()).hexdigest() == first  # the stroke list reproduces the painting

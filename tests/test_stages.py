@@ -50,7 +50,7 @@ def test_bundles_hold_what_the_next_stage_needs(staged):
         assert npz["value"].shape == (512, 512)
     ann = Annotations.load(staged / "ann.npz")
     assert {"painted_value", "detail", "edge_hardness"} <= set(ann.values)
-    assert ann.parameters["value_plan.dominance"] == pytest.approx(0.7)
+    assert ann.parameters["value_plan.dominance"] == pytest.approx(0.8)
     index, ids = ann.dominant["edge_hardness"]
     assert index.shape == (512, 512) and index.max() < len(ids) and "sharp-at-centre" in ids
     assert len(ann.palettes["overall"]) == 5 and ann.meta["value_plan"]["dominant"] in ("dark", "middle", "light")
@@ -178,7 +178,8 @@ def test_an_overlay_is_checked_against_the_shipped_knowledge(write, capsys):
     overlay = write("mine.yaml", "blocks:\n  - name: mine\n    rules:\n"
                                  "      - {id: mine, rule: if value is dark then detail is coarse}\n")
     assert main(["rules", "check", "--extend", str(overlay)]) == 0
-    assert "58 rules" in capsys.readouterr().out
+    kb = load_knowledge([shipped_knowledge()])
+    assert f"{len(kb.rules) + 1} rules" in capsys.readouterr().out
     assert main(["rules", "check", str(overlay)]) == 2
     assert "unknown variable 'value'" in capsys.readouterr().out
 

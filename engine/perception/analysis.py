@@ -50,6 +50,7 @@ PERCEPTS = {
     "form_turn": ((0, 1), "how abruptly value turns from light to shadow (0 gradual, 1 sharp)"),
     "busyness": ((0, 1), "fine detail of the background around the pixel"),
     "light_warmth": ((-1, 1), "the plan's light temperature, the same everywhere: +1 warm, -1 cool, 0 neutral"),
+    "shadow_contrast": ((0, 1), "the plan's shadow contrast on the skin, the same everywhere: 1 - shadow side's mean value / lit side's"),
     "key": ((0, 1), "the plan's key, the same everywhere: 0 low, 0.5 middle, 1 high"),
 }
 
@@ -276,6 +277,8 @@ def analyze(photo: Photo, *, options: Options | None = None, settings: Perceptio
     percepts["hue_offset"] = features.hue_offset(hue, hex_rgb(dominant) if dominant else None)
     warmth = {"warm": 1.0, "cool": -1.0, "neutral": 0.0}[plan["colour"]["light_temperature"]]
     percepts["light_warmth"] = np.full(shape, warmth, np.float32)
+    plan["value_plan"]["shadow_contrast"] = contrast = tone.shadow_contrast(value, tones, skin)
+    percepts["shadow_contrast"] = np.full(shape, contrast, np.float32)
     percepts["key"] = np.full(shape, {"low": 0.0, "middle": 0.5, "high": 1.0}[vp.key], np.float32)
     step("plan")
     return Analysis(rgb, percepts, plan, faces, notes, timings, face_planes, st.as_parameters(), photo.source)

@@ -216,3 +216,14 @@ def tone_types(value: np.ndarray, squinted: np.ndarray, chroma: np.ndarray, plan
     return {k: v.astype(np.float32) for k, v in (("light", light), ("halftone", halftone), ("shadow", shadow),
                                                   ("cast_shadow", cast), ("reflected_light", reflected),
                                                   ("highlight", highlight), ("core", core))}
+
+
+def shadow_contrast(value: np.ndarray, tones: dict[str, np.ndarray], skin: np.ndarray) -> float:
+    """How much darker the skin's shadow side is than its lit side: 1 - mean shadow value /
+    mean light value, weighted by the tone memberships; 0 without a lit and a shadowed side."""
+    w_light, w_shadow = tones["light"] * skin, tones["shadow"] * skin
+    if w_light.sum() < 1 or w_shadow.sum() < 1:
+        return 0.0
+    light = float((value * w_light).sum() / w_light.sum())
+    shadow = float((value * w_shadow).sum() / w_shadow.sum())
+    return round(float(np.clip(1 - shadow / max(light, 1e-6), 0, 1)), 4)

@@ -1,0 +1,281 @@
+# How the renderer lays paint (docs/painter-knowledge.md §1, §2, §4, §7, §8; docs/renderer.md).
+# The planner and the rasteriser read these; a style or `--set` moves them like any other.
+parameters:
+  # -- layers: coarse to fine ------------------------------------------------
+  layers.count:
+    default: 5
+    range: [1, 7]
+    unit: layers
+    doc: Brush sizes from the largest to the smallest; the first layer covers the canvas (§1, large masses first).
+  layers.largest:
+    default: 0.045
+    range: [0.01, 0.15]
+    unit: fraction of the long side
+    doc: Radius of the first layer's brush.
+  layers.size_ratio:
+    default: 0.5
+    range: [0.3, 0.8]
+    unit: times the previous radius
+    doc: Each layer's brush radius is this share of the layer before's.
+  layers.smallest:
+    default: 0.0015
+    range: [0.0005, 0.01]
+    unit: fraction of the long side
+    doc: No brush is smaller than this.
+  layers.spacing:
+    default: 0.9
+    range: [0.3, 2]
+    unit: brush radii
+    doc: Distance between the strokes' starting points on a layer's jittered grid.
+  layers.first_detail:
+    default: 0.3
+    range: [-1, 1]
+    unit: detail (0..1)
+    doc: The detail a pixel must ask for to get strokes of the second layer; every layer after asks for more, up to layers.last_detail.
+  layers.last_detail:
+    default: 0.7
+    range: [0, 1.5]
+    unit: detail (0..1)
+    doc: The detail a pixel must ask for to get strokes of the finest layer (§6, detail where the centre of interest is).
+  layers.repaint_delta_e:
+    default: 8
+    range: [1, 40]
+    unit: CIELAB ΔE
+    doc: A finer layer paints only where the canvas so far differs this much from the photo seen at its brush size (Hertzmann's criterion).
+  layers.shadow_first:
+    default: 1
+    range: [0, 1]
+    unit: switch (1 shadow to light, 0 light to shadow)
+    doc: On the first layer the background goes down first, then the figure's masses from the shadow to the light (1) or the other way (0).
+  layers.mass_merge:
+    default: 0.5
+    range: [0, 4]
+    unit: brush radii
+    doc: Each layer sees the value plan's masses (dark, middle, light) with islands smaller than this many of its brush radii merged into their surroundings; its strokes stay inside those masses (§1, squint at the brush's size).
+  layers.cut_in:
+    default: 2
+    range: [0, 7]
+    unit: layers
+    doc: Up to this layer a mass the brush can hold that is still painted in another mass's value is laid in, whatever the detail there (a shadow shape is a value, not a detail, §1).
+  layers.cut_in_melt:
+    default: 0.4
+    range: [0, 2]
+    unit: brush half-widths
+    doc: A stroke that lays in a mass (not a detail) has its outline melted this much more; a mass shape, not a drawn edge.
+  # -- the stroke's path ----------------------------------------------------
+  brush.segments:
+    default: 8
+    range: [1, 32]
+    unit: segments of one radius
+    doc: The longest stroke (stroke_length 1) has this many segments, each one brush radius long.
+  brush.stop_delta_e:
+    default: 14
+    range: [2, 60]
+    unit: CIELAB ΔE
+    doc: A stroke stops where the photo under it differs this much from its colour (on a lost edge it reaches farther, edges.lost_reach).
+  brush.curvature_memory:
+    default: 0.6
+    range: [0, 1]
+    unit: share
+    doc: How much of its direction a growing stroke keeps at each segment; the rest turns to the local structure (§7, strokes follow the form).
+  brush.opposing_jitter:
+    default: 0.2
+    range: [0, 1]
+    unit: radians
+    doc: Spread of the angle of an opposing stroke around the perpendicular (§7, breaking the direction).
+  brush.dab:
+    default: 0.5
+    range: [0.1, 2]
+    unit: brush radii
+    doc: Length of a stroke that could not grow at all (a dab).
+  brush.flat_layers:
+    default: 2
+    range: [0, 7]
+    unit: layers
+    doc: The first layers are painted with a flat brush, the rest with a round one.
+  brush.band_overlap:
+    default: 0.25
+    range: [0, 2]
+    unit: brush radii
+    doc: A stroke is no wider than its value band (dark, middle or light) is around it, plus this overlap into the next; the brush fits the mass it paints (§1).
+  # -- pressure, width and paint load ---------------------------------------
+  brush.width_floor:
+    default: 0.55
+    range: [0.1, 1]
+    unit: share of the full width
+    doc: A stroke's width at zero pressure; at full pressure it has the full width of its brush.
+  brush.start_floor:
+    default: 0.55
+    range: [0, 1]
+    unit: pressure (0..1)
+    doc: The pressure a stroke starts with at start_pressure 0 (full at start_pressure 1).
+  brush.end_pressure:
+    default: 0.85
+    range: [0, 1]
+    unit: pressure (0..1)
+    doc: The pressure at a stroke's end where it does not lift off (lift_off 0).
+  brush.lift_depth:
+    default: 0.65
+    range: [0, 1]
+    unit: pressure (0..1)
+    doc: How much lower the end pressure is at lift_off 1.
+  brush.opacity:
+    default: 0.9
+    range: [0.1, 1]
+    unit: alpha
+    doc: Opacity of a stroke on the figure.
+  brush.background_opacity:
+    default: 0.78
+    range: [0.1, 1]
+    unit: alpha
+    doc: Opacity of a stroke on the background, thinner paint behind the figure (§8).
+  brush.dry_end:
+    default: 0.7
+    range: [0, 1]
+    unit: share of the opacity
+    doc: How much paint a stroke has lost at its end at lift_off 1; it runs out into broken bristle marks (§4, a lost edge lifts off dry).
+  brush.dry_from:
+    default: 0.4
+    range: [0, 0.95]
+    unit: share of the stroke's length
+    doc: A stroke that runs dry starts losing its paint this far along.
+  # -- lost and found edges -------------------------------------------------
+  edges.found_hardness:
+    default: 0.6
+    range: [0, 1]
+    unit: edge_hardness (0..1)
+    doc: A strong photo edge this hard or harder is found, strokes stop against it (§4).
+  edges.found_strength:
+    default: 0.3
+    range: [0, 1]
+    unit: edge_strength (0..1)
+    doc: A photo edge this strong or stronger counts as an edge a stroke can stop at.
+  edges.lost_reach:
+    default: 12
+    range: [0, 80]
+    unit: CIELAB ΔE
+    doc: On a lost edge (edge_hardness 0) a stroke carries on this much farther in colour difference before it stops, so it crosses the edge (§4, lost edges).
+  edges.melt:
+    default: 0.15
+    range: [0, 1]
+    unit: brush half-widths
+    doc: How far a stroke's edge is blurred where edge_hardness is 0 (a melted edge); found edges stay crisp (§4).
+  # -- colour ---------------------------------------------------------------
+  colour.temperature_shift:
+    default: 9
+    range: [0, 30]
+    unit: CIELAB units
+    doc: How far temperature +1 (or -1) moves a stroke's colour along the warm-cool axis (§2).
+  colour.core_chroma:
+    default: 0.35
+    range: [0, 1]
+    unit: share of the chroma
+    doc: How much core_emphasis 1 raises the chroma in the core (§3).
+  colour.borrowing:
+    default: 0.5
+    range: [0, 1]
+    unit: share
+    doc: How far borrowed_colour 1 moves a shadow's hue and chroma to the clothing's (§3).
+  colour.palette_pull:
+    default: 0.5
+    range: [0, 1]
+    unit: share
+    doc: How far a stroke's hue and chroma move to the nearest colour of its mass's palette (§2, palettes decided before painting).
+  colour.palette_window:
+    default: 15
+    range: [1, 100]
+    unit: CIELAB L*
+    doc: Palette colours within this of a stroke's value are its candidates, value first (§1).
+  colour.palette_reach:
+    default: 25
+    range: [1, 100]
+    unit: CIELAB ΔE
+    doc: A palette colour this far from what the photo shows pulls only 1/e as much.
+  # -- the background -------------------------------------------------------
+  background.merge:
+    default: 0.7
+    range: [0, 1]
+    unit: share
+    doc: How far background_treatment 1 moves a colour to the broad, greyed colour of its surroundings (§8).
+  background.broad_chroma:
+    default: 0.6
+    range: [0, 1]
+    unit: share of the chroma
+    doc: The broad colour a receding background merges into keeps this share of its chroma.
+  background.texture_loss:
+    default: 0.8
+    range: [0, 1]
+    unit: share of the bristle marks
+    doc: A stroke on a fully receding background (background_treatment 1) loses this share of its bristle marks, a calm passage (§8).
+  background.melt:
+    default: 0.35
+    range: [0, 1]
+    unit: brush half-widths
+    doc: A stroke on a fully receding background has its outline melted this much more, so the background's strokes merge (§8).
+  # -- highlights -----------------------------------------------------------
+  highlights.threshold:
+    default: 0.55
+    range: [0, 1]
+    unit: highlight (0..1)
+    doc: A peak of the highlight annotation this strong gets a highlight stroke (§2, only where they really are).
+  highlights.count:
+    default: 200
+    range: [0, 5000]
+    unit: strokes
+    doc: At most this many highlights, the strongest first (§2, sparingly).
+  highlights.lift:
+    default: 6
+    range: [0, 30]
+    unit: CIELAB L*
+    doc: A highlight is this much lighter than the colour it sits on.
+  highlights.size:
+    default: 0.004
+    range: [0.0005, 0.03]
+    unit: fraction of the long side
+    doc: The width of a highlight where it is laid; it tapers to half that, and is as long as it is wide.
+  # -- marks and canvas -----------------------------------------------------
+  texture.bristles:
+    default: 4
+    range: [0, 16]
+    unit: streaks
+    doc: Bristle streaks along each stroke, a little lighter and darker than its colour.
+  texture.bristle_spread:
+    default: 0.38
+    range: [0, 0.5]
+    unit: share of the width
+    doc: Bristle streaks lie within this share of the stroke's width either side of its middle.
+  texture.bristle_shade:
+    default: 0.08
+    range: [0, 0.5]
+    unit: share of the colour
+    doc: A bristle streak is up to this much darker or lighter than the stroke's colour.
+  texture.bristle_width:
+    default: 0.12
+    range: [0.01, 0.5]
+    unit: share of the width
+    doc: The widest bristle streak; the others are down to 40% of this.
+  texture.bristle_opacity:
+    default: 0.35
+    range: [0, 1]
+    unit: share of the opacity
+    doc: Opacity of a bristle streak, relative to its stroke's.
+  texture.floor:
+    default: 0.25
+    range: [0, 1]
+    unit: share of the bristle marks
+    doc: A stroke's bristle marks show fully where detail is 1 and this share where detail is 0, so the shadows and the far passages stay quiet (§3, no texture in shadows; §6).
+  canvas.ground_red:
+    default: 0.93
+    range: [0, 1]
+    unit: sRGB
+    doc: The canvas ground showing between strokes, red (a primed, warm off-white by default; `--ground` sets all three).
+  canvas.ground_green:
+    default: 0.9
+    range: [0, 1]
+    unit: sRGB
+    doc: The canvas ground, green.
+  canvas.ground_blue:
+    default: 0.84
+    range: [0, 1]
+    unit: sRGB
+    doc: The canvas ground, blue.

@@ -1,0 +1,129 @@
+"""The renderer's painterly choices, as knowledge parameters (``layers.*``, ``brush.*``,
+``edges.*``, ``colour.*``, ``background.*``, ``highlights.*``, ``texture.*``, ``canvas.*``).
+
+Their defaults, ranges, units and meaning live in ``knowledge/brush.yaml``; this is their
+typed view, read from the parameter values an annotations bundle carries.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, replace
+from typing import Mapping
+
+from kbpaint.engine.errors import KbpaintError
+
+#: Field -> knowledge parameter.
+PARAMETERS = {
+    "layers": "layers.count", "largest": "layers.largest", "size_ratio": "layers.size_ratio",
+    "smallest": "layers.smallest", "spacing": "layers.spacing", "first_detail": "layers.first_detail",
+    "last_detail": "layers.last_detail", "repaint_delta_e": "layers.repaint_delta_e",
+    "shadow_first": "layers.shadow_first", "band_overlap": "brush.band_overlap",
+    "mass_merge": "layers.mass_merge", "cut_in": "layers.cut_in",
+    "cut_in_melt": "layers.cut_in_melt",
+    "segments": "brush.segments", "stop_delta_e": "brush.stop_delta_e", "curvature_memory": "brush.curvature_memory",
+    "opposing_jitter": "brush.opposing_jitter", "dab": "brush.dab", "flat_layers": "brush.flat_layers",
+    "width_floor": "brush.width_floor", "start_floor": "brush.start_floor", "end_pressure": "brush.end_pressure",
+    "lift_depth": "brush.lift_depth", "opacity": "brush.opacity", "background_opacity": "brush.background_opacity",
+    "dry_end": "brush.dry_end", "dry_from": "brush.dry_from",
+    "found_hardness": "edges.found_hardness", "found_strength": "edges.found_strength",
+    "lost_reach": "edges.lost_reach", "melt": "edges.melt",
+    "temperature_shift": "colour.temperature_shift", "core_chroma": "colour.core_chroma",
+    "borrowing": "colour.borrowing", "palette_pull": "colour.palette_pull", "palette_window": "colour.palette_window",
+    "palette_reach": "colour.palette_reach",
+    "merge": "background.merge", "broad_chroma": "background.broad_chroma", "texture_loss": "background.texture_loss",
+    "background_melt": "background.melt",
+    "highlight_threshold": "highlights.threshold", "highlight_count": "highlights.count",
+    "highlight_lift": "highlights.lift", "highlight_size": "highlights.size",
+    "bristles": "texture.bristles", "bristle_spread": "texture.bristle_spread", "bristle_shade": "texture.bristle_shade",
+    "bristle_opacity": "texture.bristle_opacity", "bristle_width": "texture.bristle_width",
+    "texture_floor": "texture.floor",
+}
+GROUND = ("canvas.ground_red", "canvas.ground_green", "canvas.ground_blue")
+#: What the rasteriser needs of these, carried by the stroke list (its ``paint`` record).
+MARKS = ("bristles", "bristle_spread", "bristle_shade", "bristle_opacity", "bristle_width", "dry_from")
+
+
+@dataclass(frozen=True)
+class Brush:
+    layers: int
+    largest: float
+    size_ratio: float
+    smallest: float
+    spacing: float
+    first_detail: float
+    last_detail: float
+    repaint_delta_e: float
+    shadow_first: bool
+    band_overlap: float
+    mass_merge: float
+    cut_in: int
+    cut_in_melt: float
+    segments: int
+    stop_delta_e: float
+    curvature_memory: float
+    opposing_jitter: float
+    dab: float
+    flat_layers: int
+    width_floor: float
+    start_floor: float
+    end_pressure: float
+    lift_depth: float
+    opacity: float
+    background_opacity: float
+    dry_end: float
+    dry_from: float
+    found_hardness: float
+    found_strength: float
+    lost_reach: float
+    melt: float
+    temperature_shift: float
+    core_chroma: float
+    borrowing: float
+    palette_pull: float
+    palette_window: float
+    palette_reach: float
+    merge: float
+    broad_chroma: float
+    texture_loss: float
+    background_melt: float
+    highlight_threshold: float
+    highlight_count: int
+    highlight_lift: float
+    highlight_size: float
+    bristles: int
+    bristle_spread: float
+    bristle_shade: float
+    bristle_opacity: float
+    bristle_width: float
+    texture_floor: float
+    ground: tuple[float, float, float]
+    follow_planes: bool = True   # a switch for comparison (--no-planes), not knowledge
+
+    @classmethod
+    def from_parameters(cls, values: Mapping[str, float], **overrides) -> "Brush":
+        """The brush of a knowledge base's parameter values; ``overrides`` replace fields
+        (``ground``, ``follow_planes``: the paint command's own options)."""
+        missing = [p for p in (*PARAMETERS.values(), *GROUND) if p not in values]
+        if missing:
+            raise KbpaintError(f"the knowledge defines no parameter(s) {', '.join(missing[:4])}"
+                               + (f" and {len(missing) - 4} more" if len(missing) > 4 else ""),
+                               hint="the renderer reads them: keep knowledge/brush.yaml among the knowledge")
+        kinds = {f.name: f.type for f in fields(cls)}
+        args = {}
+        for name, param in PARAMETERS.items():
+            v = float(values[param])
+            args[name] = (int(round(v)) if kinds[name] == "int" else v >= 0.5 if kinds[name] == "bool" else v)
+        args["ground"] = tuple(float(values[p]) for p in GROUND)
+        return replace(cls(**args), **{k: v for k, v in overrides.items() if v is not None})
+
+    def radius(self, layer: int, long_side: int) -> float:
+        """The brush radius of ``layer`` in pixels at a long side of ``long_side``."""
+        return max(self.smallest, self.largest * self.size_ratio ** layer) * long_side
+
+    def admits(self, layer: int) -> float:
+        """The detail a pixel must ask for to get strokes of ``layer`` (the first admits all)."""
+        if self.layers <= 2:
+            return self.first_detail
+        return self.first_detail + (self.last_detail - self.first_detail) * (layer - 1) / (self.layers - 2)
+
+    def marks(self) -> dict[str, float]:
+        return {k: float(getattr(self, k)) for k in MARKS}

@@ -1,0 +1,298 @@
+"""The brush obeys the knowledge: every annotation the renderer reads and every higher-level
+parameter shows in the painting, measured on the picture (never on the annotation); the
+renderer's choices are parameters; the critique; the SVG matches the PNG."""
+from __future__ import annotations
+
+import io
+import json
+
+import cv2
+import numpy as np
+import pytest
+from skimage import data
+
+import kbpaint
+from kbpaint.cli.main import main
+from kbpaint.engine.annotations import Annotations
+from kbpaint.engine.critique import critique, detail, sharpness
+from kbpaint.engine.fuzzy.knowledge_base import shipped_knowledge, shipped_parameters
+from kbpaint.engine.perception.photo import read_photo
+from kbpaint.renderer.brush import GROUND, PARAMETERS, Brush
+from kbpaint.renderer.model import StrokeList
+from kbpaint.renderer.planner import plan_strokes
+from kbpaint.renderer.raster import render
+
+from conftest import SHARED_PHOTOS
+
+H = W = 160
+
+
+def _lab(rgb):
+    return cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
+
+
+def scene(colour=(0.75, 0.45, 0.35), edge=None):
+    """A flat photo of one colour, or with a vertical step edge to ``edge`` at the middle."""
+    rgb = np.empty((H, W, 3), np.float32)
+    rgb[:] = colour
+    strength = np.zeros((H, W), np.float32)
+    if edge is not None:
+        rgb[:, W // 2:] = edge
+        strength[:, W // 2 - 3:W // 2 + 3] = 1.0
+    percepts = {"orientation": np.zeros((H, W), np.float32), "edge_strength": strength,
+                "background": np.zeros((H, W), np.float32)}
+    return rgb, percepts
+
+
+def paint(values=None, rgb=None, percepts=None, seed=0, **fields):
+    """The painting (float sRGB) and its strokes of hand-made annotations ``values``."""
+    if rgb is None:
+        rgb, percepts = scene()
+    params = {**shipped_parameters(), **fields.pop("parameters", {})}
+    ann = Annotations.of(rgb, {k: np.broadcast_to(np.float32(v), (H, W)) if np.ndim(v) == 0 else v
+                               for k, v in (values or {}).items()}, percepts, parameters=params, **fields)
+    strokes = plan_strokes(ann, seed=seed)
+    return render(strokes, max(H, W))[..., :3].astype(np.float32) / 255, strokes
+
+
+def test_every_renderer_choice_is_a_documented_bounded_parameter():
+    kb = kbpaint.knowledge_base()
+    params = kb.knowledge.parameters
+    for name in (*PARAMETERS.values(), *GROUND):
+        p = params[name]
+        assert p.range and p.doc and p.unit, name
+    assert set(PARAMETERS.values()) | set(GROUND) <= set(kb.parameters)
+    b = Brush.from_parameters(kb.parameters)
+    assert b.layers == round(kb.parameters["layers.count"]) and b.ground == tuple(kb.parameters[g] for g in GROUND)
+
+
+def test_a_style_or_set_reaches_the_brush(tmp_path):
+    low = Brush.from_parameters(kbpaint.knowledge_base(set={"layers.count": 2, "brush.segments": 3}).parameters)
+    assert (low.layers, low.segments) == (2, 3)
+    rgb, percepts = _noise()
+    _, strokes = paint({"detail": 1.0}, rgb, percepts, parameters={"layers.count": 2})
+    assert {s.layer for s in strokes.strokes if s.brush != "highlight"} == {0, 1}
+
+
+@pytest.mark.parametrize("name, low, high, measure, least", [
+    ("painted_value", 0.3, 0.6, lambda img, s: _lab(img)[..., 0].mean(), 20),
+    ("temperature", -1.0, 1.0, lambda img, s: (_lab(img)[..., 1:] @ np.array([0.5, 0.866])).mean(), 10),
+    ("chroma_scale", 0.3, 1.3, lambda img, s: np.hypot(*_lab(img)[..., 1:].transpose(2, 0, 1)).mean(), 10),
+    ("core_emphasis", 0.0, 1.0, lambda img, s: np.hypot(*_lab(img)[..., 1:].transpose(2, 0, 1)).mean(), 2),
+    ("background_treatment", 1.0, 0.0, lambda img, s: np.hypot(*_lab(img)[..., 1:].transpose(2, 0, 1)).mean(), 3),
+])
+def test_each_colour_annotation_moves_the_painting(name, low, high, measure, least):
+    lo = measure(*paint({name: low}))
+    hi = measure(*paint({name: high}))
+    assert hi - lo >= least, (name, lo, hi)
+
+
+def test_borrowed_colour_moves_shadows_towards_the_clothing():
+    borrow = (40.0, -30.0)
+    own = _lab(paint({"borrowed_colour": 0.0}, borrow=borrow)[0])[..., 1:].mean(axis=(0, 1))
+    borrowed = _lab(paint({"borrowed_colour": 1.0}, borrow=borrow)[0])[..., 1:].mean(axis=(0, 1))
+    assert np.linalg.norm(borrowed - np.array(borrow)) < np.linalg.norm(own - np.array(borrow)) - 8
+
+
+def _noise():
+    """A photo of grey texture everywhere: only the annotations decide where detail goes."""
+    rng = np.random.default_rng(0)
+    rgb = np.clip(0.5 + 0.25 * rng.standard_normal((H, W, 1)) * np.ones(3), 0, 1).astype(np.float32)
+    return cv2.GaussianBlur(rgb, (0, 0), 2), scene()[1]
+
+
+def test_detail_asks_for_finer_marks_in_the_painting():
+    rgb, percepts = _noise()
+    coarse, few = paint({"detail": 0.0}, rgb, percepts)
+    fine, many = paint({"detail": 1.0}, rgb, percepts)
+    assert detail(_lab(fine)[..., 0]).mean() > 1.3 * detail(_lab(coarse)[..., 0]).mean()
+    assert len(many.strokes) > 1.3 * len(few.strokes)
+
+
+def _lengths(strokes):
+    return np.array([np.linalg.norm(np.diff(s.nodes, axis=0), axis=1).sum() for s in strokes.strokes
+                     if s.brush != "highlight" and s.layer == 0])
+
+
+def test_stroke_length_and_opposing_strokes_show_in_the_marks():
+    short = _lengths(paint({"stroke_length": 0.0})[1]).mean()
+    long = _lengths(paint({"stroke_length": 1.0})[1]).mean()
+    assert long > 2 * short
+    img_along, s_along = paint({"stroke_length": 1.0, "opposing_strokes": 0.0})
+    img_across, s_across = paint({"stroke_length": 1.0, "opposing_strokes": 1.0})
+
+    def vertical_share(strokes):
+        d = np.array([s.nodes[-1] - s.nodes[0] for s in strokes.strokes if s.layer == 0 and len(s.nodes) > 2])
+        return np.mean(np.abs(d[:, 1]) > np.abs(d[:, 0]))
+
+    assert vertical_share(s_along) < 0.2 and vertical_share(s_across) > 0.8  # the orientation field is horizontal
+
+
+def test_found_edges_are_crisp_and_lost_edges_melt_at_equal_photo_contrast():
+    rgb, percepts = scene((0.55, 0.45, 0.4), (0.7, 0.6, 0.55))
+    found, _ = paint({"edge_hardness": 1.0, "stroke_length": 1.0}, rgb, percepts)
+    lost, lost_strokes = paint({"edge_hardness": 0.0, "stroke_length": 1.0}, rgb, percepts)
+    band = slice(W // 2 - 8, W // 2 + 8)
+    crisp = sharpness(_lab(found)[..., 0])[:, band].max(axis=1).mean()
+    melted = sharpness(_lab(lost)[..., 0])[:, band].max(axis=1).mean()
+    assert crisp > 1.5 * melted
+    crossing = [s for s in lost_strokes.strokes if (s.nodes[:, 0].min() * W < W // 2 - 4 < s.nodes[:, 0].max() * W)]
+    assert crossing  # a lost edge is crossed by the strokes
+
+
+def test_pressure_and_lift_off_show_as_width_and_dry_ends():
+    """One sparse layer on a black ground: thin strokes that run dry let more of it show."""
+    sparse = {"canvas.ground_red": 0.0, "canvas.ground_green": 0.0, "canvas.ground_blue": 0.0,
+              "layers.count": 1, "layers.spacing": 2.5}
+    lifting, _ = paint({"start_pressure": 0.0, "lift_off": 1.0, "edge_hardness": 0.0, "stroke_length": 1.0},
+                       parameters=sparse)
+    pressed, _ = paint({"start_pressure": 1.0, "lift_off": 0.0, "edge_hardness": 0.0, "stroke_length": 1.0},
+                       parameters=sparse)
+    assert _lab(pressed)[..., 0].mean() - _lab(lifting)[..., 0].mean() > 3
+
+
+def test_highlights_are_painted_where_the_annotation_peaks():
+    spot = np.zeros((H, W), np.float32)
+    spot[40, 40] = spot[120, 100] = 1.0
+    with_, _ = paint({"highlight": spot}, parameters={"highlights.size": 0.04})
+    without, _ = paint({"highlight": 0.0}, parameters={"highlights.size": 0.04})
+    assert _lab(with_)[36:45, 36:45, 0].max() > _lab(without)[36:45, 36:45, 0].max() + 3
+
+
+@pytest.fixture(scope="module")
+def astronaut():
+    return kbpaint.analyze(data.astronaut())
+
+
+def _light_shadow_difference(analysis, image):
+    p = analysis.percepts
+    fig = p["background"] < 0.5
+    L = _lab(image[..., :3].astype(np.float32) / 255)[..., 0]
+    return L[fig & (p["tone_light"] > 0.5)].mean() - L[fig & (p["tone_shadow"] > 0.5)].mean()
+
+
+def test_drama_changes_the_light_shadow_difference_by_15_lstar(astronaut):
+    low = _light_shadow_difference(astronaut, kbpaint.paint(astronaut, set={"drama": -1}).image)
+    high = _light_shadow_difference(astronaut, kbpaint.paint(astronaut, set={"drama": 1}).image)
+    assert high - low >= 15
+
+
+def test_looseness_and_finish_show_in_the_painting(astronaut):
+    loose = kbpaint.paint(astronaut, set={"looseness": 1})
+    tight = kbpaint.paint(astronaut, set={"looseness": -1})
+    fig = astronaut.percepts["background"] < 0.5
+    d = lambda p: detail(_lab(p.image[..., :3].astype(np.float32) / 255)[..., 0])[fig].mean()  # noqa: E731
+    assert d(tight) > 1.1 * d(loose) and len(tight.strokes.strokes) > len(loose.strokes.strokes)
+    rough = kbpaint.paint(astronaut, set={"finish": -1})
+    finished = kbpaint.paint(astronaut, set={"finish": 1})
+    assert d(finished) > d(rough)
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+@pytest.mark.parametrize("name", ["side-lit-shadowed-cheek", "elderly-overcast-soft"])
+def test_found_edges_are_crisper_than_lost_ones_at_equal_photo_contrast(name):
+    """The painting's contrast across the photo's edges (L* range in 5 px) where edge_hardness
+    is in its top third against its bottom third, among edges of one photo contrast (15..35 L*)."""
+    a = kbpaint.analyze(SHARED_PHOTOS / f"{name}.jpg")
+    p = kbpaint.paint(a)
+    k = np.ones((5, 5), np.uint8)
+    span = lambda L: cv2.dilate(L, k) - cv2.erode(L, k)  # noqa: E731
+    photo, painting = span(_lab(a.rgb)[..., 0]), span(_lab(p.image[..., :3].astype(np.float32) / 255)[..., 0])
+    hardness = p.annotations.values["edge_hardness"]
+    edges = (photo > 15) & (photo < 35)
+    lo, hi = np.quantile(hardness[edges], [1 / 3, 2 / 3])
+    found, lost = edges & (hardness >= hi), edges & (hardness <= lo)
+    assert abs(photo[found].mean() / photo[lost].mean() - 1) < 0.1  # equal photo contrast
+    assert painting[found].mean() > 1.2 * painting[lost].mean()
+
+
+def _obeys(analysis, image):
+    checks = {c.checks.split(" ")[0]: c for c in critique(analysis.rgb, image[..., :3].astype(np.float32) / 255,
+                                                          analysis.percepts, analysis.plan)}
+    rel = lambda k: checks[k].painting / checks[k].photo  # noqa: E731
+    assert rel("detail-at-centre") >= 1.5 * 1.1, checks["detail-at-centre"]
+    if "no-detail-in-shadow" in checks:
+        assert rel("no-detail-in-shadow") <= 0.7 / 1.1 or checks["no-detail-in-shadow"].painting < 1 / 1.1
+    if "grey-the-shadows" in checks:
+        assert checks["grey-the-shadows"].painting < -1
+    assert checks["unequal-dominant-value"].painting >= 2 / 3
+    assert checks["background-recedes"].painting < 0.9  # the background calmer than the figure
+    return checks
+
+
+def test_the_default_painting_of_the_astronaut_obeys_the_knowledge(astronaut):
+    _obeys(astronaut, kbpaint.paint(astronaut).image)
+
+
+SHARED = ["side-lit-shadowed-cheek", "warm-key-light-dark-background", "elderly-overcast-soft",
+          "studio-official-portrait", "frontal-flat-daylight-busy-background", "smiling-outdoor-daylight",
+          "profile-hat-directional-daylight", "grayscale-black-and-white",
+          pytest.param("frontal-glasses-even-light", marks=pytest.mark.xfail(strict=True, reason=(
+              "the glasses carry the photo's detail at the centre (its ratio 2.23); the painting's "
+              "3.2 is 1.45 times it, short of 1.5 with margin"))),
+          pytest.param("high-key-fair-skin", marks=pytest.mark.xfail(strict=True, reason=(
+              "the photo's shadowed skin is 11.9 C* more vivid than its light; the painting greys it to "
+              "about equal, not below")))]
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+@pytest.mark.parametrize("name", SHARED)
+def test_default_paintings_of_the_shared_photos_obey_the_knowledge(name):
+    a = kbpaint.analyze(SHARED_PHOTOS / f"{name}.jpg")
+    _obeys(a, kbpaint.paint(a).image)
+
+
+def test_critique_command_prints_the_table_and_json(tmp_path, capsys):
+    assert main(["paint", "--demo", "-o", str(tmp_path / "p.png")]) == 0
+    capsys.readouterr()
+    assert main(["critique", "--demo", str(tmp_path / "p.png")]) == 0
+    text = capsys.readouterr().out
+    assert "detail-at-centre (§6)" in text and "checks met" in text
+    assert main(["critique", "--demo", str(tmp_path / "p.png"), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert {c["checks"] for c in report["checks"]} >= {"detail-at-centre (§6)", "unequal-dominant-value (§1)"}
+    cv2.imwrite(str(tmp_path / "wide.png"), np.zeros((100, 300, 3), np.uint8))
+    assert main(["critique", "--demo", str(tmp_path / "wide.png")]) == 2
+    assert "does not have the photo's shape" in capsys.readouterr().err
+
+
+def test_svg_rendered_by_resvg_matches_the_png(tmp_path):
+    resvg = pytest.importorskip("resvg_py", reason="resvg-py (the test extra) renders the SVG")
+    from PIL import Image
+
+    assert main(["paint", "--demo", "-o", str(tmp_path / "p.png"), "--svg", str(tmp_path / "p.svg")]) == 0
+    svg = np.asarray(Image.open(io.BytesIO(bytes(resvg.svg_to_bytes(svg_path=str(tmp_path / "p.svg"))))).convert("RGB"))
+    png = np.asarray(Image.open(tmp_path / "p.png").convert("RGB"))
+    assert svg.shape == png.shape
+    assert np.abs(svg.astype(float) - png.astype(float)).mean() < 3
+
+
+def test_every_paint_option_once(tmp_path, capsys):
+    out = lambda n: str(tmp_path / n)  # noqa: E731
+    assert main(["paint", "--demo", "-o", out("g.png"), "--ground", "#203040", "--size", "256", "--seed", "3",
+                 "--no-planes", "--strokes", out("g.json"), "--svg", out("g.svg"), "--xml", out("g.xml"),
+                 "--timelapse", out("g.gif"), "--workers", "1", "--style", "alla-prima",
+                 "--set", "looseness=0.5", "--long-side", "256", "--coi", "eyes", "--faces", "opencv"]) == 0
+    doc = json.loads((tmp_path / "g.json").read_text())
+    assert doc["canvas"]["ground"] == pytest.approx([0x20 / 255, 0x30 / 255, 0x40 / 255], abs=1e-4)
+    assert doc["meta"]["style"] == "alla-prima" and doc["meta"]["seed"] == 3
+    assert cv2.imread(out("g.png")).shape[:2] == (256, 256)
+    for f in ("g.svg", "g.xml", "g.gif"):
+        assert (tmp_path / f).stat().st_size > 0
+    with pytest.raises(SystemExit) as exc:
+        main(["paint", "--demo", "-o", out("x.png"), "--ground", "teal"])
+    assert exc.value.code == 2 and "expected a colour as #rrggbb" in capsys.readouterr().err
+
+
+def test_the_stroke_list_has_a_schema_and_every_output_obeys_it(tmp_path, capsys):
+    jsonschema = pytest.importorskip("jsonschema")
+    assert main(["strokes", "schema"]) == 0
+    schema = json.loads(capsys.readouterr().out)
+    assert "sRGB" in schema["description"]
+    _, strokes = paint()
+    jsonschema.Draft202012Validator(schema).validate(json.loads(strokes.to_json()))
+    doc = json.loads(strokes.to_json())
+    doc["strokes"][3]["colour"] = [0.1, 2.0, 0.3]
+    with pytest.raises(kbpaint.KbpaintError, match=r"at \$\.strokes\[3\]\.colour: 2 lies outside \[0, 1\]"):
+        StrokeList.from_json(json.dumps(doc))
+    assert (shipped_knowledge() / "brush.yaml").is_file()
