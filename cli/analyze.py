@@ -8,28 +8,29 @@ from .perceive import add_photo_options, perceive
 
 
 def run(args) -> int:
-    from kbpaint.engine.files import write_png
-    from kbpaint.engine.perception.plan import write_plan
+    from kbpaint.engine.files import Outputs, png_bytes
+    from kbpaint.engine.perception.plan import plan_text
     from kbpaint.engine.perception.views import contact_sheet, views
 
-    kb = load_kb(args)
-    a = perceive(args, kb.parameters, workers(args))
     out: Path = args.output
-    out.mkdir(parents=True, exist_ok=True)
-    a.save(out / "percepts.npz")
-    write_plan(out / "plan.yaml", a.plan)
-    pictures = views(a)
-    for name, img in pictures.items():
-        write_png(out / f"{name}.png", img)
-    write_png(out / "contact-sheet.png", contact_sheet(pictures))
+    with Outputs([args.photo, *(args.bracket or [])]) as files:
+        files.check(out, "-o", folder=True)
+        kb = load_kb(args)
+        a = perceive(args, kb.parameters, workers(args))
+        pictures = views(a)
+        files.folder(out)
+        files.add(out / "percepts.npz", a.bundle())
+        files.add(out / "plan.yaml", plan_text(a.plan).encode())
+        for name, img in pictures.items():
+            files.add(out / f"{name}.png", png_bytes(img))
+        files.add(out / "contact-sheet.png", png_bytes(contact_sheet(pictures)))
+        files.commit()
     vp = a.plan["value_plan"]
     print(f"{out}/: percepts.npz ({len(a.percepts)} percepts, {a.rgb.shape[1]}x{a.rgb.shape[0]}), plan.yaml, "
           f"{len(pictures) + 1} pictures")
     print(f"  masses: shadow {vp['shares']['shadow']:.0%}, halftone {vp['shares']['halftone']:.0%}, "
           f"light {vp['shares']['light']:.0%} of the figure; key {vp['key']}, dominant {vp['dominant']}; "
           f"light {a.plan['colour']['light_temperature']}, centre of interest: {a.plan['centre_of_interest']['how']}")
-    for note in a.notes:
-        print(f"  note: {note}")
     return 0
 
 

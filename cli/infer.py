@@ -7,7 +7,7 @@ from pathlib import Path
 
 from kbpaint.engine.errors import KbpaintError
 
-from .options import add_knowledge_options, add_workers_option, load_kb, point, stage_file, workers
+from .options import add_knowledge_options, add_workers_option, fraction, load_kb, point, stage_file, workers
 from .perceive import add_photo_options, perceive, refuse_photo_options
 
 FIRED = 0.1  # the default of --threshold: kbpaint.engine.fuzzy.explain.FIRED (checked by a test)
@@ -28,12 +28,23 @@ def load_percepts(path: Path):
 
 
 def run(args) -> int:
-    from kbpaint.engine.annotations import annotate
-    from kbpaint.engine.files import colour_map, save_arrays, write_png
-    from kbpaint.engine.fuzzy import explain
+    from kbpaint.engine.files import Outputs
 
     if not (args.output or args.explain or args.at or args.maps):
         raise KbpaintError("nothing to do", hint="give -o FILE.npz, --explain, --at X,Y or --maps DIR")
+    with Outputs([args.photo, args.percepts, *(args.bracket or [])]) as out:
+        if args.output:
+            out.check(args.output, "-o", suffix=".npz")
+        if args.maps:
+            out.check(args.maps, "--maps", folder=True)
+        return _run(args, out)
+
+
+def _run(args, out) -> int:
+    from kbpaint.engine.annotations import annotate
+    from kbpaint.engine.files import colour_map, npz_bytes, png_bytes
+    from kbpaint.engine.fuzzy import explain
+
     if args.percepts:
         refuse_photo_options(args, "perception already ran: these do not apply to saved percepts (--percepts)")
     kb = load_kb(args)
@@ -44,10 +55,7 @@ def run(args) -> int:
     annotations = annotate(analysis, result, style=args.style) if analysis else None
     report = {}
     if args.output:
-        if annotations:
-            annotations.save(args.output)
-        else:
-            save_arrays(args.output, result.outputs)
+        out.add(args.output, annotations.bundle() if annotations else npz_bytes(result.outputs))
     if args.explain:
         report["summary"] = explain.summary(result, threshold=args.threshold)
         context = report["summary"]["context"] = []
@@ -72,10 +80,11 @@ def run(args) -> int:
             raise KbpaintError(f"--maps needs two-dimensional percepts; these have shape {result.shape}")
         if annotations and "painted_value" in annotations.values:
             maps["painted_value"] = annotations.values["painted_value"]
-        args.maps.mkdir(parents=True, exist_ok=True)
+        out.folder(args.maps)
         for name, values in maps.items():
-            write_png(args.maps / f"{name}.png", colour_map(values))
+            out.add(args.maps / f"{name}.png", png_bytes(colour_map(values)))
         report["maps"] = {"folder": str(args.maps), "count": len(maps)}
+    out.commit()
     if args.format == "json":
         print(json.dumps(report, indent=2, default=float))
     else:
@@ -103,7 +112,7 @@ def register(sub) -> None:
                    help="per rule: share fired, mean and max activation, where; per output: distribution")
     p.add_argument("--at", type=point, metavar="X,Y", help="trace one pixel (column X, row Y)")
     p.add_argument("--maps", type=Path, metavar="DIR", help="write one PNG map per rule and per output")
-    p.add_argument("--threshold", type=float, default=FIRED,
+    p.add_argument("--threshold", type=fraction, default=FIRED,
                    help=f"activation above which a rule counts as fired (default {FIRED})")
     p.add_argument("--format", choices=["text", "json"], default="text")
     add_workers_option(p)

@@ -35,10 +35,20 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+def _terminate(signum, frame):
+    raise KeyboardInterrupt  # like Ctrl-C: outputs not yet committed are removed on the way out
+
+
 def main(argv: list[str] | None = None) -> int:
+    import signal
+    import warnings
+
     args = parser().parse_args(argv)
+    previous = signal.signal(signal.SIGTERM, _terminate)
     try:
-        return args.func(args)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # libraries' warnings are not the user's errors
+            return args.func(args)
     except KbpaintError as exc:
         for problem in exc.problems:
             print(problem.format(), file=sys.stderr)
@@ -48,6 +58,8 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return 0
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

@@ -14,9 +14,12 @@ def setting(text: str) -> tuple[str, float]:
     if not sep or not name.strip():
         raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got '{text}'")
     try:
-        return name.strip(), float(value)
+        number = float(value)
     except ValueError:
         raise argparse.ArgumentTypeError(f"'{value}' is not a number (in '{text}')") from None
+    if number != number or number in (float("inf"), float("-inf")):
+        raise argparse.ArgumentTypeError(f"'{value}' is not a finite number (in '{text}')")
+    return name.strip(), number
 
 
 def point(text: str) -> tuple[int, int]:
@@ -29,14 +32,32 @@ def point(text: str) -> tuple[int, int]:
     return x, y
 
 
-def positive_int(text: str) -> int:
+def whole(lo: int, hi: int | None = None):
+    """An option value that is a whole number in lo..hi, checked when the options are parsed."""
+    def parse(text: str) -> int:
+        try:
+            n = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a whole number, got '{text}'") from None
+        if n < lo or (hi is not None and n > hi):
+            raise argparse.ArgumentTypeError(f"{n} must lie in {lo}..{hi}" if hi is not None else
+                                             f"{n} must be at least {lo}")
+        return n
+    return parse
+
+
+def fraction(text: str) -> float:
+    """A finite number in [0, 1]."""
     try:
-        n = int(text)
+        v = float(text)
     except ValueError:
-        n = 0
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, got '{text}'")
-    return n
+        v = float("nan")
+    if not 0 <= v <= 1:  # also refuses nan
+        raise argparse.ArgumentTypeError(f"expected a number in [0, 1], got '{text}'")
+    return v
+
+
+positive_int = whole(1)
 
 
 def add_knowledge_options(p: argparse.ArgumentParser) -> None:

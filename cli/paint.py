@@ -7,7 +7,7 @@ from pathlib import Path
 
 from kbpaint.engine.errors import KbpaintError
 
-from .options import add_knowledge_options, add_workers_option, load_kb, refuse, stage_file, workers
+from .options import add_knowledge_options, add_workers_option, load_kb, refuse, stage_file, whole, workers
 from .perceive import add_photo_options, perceive, refuse_photo_options
 
 KNOWLEDGE_OPTIONS = {"knowledge": "--knowledge", "extend": "--extend", "style": "--style", "set": "--set"}
@@ -24,17 +24,14 @@ def _colour(text: str) -> tuple[float, float, float]:
 
 
 def _size(args, default: int) -> int:
-    size = args.size or default
-    if not 64 <= size <= 16384:
-        raise KbpaintError(f"--size {size} must lie in 64..16384 pixels")
-    return size
+    """--size, else the working size (a canvas of at least 64 px)."""
+    return args.size or max(64, default)
 
 
-def _check_output(path: Path, suffix: str, option: str) -> None:
-    if path.suffix.lower() != suffix:
-        raise KbpaintError(f"{option} {path}: expected a {suffix} file")
-    if not path.parent.exists():
-        raise KbpaintError(f"{option} {path}: folder {path.parent} does not exist")
+def _inputs(args) -> list:
+    return [p for p in [getattr(args, "photo", None), *(getattr(args, "bracket", None) or []),
+                        getattr(args, "percepts", None), getattr(args, "annotations", None),
+                        getattr(args, "strokes_file", None)] if p]
 
 
 def annotations_for(args):
@@ -61,23 +58,30 @@ def annotations_for(args):
 
 
 def paint(args) -> int:
-    from kbpaint.engine.files import write_atomic
+    from kbpaint.engine.files import Outputs
+
+    with Outputs(_inputs(args)) as out:
+        out.check(args.output, "-o", suffix=".png")
+        for path, option, suffix in ((args.strokes, "--strokes", ".json"), (args.svg, "--svg", ".svg"),
+                                     (args.xml, "--xml", ".xml")):
+            if path:
+                out.check(path, option, suffix=suffix)
+        if args.timelapse:
+            gif = args.timelapse.suffix.lower() == ".gif"
+            if not gif and args.timelapse.suffix and not args.timelapse.is_dir():
+                raise KbpaintError(f"--timelapse {args.timelapse}: give a .gif file or a folder")
+            out.check(args.timelapse, "--timelapse", folder=not gif)
+        return _paint(args, out)
+
+
+def _paint(args, out) -> int:
     from kbpaint.renderer.brush import Brush
     from kbpaint.renderer.planner import plan_strokes
     from kbpaint.renderer.raster import encode_png, render
     from kbpaint.renderer.svg import to_svg
-    from kbpaint.renderer.timelapse import write_timelapse
+    from kbpaint.renderer.timelapse import timelapse
     from kbpaint.renderer.xml_export import to_xml
 
-    _check_output(args.output, ".png", "-o")
-    if args.strokes:
-        _check_output(args.strokes, ".json", "--strokes")
-    if args.svg:
-        _check_output(args.svg, ".svg", "--svg")
-    if args.xml:
-        _check_output(args.xml, ".xml", "--xml")
-    if args.timelapse and args.timelapse.suffix.lower() not in (".gif", "") and not args.timelapse.is_dir():
-        raise KbpaintError(f"--timelapse {args.timelapse}: give a .gif file or a folder")
     annotations = annotations_for(args)
 
     def progress(layer, layers, count):
@@ -87,33 +91,38 @@ def paint(args) -> int:
     strokes = plan_strokes(annotations, seed=args.seed, brush=brush, progress=progress)
     strokes.meta["style"] = annotations.meta.get("style") or "default"
     size = _size(args, max(annotations.shape))
-    write_atomic(args.output, encode_png(render(strokes, size)))
+    out.add(args.output, encode_png(render(strokes, size)))
     if args.strokes:
-        write_atomic(args.strokes, strokes.to_json().encode())
+        out.add(args.strokes, strokes.to_json().encode())
     if args.svg:
-        write_atomic(args.svg, to_svg(strokes, size).encode())
+        out.add(args.svg, to_svg(strokes, size).encode())
     if args.xml:
-        write_atomic(args.xml, to_xml(strokes).encode())
+        out.add(args.xml, to_xml(strokes).encode())
     if args.timelapse:
-        n = write_timelapse(strokes, args.timelapse)
+        files, n = timelapse(strokes, args.timelapse)
+        if args.timelapse.suffix.lower() != ".gif":
+            out.folder(args.timelapse)
+        for path, data in files:
+            out.add(path, data)
         print(f"  time-lapse: {n} frames to {args.timelapse}", file=sys.stderr)
+    out.commit()
     print(f"{args.output}: {len(strokes.strokes):,} strokes in {strokes.meta['layers']} layers, "
           f"{size}px long side")
     return 0
 
 
 def rerender(args) -> int:
-    from kbpaint.engine.files import write_atomic
+    from kbpaint.engine.files import Outputs, read_text
     from kbpaint.renderer.model import StrokeList
     from kbpaint.renderer.raster import encode_png, render
 
-    _check_output(args.output, ".png", "-o")
-    path = args.strokes_file
-    if not path.is_file():
-        raise KbpaintError(f"{path}: no such stroke list")
-    strokes = StrokeList.from_json(path.read_text("utf-8"), str(path))
-    size = _size(args, max(strokes.width, strokes.height))
-    write_atomic(args.output, encode_png(render(strokes, size)))
+    with Outputs(_inputs(args)) as out:
+        out.check(args.output, "-o", suffix=".png")
+        path = args.strokes_file
+        strokes = StrokeList.from_json(read_text(path, "stroke list"), str(path))
+        size = _size(args, max(strokes.width, strokes.height))
+        out.add(args.output, encode_png(render(strokes, size)))
+        out.commit()
     print(f"{args.output}: {len(strokes.strokes):,} strokes, {size}px long side")
     return 0
 
@@ -129,8 +138,9 @@ def register(sub) -> None:
     p.add_argument("--annotations", type=Path, metavar="FILE.npz",
                    help="paint from an annotations bundle ('kbpaint infer -o FILE.npz') instead of a photo")
     p.add_argument("-o", "--output", type=Path, required=True, metavar="PAINTING.png")
-    p.add_argument("--size", type=int, metavar="PX", help="long side of the painting (default: the working size)")
-    p.add_argument("--seed", type=int, default=0, help="the same inputs and seed give the same painting")
+    p.add_argument("--size", type=whole(64, 16384), metavar="PX",
+                   help="long side of the painting, 64..16384 (default: the working size)")
+    p.add_argument("--seed", type=whole(0, 2**63 - 1), default=0, help="the same inputs and seed give the same painting")
     p.add_argument("--no-planes", action="store_true",
                    help="strokes follow the image structure on the face too, not its planes (for comparison)")
     p.add_argument("--ground", type=_colour, metavar="#RRGGBB",
@@ -147,5 +157,6 @@ def register(sub) -> None:
     r = sub.add_parser("render", help="render a stroke list at any size")
     r.add_argument("strokes_file", type=Path, metavar="STROKES.json")
     r.add_argument("-o", "--output", type=Path, required=True, metavar="PICTURE.png")
-    r.add_argument("--size", type=int, metavar="PX", help="long side in pixels (default: the stroke list's)")
+    r.add_argument("--size", type=whole(64, 16384), metavar="PX",
+                   help="long side in pixels, 64..16384 (default: the stroke list's)")
     r.set_defaults(func=rerender)

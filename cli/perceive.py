@@ -7,7 +7,7 @@ from pathlib import Path
 
 from kbpaint.engine.errors import KbpaintError
 
-from .options import refuse
+from .options import fraction, refuse, whole
 
 LONG_SIDE = 1024
 #: The photo options, dest -> flag: refused where a saved stage replaces perception.
@@ -28,7 +28,7 @@ def add_photo_options(p: argparse.ArgumentParser) -> None:
                         "160 eyes, 200 lips)")
     g.add_argument("--coi", metavar="X,Y|eyes|mouth|auto|MATTE.png",
                    help="centre of interest: a point (fractions 0..1 or photo pixels), a matte, or automatic (default)")
-    g.add_argument("--face", type=int, metavar="N", help="which face, largest first (default 0)")
+    g.add_argument("--face", type=whole(0, 99), metavar="N", help="which face, largest first (default 0)")
     g.add_argument("--faces", choices=["auto", "opencv", "mesh"],
                    help="face backend: OpenCV's Haar cascades, mediapipe's face mesh (pip install 'kbpaint[mesh]'), "
                         "or auto: the mesh when installed (default)")
@@ -37,10 +37,11 @@ def add_photo_options(p: argparse.ArgumentParser) -> None:
                    help="pre-crop to this box, as fractions 0..1 of the photo (left, top, right, bottom)")
     g.add_argument("--distort", type=_fractions(3), metavar="SX,SY,SHEAR",
                    help="small pre-distortion: horizontal and vertical scale and horizontal shear, e.g. 1,1.05,0")
-    g.add_argument("--long-side", type=int, metavar="PX", help=f"working resolution (default {LONG_SIDE})")
+    g.add_argument("--long-side", type=whole(128, 8192), metavar="PX",
+                   help=f"working resolution, 128..8192 (default {LONG_SIDE})")
     g.add_argument("--mass-size", type=float, metavar="F",
                    help="squint: mass size as a fraction of the long side (the parameter perception.mass_size)")
-    g.add_argument("--clumping", type=float, metavar="S",
+    g.add_argument("--clumping", type=fraction, metavar="S",
                    help="value-clumping correction strength 0..1 (the parameter perception.clumping)")
     g.add_argument("--detail-side", type=lambda t: _side(t), metavar="{darks,lights}",
                    help="recover detail in the darks or the lights, never both (perception.detail_in_lights)")
@@ -75,9 +76,8 @@ def perceive(args, parameters: dict[str, float], workers: int):
     if not (args.bracket or args.photo or args.demo):
         raise KbpaintError("no photo given", hint="kbpaint analyze PHOTO -o DIR (or --demo)")
     long_side = LONG_SIDE if args.long_side is None else args.long_side
-    if not 128 <= long_side <= 8192:
-        raise KbpaintError(f"--long-side {long_side} must lie in 128..8192")
     cv2.setNumThreads(workers)
+    cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_ERROR)  # its warnings are not the user's errors
     if args.demo:
         from skimage import data
 
@@ -97,8 +97,11 @@ def perceive(args, parameters: dict[str, float], workers: int):
     scale = min(1.0, long_side / max(full))
     coi = _coi(args.coi or "auto", full, scale, coi_mod)
     overrides = read_plan(args.plan) if args.plan else None
-    return analyze(photo, options=opts, settings=Perception.from_parameters(parameters), object_map=objs, coi=coi,
-                   overrides=overrides, progress=_progress)
+    analysis = analyze(photo, options=opts, settings=Perception.from_parameters(parameters), object_map=objs, coi=coi,
+                       overrides=overrides, progress=_progress)
+    for note in analysis.notes:  # e.g. no face found, and where the centre of interest came from
+        print(f"  note: {note}", file=sys.stderr)
+    return analysis
 
 
 def _fractions(n: int):

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import KbpaintError
-from .files import load_bundle, save_bundle
+from .files import bundle_bytes, load_bundle
 
 BUNDLE, BUNDLE_VERSION = "kbpaint-annotations", 1
 #: Percepts the renderer reads besides the annotations (where strokes go and where they stop).
@@ -55,6 +55,14 @@ class Annotations:
         return Picture(colour_map((v - lo) / max(hi - lo, 1e-9)), name)
 
     def save(self, path) -> None:
+        """Write :meth:`bundle` to ``path`` (atomically)."""
+        from .files import write_atomic
+
+        write_atomic(path, self.bundle())
+
+    def bundle(self) -> bytes:
+        """The annotations bundle: one ``.npz`` of the photo, every annotation, the renderer's
+        percepts and the dominant-rule maps, with the rest as JSON in ``__meta__``."""
         arrays = {"photo": self.rgb.astype(np.float32),
                   **{f"annotation/{k}": np.asarray(v, np.float32) for k, v in self.values.items()},
                   **{f"percept/{k}": np.asarray(v, np.float32) for k, v in self.percepts.items()},
@@ -63,7 +71,7 @@ class Annotations:
                 "borrow": None if self.borrow is None else [float(c) for c in self.borrow],
                 "dominant_ids": {k: ids for k, (_, ids) in self.dominant.items()},
                 "parameters": self.parameters, "meta": self.meta}
-        save_bundle(path, BUNDLE, BUNDLE_VERSION, arrays, meta)
+        return bundle_bytes(BUNDLE, BUNDLE_VERSION, arrays, meta)
 
     @classmethod
     def of(cls, rgb: np.ndarray, values: dict[str, np.ndarray], percepts: dict[str, np.ndarray] | None = None,

@@ -33,6 +33,10 @@ class Location:
         return Location(self.file, self.line, self.column + columns)
 
 
+#: The most characters of an offending line an error shows.
+SHOWN = 100
+
+
 @dataclass(frozen=True)
 class Problem:
     """One thing wrong with a user's input."""
@@ -49,8 +53,12 @@ class Problem:
         if source_line is None and self.location and self.location.line:
             source_line = linecache.getline(self.location.file, self.location.line) or None
         if source_line is not None and self.location and self.location.column:
-            lines.append(f"    {source_line.rstrip()}")
-            lines.append("    " + " " * (self.location.column - 1) + "^")
+            text, col = source_line.rstrip(), self.location.column - 1
+            if len(text) > SHOWN:  # a window of the line around the column
+                start = max(0, min(col - SHOWN // 2, len(text) - SHOWN))
+                text, col = ("…" if start else "") + text[start:start + SHOWN] + "…", col - start + (1 if start else 0)
+            lines.append(f"    {text}")
+            lines.append("    " + " " * col + "^")
         if self.hint:
             lines.append(f"    hint: {self.hint}")
         return "\n".join(lines)

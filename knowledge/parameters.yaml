@@ -29,7 +29,7 @@ parameters:
     default: 0.1
     range: [0, 1]
     unit: value (0..1)
-    doc: On the skin massing moves a value only from this close to the dominant group; the face keeps its light and its modelling (respect for the sitter).
+    doc: On the skin and around the centre of interest (importance above 0.5) massing moves a value only from this close to the dominant group; the face and the hair keep their light and their modelling (respect for the sitter).
   value_plan.dark_range:
     default: 0.4
     range: [0, 1]

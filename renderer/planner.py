@@ -110,8 +110,8 @@ def along_planes(orientation: np.ndarray, plane_orientation: np.ndarray, weight:
     return (0.5 * np.arctan2(s, c)).astype(np.float32)
 
 
-def palette_colour(lab: np.ndarray, choices: np.ndarray, pull: float, window: float = 15.0,
-                   reach: float = 25.0) -> tuple[np.ndarray, int]:
+def palette_colour(lab: np.ndarray, choices: np.ndarray, pull: float, window: float,
+                   reach: float) -> tuple[np.ndarray, int]:
     """A stroke's colour from a palette, value first: among the palette colours within
     ``window`` L* of the wanted value (else all), the one nearest in hue and chroma; the
     stroke keeps its value and moves towards that colour's a*, b* by ``pull`` times

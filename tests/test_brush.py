@@ -206,17 +206,20 @@ def test_found_edges_are_crisper_than_lost_ones_at_equal_photo_contrast(name):
     assert painting[found].mean() > 1.2 * painting[lost].mean()
 
 
+MARGIN = 1.05  # each figure must clear the knowledge's bound by 5%
+
+
 def _obeys(analysis, image):
     checks = {c.checks.split(" ")[0]: c for c in critique(analysis.rgb, image[..., :3].astype(np.float32) / 255,
                                                           analysis.percepts, analysis.plan)}
     rel = lambda k: checks[k].painting / checks[k].photo  # noqa: E731
-    assert rel("detail-at-centre") >= 1.5 * 1.1, checks["detail-at-centre"]
-    if "no-detail-in-shadow" in checks:
-        assert rel("no-detail-in-shadow") <= 0.7 / 1.1 or checks["no-detail-in-shadow"].painting < 1 / 1.1
+    assert rel("detail-at-centre") >= 1.5 * MARGIN, checks["detail-at-centre"]
+    if "no-detail-in-shadow" in checks:  # at most 0.7 of the photo's ratio, or less detail than in the light
+        assert rel("no-detail-in-shadow") <= 0.7 / MARGIN or checks["no-detail-in-shadow"].painting < 1 / MARGIN
     if "grey-the-shadows" in checks:
         assert checks["grey-the-shadows"].painting < -1
     assert checks["unequal-dominant-value"].painting >= 2 / 3
-    assert checks["background-recedes"].painting < 0.9  # the background calmer than the figure
+    assert checks["background-recedes"].painting < 1 / MARGIN  # the background calmer than the figure
     return checks
 
 

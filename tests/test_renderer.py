@@ -133,11 +133,11 @@ def test_palette_colour_keeps_the_value_and_pulls_the_hue():
 
     choices = np.array([[50.0, 40.0, 10.0], [52.0, -20.0, -20.0], [90.0, 0.0, 0.0]])
     lab = np.array([55.0, 30.0, 20.0])
-    out, k = palette_colour(lab, choices, 0.5)
+    out, k = palette_colour(lab, choices, 0.5, 15, 25)
     w = 0.5 * np.exp(-(np.hypot(10, 10) / 25) ** 2)
     assert k == 0 and out[0] == 55.0 and np.allclose(out[1:], [30 + 10 * w, 20 - 10 * w])  # value first
-    far, _ = palette_colour(np.array([50.0, 0.0, 0.0]), np.array([[50.0, 60.0, -40.0]]), 0.5)
+    far, _ = palette_colour(np.array([50.0, 0.0, 0.0]), np.array([[50.0, 60.0, -40.0]]), 0.5, 15, 25)
     assert np.abs(far[1:]).max() < 0.1  # a grey is barely pulled towards a far-off purple
-    out, k = palette_colour(np.array([88.0, -20.0, -20.0]), choices, 1.0)
+    out, k = palette_colour(np.array([88.0, -20.0, -20.0]), choices, 1.0, 15, 25)
     assert k == 2  # the blue is nearer in hue, but only the light colour is near in value
-    assert palette_colour(lab, np.zeros((0, 3)), 0.5)[1] == -1
+    assert palette_colour(lab, np.zeros((0, 3)), 0.5, 15, 25)[1] == -1

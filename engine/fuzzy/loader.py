@@ -2,8 +2,11 @@
 
 A knowledge base is a list of paths; a directory stands for the ``*.yaml`` files in it
 (sorted by name; its ``styles/`` folder holds the styles). ``include`` entries load
-first, relative to the including file; a file reached twice loads once; a cycle is an
-error. A style is found by name in the ``styles/`` folders of the given directories
+first, relative to the including file, and must stay inside its knowledge root (the
+directory given, or the file's own folder): an absolute path, a ``..`` or a symlink out
+of it is an error and is never read; a file reached twice loads once; a cycle is an
+error. Every file is read through :func:`kbpaint.engine.files.read_text` (regular files
+within a size limit). A style is found by name in the ``styles/`` folders of the given directories
 (the last directory wins) or given as a path; its ``extends`` load before it.
 Problems go to a :class:`ProblemLog`; items with schema problems are skipped.
 """
@@ -11,14 +14,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..errors import Location, ProblemLog, did_you_mean
+from ..errors import KbpaintError, Location, ProblemLog, did_you_mean
+from ..files import LIMITS, read_text
 from .expressions import ExpressionError, parse_expression
 from .model import DEFAULT_OPERATORS, Block, Fact, Knowledge, Parameter, Rule, Setting, Src, Term, Variable
 from .rule_text import RuleSyntaxError, parse_antecedent, parse_consequents, parse_rule
 from .schema import validate
 from .yaml_source import SourceMap, load_yaml
 
-MAX_FILE_BYTES = 8 * 1024 * 1024
+MAX_FILE_BYTES = LIMITS["knowledge file"]
 
 
 def knowledge_files(path: Path) -> list[Path]:
@@ -47,14 +51,17 @@ class Reader:
         self.style_meta: dict[Path, dict] = {}
 
     # -- files -------------------------------------------------------------
-    def read_path(self, path: Path, stack: tuple[Path, ...] = (), where: Location | None = None) -> None:
-        if not path.exists():
+    def read_path(self, path: Path, stack: tuple[Path, ...] = (), where: Location | None = None,
+                  root: Path | None = None) -> None:
+        if not (path.exists() or path.is_symlink()):
             self.log.error(f"no such knowledge file or directory: {path}", where)
             return
+        root = root or (path if path.is_dir() else path.parent)
         for f in knowledge_files(path):
-            self.read_file(f, stack, where)
+            self.read_file(f, stack, where, root)
 
-    def read_file(self, file: Path, stack: tuple[Path, ...] = (), where: Location | None = None) -> dict | None:
+    def read_file(self, file: Path, stack: tuple[Path, ...] = (), where: Location | None = None,
+                  root: Path | None = None) -> dict | None:
         real = file.resolve()
         if real in stack:
             chain = " -> ".join(p.name for p in stack[stack.index(real):] + (real,))
@@ -65,15 +72,9 @@ class Reader:
         self.loaded.add(real)
         name = str(file)
         try:
-            if file.stat().st_size > MAX_FILE_BYTES:
-                self.log.error(f"knowledge file is larger than {MAX_FILE_BYTES // 2**20} MiB", Location(name))
-                return None
-            text = file.read_text("utf-8")
-        except UnicodeDecodeError as exc:
-            self.log.error(f"not a UTF-8 text file ({exc.reason} at byte {exc.start})", Location(name))
-            return None
-        except OSError as exc:
-            self.log.error(f"cannot read knowledge file: {exc.strerror}", Location(name))
+            text = read_text(file, "knowledge file")
+        except KbpaintError as exc:
+            self.log.error(exc.problems[0].message.removeprefix(f"{file}: "), Location(name))
             return None
         self.kb.files.append(name)
         data, smap = load_yaml(text, name, self.log)
@@ -84,13 +85,20 @@ class Reader:
                            Location(name, 1, 1))
             return None
         bad = {_item(p) for p in validate(data, smap, self.log)}
-        self._read_data(data, smap, file, stack + (real,), bad)
+        self._read_data(data, smap, file, stack + (real,), bad, root or file.parent)
         return data
 
     # -- sections ----------------------------------------------------------
-    def _read_data(self, data: dict, smap: SourceMap, file: Path, stack, bad: set) -> None:
+    def _read_data(self, data: dict, smap: SourceMap, file: Path, stack, bad: set, root: Path) -> None:
         for i, inc in _sequence(data, "include", bad):
-            self.read_path(file.parent / inc, stack, smap.at(("include", i)))
+            where = smap.at(("include", i))
+            target = file.parent / inc
+            inside = not Path(inc).is_absolute() and _within(target, root)
+            if not inside:
+                self.log.error(f"include '{inc}' leaves the knowledge folder {root}", where,
+                               "include files inside the knowledge folder, by a relative path")
+                continue
+            self.read_path(target, stack, where, root)
         variables = data.get("variables") if ("variables",) not in bad else None
         for name, spec in (variables.items() if isinstance(variables, dict) else []):
             if ("variables", name) in bad:
@@ -122,6 +130,9 @@ class Reader:
                 return parse_expression(raw)
             except ExpressionError as exc:
                 self.log.error(exc.message, src.inside(*sub, offset=exc.offset))
+                return None
+            except RecursionError:
+                self.log.error("the expression is nested too deeply", src.at(*sub))
                 return None
         return float(raw)
 
@@ -218,6 +229,10 @@ class Reader:
         except RuleSyntaxError as exc:
             self.log.error(f"rule '{rid}': {exc.message}", src.inside(key, offset=exc.offset), exc.hint)
             return None
+        except RecursionError:
+            self.log.error(f"rule '{rid}': the condition is nested too deeply", src.at(key),
+                           "fewer parentheses or 'not's")
+            return None
         weight = self._number(spec.get("weight", 1.0), src, "weight")
         if weight is None:
             return None
@@ -245,12 +260,21 @@ class Reader:
         self.kb.style = style
 
 
+def _within(path: Path, root: Path) -> bool:
+    """``path`` (symlinks followed) lies inside ``root``."""
+    try:
+        path.resolve().relative_to(root.resolve())
+    except (ValueError, OSError, RuntimeError):
+        return False
+    return True
+
+
 def _peek_style(path: Path) -> dict | None:
     """The ``style`` header of a style file, read without reporting (the full read reports)."""
     log = ProblemLog()
     try:
-        data, _ = load_yaml(path.read_text("utf-8"), str(path), log)
-    except (OSError, UnicodeDecodeError):
+        data, _ = load_yaml(read_text(path, "knowledge file"), str(path), log)
+    except KbpaintError:
         return None
     header = data.get("style") if isinstance(data, dict) else None
     return header if isinstance(header, dict) else None

@@ -75,6 +75,10 @@ def load_yaml(text: str, file: str, log: ProblemLog) -> tuple[Any, SourceMap]:
     smap = SourceMap(file, text.splitlines())
     try:
         node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except RecursionError:
+        log.error("nested more deeply than a knowledge file may be", Location(file, 1, 1),
+                  "flatten the lists and mappings")
+        return None, smap
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = _loc(file, mark) if mark else Location(file)
@@ -114,7 +118,11 @@ def _build(node, path: Path, smap: SourceMap, constructor, log: ProblemLog, coun
             log.error(f"YAML tag '{node.tag}' is not allowed in knowledge files", loc,
                       "only plain scalars, lists and mappings are read")
             return None
-        return constructor.construct_object(node)
+        try:
+            return constructor.construct_object(node)
+        except ValueError as exc:  # e.g. an integer of more digits than Python converts
+            log.error(f"not a usable number ({str(exc).split(';')[0]})", loc)
+            return None
     smap.values[path] = ScalarSpan(loc, False)
     if isinstance(node, yaml.SequenceNode):
         if node.tag != "tag:yaml.org,2002:seq":

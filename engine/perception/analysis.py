@@ -10,7 +10,7 @@ import numpy as np
 from . import coi as coi_mod
 from . import features, objects, planes, tone
 from ..errors import KbpaintError
-from .photo import Photo, working_copy
+from .photo import MIN_SIDE, Photo, working_copy
 from .plan import hex_rgb, make_plan
 from .settings import Perception
 from .settings import shipped as shipped_settings
@@ -120,17 +120,22 @@ class Analysis:
                          f"light direction {face['light_direction']} (fit R² {face['light_fit']})")
         return lines + [f"note: {n}" for n in self.notes]
 
-    def save(self, path) -> None:
-        """Write the percepts bundle: one ``.npz`` whose arrays are the percepts by name (so
+    def bundle(self) -> bytes:
+        """The percepts bundle: one ``.npz`` whose arrays are the percepts by name (so
         ``numpy.load`` reads them as before), the working-size photo as ``__photo__``, and the
         plan, faces, notes and perception parameters as JSON in ``__meta__``."""
-        from ..files import save_bundle
+        from ..files import bundle_bytes
 
         faces = [f.describe() if hasattr(f, "describe") else f for f in self.faces]
-        save_bundle(path, BUNDLE, BUNDLE_VERSION,
-                    {PHOTO: self.rgb.astype(np.float32), **self.percepts},
-                    {"plan": self.plan, "faces": faces, "notes": self.notes, "parameters": self.parameters,
-                     "source": self.source, "timings": {k: round(v, 3) for k, v in self.timings.items()}})
+        return bundle_bytes(BUNDLE, BUNDLE_VERSION, {PHOTO: self.rgb.astype(np.float32), **self.percepts},
+                            {"plan": self.plan, "faces": faces, "notes": self.notes, "parameters": self.parameters,
+                             "source": self.source, "timings": {k: round(v, 3) for k, v in self.timings.items()}})
+
+    def save(self, path) -> None:
+        """Write :meth:`bundle` to ``path`` (atomically)."""
+        from ..files import write_atomic
+
+        write_atomic(path, self.bundle())
 
     @classmethod
     def load(cls, path) -> "Analysis":
@@ -172,6 +177,10 @@ def analyze(photo: Photo, *, options: Options | None = None, settings: Perceptio
     """
     opt = options or Options()
     st = settings or shipped_settings()
+    h, w = photo.rgb.shape[:2]
+    if min(h, w) < MIN_SIDE:
+        raise KbpaintError(f"{photo.source}: {w}x{h} pixels is too small to paint",
+                           hint=f"give a photo at least {MIN_SIDE} pixels on each side")
     if opt.face_index < 0:
         raise KbpaintError(f"--face {opt.face_index}: faces are numbered from 0, largest first")
     overrides = overrides or {}

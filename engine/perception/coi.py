@@ -55,7 +55,9 @@ def from_matte(path: str | Path, photo_shape: tuple[int, int], shape: tuple[int,
                falloff: float) -> CentreOfInterest:
     """A matte PNG the size of the photo: black and white (the white is the centre of
     interest) or greyscale importance (brighter matters more)."""
-    img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE | cv2.IMREAD_IGNORE_ORIENTATION)
+    from ..files import read_bytes
+
+    img = cv2.imdecode(np.frombuffer(read_bytes(path, "map"), np.uint8), cv2.IMREAD_GRAYSCALE | cv2.IMREAD_IGNORE_ORIENTATION)
     if img is None:
         raise KbpaintError(f"{path}: not a readable PNG matte")
     if img.shape != tuple(photo_shape):

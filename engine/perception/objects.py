@@ -28,8 +28,10 @@ LEVEL = 40
 
 def read_object_map(path: str | Path, shape: tuple[int, int]) -> np.ndarray:
     """A hand-made object map, checked against the photo's size (height, width)."""
+    from ..files import read_bytes
+
     path = Path(path)
-    img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE | cv2.IMREAD_IGNORE_ORIENTATION)
+    img = cv2.imdecode(np.frombuffer(read_bytes(path, "map"), np.uint8), cv2.IMREAD_GRAYSCALE | cv2.IMREAD_IGNORE_ORIENTATION)
     if img is None:
         raise KbpaintError(f"{path}: not a readable PNG object map")
     if img.shape != tuple(shape):

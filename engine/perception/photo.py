@@ -18,6 +18,8 @@ from ..errors import KbpaintError
 
 #: Largest image accepted, in pixels (a decompression-bomb guard as well).
 MAX_PIXELS = 80_000_000
+#: The shortest side a photo to perceive may have, in pixels: smaller ones hold no portrait to paint.
+MIN_SIDE = 32
 #: The colour transparent pixels are composited on: the white of a primed canvas.
 GROUND = (1.0, 1.0, 1.0)
 # EXIF orientation -> how to make the stored pixels upright (as PIL's ImageOps.exif_transpose)
@@ -46,10 +48,10 @@ def read_photo(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> Photo:
     """Read a JPEG, PNG or TIFF (8- or 16-bit; grey, RGB or with alpha)."""
     from PIL import Image, UnidentifiedImageError
 
+    from ..files import read_bytes
+
     path = Path(path)
-    if not path.is_file():
-        raise KbpaintError(f"{path}: no such photo")
-    data = path.read_bytes()
+    data = read_bytes(path, "photo")
     if not data:
         raise KbpaintError(f"{path}: the file is empty")
     try:

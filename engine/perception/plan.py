@@ -42,8 +42,8 @@ def palette(rgb: np.ndarray, mask: np.ndarray, k: int, *, seed: int = 0, max_sam
 
 def hex_rgb(text: str) -> tuple[float, float, float]:
     """``#rrggbb`` (as the plan's swatches are written) as sRGB 0..1; ValueError otherwise."""
-    h = text.lstrip("#")
-    if len(h) != 6:
+    h = text[1:] if text.startswith("#") else text
+    if len(h) != 6 or any(c not in "0123456789abcdefABCDEF" for c in h):
         raise ValueError(f"expected a colour as #rrggbb, got '{text}'")
     return tuple(int(h[i:i + 2], 16) / 255 for i in (0, 2, 4))
 
@@ -96,48 +96,84 @@ def make_plan(vp: ValuePlan, rgb: np.ndarray, gross: np.ndarray, figure: np.ndar
     }
 
 
-def write_plan(path: str | Path, plan: dict) -> None:
+def plan_text(plan: dict) -> str:
+    """The plan as the YAML file 'kbpaint analyze' writes."""
     head = ("# kbpaint analysis plan. Edit and pass back with --plan; read back: "
             + ", ".join(EDITABLE) + ".\n")
-    write_atomic(path, (head + yaml.safe_dump(plan, sort_keys=False, allow_unicode=True, default_flow_style=None)).encode())
+    return head + yaml.safe_dump(plan, sort_keys=False, allow_unicode=True, default_flow_style=None)
+
+
+def write_plan(path: str | Path, plan: dict) -> None:
+    write_atomic(path, plan_text(plan).encode())
 
 
 def read_plan(path: str | Path) -> dict:
-    """The editable parts of a plan file, checked."""
+    """The editable parts of a plan file, checked (types, ranges, hex colours) before any use."""
+    from ..files import read_text
+
     path = Path(path)
+    text = read_text(path, "plan file")
     try:
-        data = yaml.safe_load(path.read_text("utf-8"))
-    except OSError as exc:
-        raise KbpaintError(f"{path}: cannot read the plan ({exc.strerror})") from None
+        data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f":{mark.line + 1}:{mark.column + 1}" if mark else ""
         raise KbpaintError(f"{path}{where}: not a valid YAML plan ({getattr(exc, 'problem', exc)})") from None
+    except (RecursionError, ValueError) as exc:
+        raise KbpaintError(f"{path}: not a usable YAML plan ({type(exc).__name__})") from None
     if not isinstance(data, dict):
         raise KbpaintError(f"{path}: a plan is a mapping (as 'kbpaint analyze' writes it)")
+
+    def section(name):
+        value = data.get(name)
+        if value is not None and not isinstance(value, dict):
+            raise KbpaintError(f"{path}: {name} must be a mapping, got {type(value).__name__}")
+        return value or {}
+
+    def pair(v):
+        return (isinstance(v, list) and len(v) == 2
+                and all(isinstance(x, (int, float)) and not isinstance(x, bool) and np.isfinite(x) for x in v))
+
     out = {}
-    t = (data.get("value_plan") or {}).get("thresholds")
+    t = section("value_plan").get("thresholds")
     if t is not None:
-        if not (isinstance(t, list) and len(t) == 2 and all(isinstance(v, (int, float)) for v in t)
-                and 0 < t[0] < t[1] < 1):
+        if not (pair(t) and 0 < t[0] < t[1] < 1):
             raise KbpaintError(f"{path}: value_plan.thresholds must be two increasing values in (0, 1), got {t}")
         out["thresholds"] = (float(t[0]), float(t[1]))
-    pr = (data.get("value_plan") or {}).get("painted_range")
+    pr = section("value_plan").get("painted_range")
     if pr is not None:
-        if not (isinstance(pr, list) and len(pr) == 2 and all(isinstance(v, (int, float)) for v in pr)
-                and 0 <= pr[0] < pr[1] <= 1):
+        if not (pair(pr) and 0 <= pr[0] < pr[1] <= 1):
             raise KbpaintError(f"{path}: value_plan.painted_range must be two increasing values in [0, 1], got {pr}")
         out["painted_range"] = (float(pr[0]), float(pr[1]))
-    lt = (data.get("colour") or {}).get("light_temperature")
+    lt = section("colour").get("light_temperature")
     if lt is not None:
         if lt not in ("warm", "cool", "neutral"):
             raise KbpaintError(f"{path}: colour.light_temperature is warm, cool or neutral, got {lt!r}")
         out["light_temperature"] = lt
-    gain = (data.get("edge_plan") or {}).get("gain")
+    gain = section("edge_plan").get("gain")
     if gain is not None:
-        if not isinstance(gain, (int, float)) or not 0 < gain <= 3:
+        if isinstance(gain, bool) or not isinstance(gain, (int, float)) or not 0 < gain <= 3:
             raise KbpaintError(f"{path}: edge_plan.gain must be a number in (0, 3], got {gain!r}")
         out["edge_gain"] = float(gain)
     if "palette" in data:
-        out["palette"] = data["palette"]
+        out["palette"] = _checked_palette(path, data["palette"])
     return out
+
+
+def _checked_palette(path: Path, palette) -> dict:
+    """A plan's palettes: a mapping of overall / shadow / halftone / light to lists of swatches
+    with an ``srgb`` colour as #rrggbb."""
+    if not isinstance(palette, dict):
+        raise KbpaintError(f"{path}: palette must be a mapping of overall, shadow, halftone and light")
+    for name, swatches in palette.items():
+        if name not in ("overall", *MASS_NAMES):
+            raise KbpaintError(f"{path}: palette.{name}: expected one of overall, {', '.join(MASS_NAMES)}")
+        if not isinstance(swatches, list) or len(swatches) > 64:
+            raise KbpaintError(f"{path}: palette.{name} must be a list of at most 64 swatches")
+        for i, sw in enumerate(swatches):
+            colour = sw.get("srgb") if isinstance(sw, dict) else None
+            try:
+                hex_rgb(colour if isinstance(colour, str) else "")
+            except ValueError:
+                raise KbpaintError(f"{path}: palette.{name}[{i}].srgb must be a colour as #rrggbb, got {colour!r}") from None
+    return palette
