@@ -264,6 +264,26 @@ parameters:
     range: [0, 1]
     unit: share of the bristle marks
     doc: A stroke's bristle marks show fully where detail is 1 and this share where detail is 0, so the shadows and the far passages stay quiet (§3, no texture in shadows; §6).
+  texture.impasto:
+    default: 0.3
+    range: [0, 1]
+    unit: strength
+    doc: How much the paint's relief shows, the strokes' bodies and bristle ridges lit by a raking light; 0 a flat print (§7, paint you can feel).
+  texture.light_angle:
+    default: 135
+    range: [0, 360]
+    unit: degrees (0 from the right, 90 from above)
+    doc: Where the raking light on the paint's surface comes from.
+  texture.canvas:
+    default: 0.3
+    range: [0, 1]
+    unit: strength
+    doc: How much of the canvas weave shows where the paint is thin or the ground is bare.
+  texture.weave:
+    default: 0.004
+    range: [0.0005, 0.05]
+    unit: fraction of the long side
+    doc: The period of the canvas weave.
   canvas.ground_red:
     default: 0.93
     range: [0, 1]

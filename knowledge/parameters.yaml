@@ -118,3 +118,9 @@ parameters:
     unit: -1 .. +1
     doc: Looser painting, strokes that run on across colour changes and lost edges, melt more and leave more unrefined (+1), or tighter (-1) (a higher-level construct).
     combines: {brush.stop_delta_e: 8, edges.lost_reach: 8, edges.melt: 0.1, layers.last_detail: 0.25, brush.curvature_memory: 0.15}
+  impasto:
+    default: 0
+    range: [-1, 1]
+    unit: -1 .. +1
+    doc: Thicker paint with stronger relief and bristle marks (+1), or a flat, thin finish (-1, no relief) (a higher-level construct).
+    combines: {texture.impasto: 0.3, texture.bristle_opacity: 0.2, texture.canvas: -0.2}

@@ -35,11 +35,13 @@ PARAMETERS = {
     "highlight_lift": "highlights.lift", "highlight_size": "highlights.size",
     "bristles": "texture.bristles", "bristle_spread": "texture.bristle_spread", "bristle_shade": "texture.bristle_shade",
     "bristle_opacity": "texture.bristle_opacity", "bristle_width": "texture.bristle_width",
-    "texture_floor": "texture.floor",
+    "texture_floor": "texture.floor", "impasto": "texture.impasto", "light_angle": "texture.light_angle",
+    "canvas": "texture.canvas", "weave": "texture.weave",
 }
 GROUND = ("canvas.ground_red", "canvas.ground_green", "canvas.ground_blue")
 #: What the rasteriser needs of these, carried by the stroke list (its ``paint`` record).
-MARKS = ("bristles", "bristle_spread", "bristle_shade", "bristle_opacity", "bristle_width", "dry_from")
+MARKS = ("bristles", "bristle_spread", "bristle_shade", "bristle_opacity", "bristle_width", "dry_from",
+         "impasto", "light_angle", "canvas", "weave")
 
 
 @dataclass(frozen=True)
@@ -95,6 +97,10 @@ class Brush:
     bristle_opacity: float
     bristle_width: float
     texture_floor: float
+    impasto: float
+    light_angle: float
+    canvas: float
+    weave: float
     ground: tuple[float, float, float]
     follow_planes: bool = True   # a switch for comparison (--no-planes), not knowledge
 

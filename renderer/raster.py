@@ -12,11 +12,14 @@ size; the same stroke list gives the same pixels every time.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import skia
 
 from .geometry import marks
 from .model import StrokeList
+from .surface import BODY, RIDGE, relief
 
 CONIC = 0.7071067811865476  # the weight of a conic that is a quarter circle
 
@@ -48,13 +51,38 @@ def _surface(strokes: StrokeList, long_side: int) -> skia.Surface:
 
 
 def render(strokes: StrokeList, long_side: int, *, upto: int | None = None, texture: bool = True) -> np.ndarray:
-    """RGBA uint8 image of the strokes (the first ``upto`` of them), long side ``long_side`` pixels;
-    without ``texture`` the bristle streaks are left out (a quick look at the colours)."""
+    """RGBA uint8 image of the strokes (the first ``upto`` of them), long side ``long_side`` pixels,
+    with the paint's relief and the canvas (:mod:`.surface`); without ``texture`` the bristle
+    streaks and the relief are left out (a quick look at the colours)."""
     surface = _surface(strokes, long_side)
     c = surface.getCanvas()
+    relief_on = texture and (strokes.paint.get("impasto", 0) > 0 or strokes.paint.get("canvas", 0) > 0)
+    height = _height_surface(strokes, long_side) if relief_on else None
     for s in strokes.strokes[:upto]:
-        _draw(c, marks(s, long_side, strokes.paint, texture=texture))
-    return surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
+        m = marks(s, long_side, strokes.paint, texture=texture)
+        _draw(c, m)
+        if height is not None:
+            _draw(height.getCanvas(), _as_height(m, strokes.paint))
+    image = surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
+    if height is None:
+        return image
+    z = height.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)[..., 0].astype(np.float32) / 255
+    return relief(image, z, strokes.paint, long_side)
+
+
+def _height_surface(strokes: StrokeList, long_side: int) -> skia.Surface:
+    aw, ah = strokes.aspect
+    surface = skia.Surface(max(1, round(aw * long_side)), max(1, round(ah * long_side)))
+    surface.getCanvas().clear(skia.Color4f(0, 0, 0, 1))
+    return surface
+
+
+def _as_height(m, paint: dict):
+    """The marks of a stroke in grey: its body one layer of paint thick, its streaks ridges as
+    high as its bristle marks show (a calm passage is smooth)."""
+    full = max(paint.get("bristle_opacity", 0.0) * m.opacity, 1e-6)
+    return replace(m, colour=(BODY,) * 3, opacity=1.0, blur=m.blur, fade=None,
+                   streaks=[(cmd, width, (BODY + RIDGE,) * 3, min(1.0, alpha / full) ** 2) for cmd, width, _, alpha in m.streaks])
 
 
 def frames(strokes: StrokeList, long_side: int, count: int = 30):

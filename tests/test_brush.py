@@ -151,6 +151,17 @@ def test_pressure_and_lift_off_show_as_width_and_dry_ends():
     assert _lab(pressed)[..., 0].mean() - _lab(lifting)[..., 0].mean() > 3
 
 
+def test_impasto_and_canvas_show_as_relief_and_can_be_turned_off():
+    rgb, percepts = _noise()
+    flat, _ = paint({"detail": 1.0}, rgb, percepts, parameters={"texture.impasto": 0.0, "texture.canvas": 0.0})
+    relief, _ = paint({"detail": 1.0}, rgb, percepts, parameters={"texture.impasto": 1.0, "texture.canvas": 0.0})
+    sparse = {"layers.count": 1, "layers.spacing": 2.5, "texture.impasto": 0.0}  # bare ground between the strokes
+    bare, _ = paint({"detail": 1.0}, rgb, percepts, parameters={**sparse, "texture.canvas": 0.0})
+    canvas, _ = paint({"detail": 1.0}, rgb, percepts, parameters={**sparse, "texture.canvas": 1.0})
+    assert np.abs(relief - flat).mean() > 0.004 and np.abs(canvas - bare).mean() > 0.003
+    assert detail(_lab(relief)[..., 0]).mean() > 1.1 * detail(_lab(flat)[..., 0]).mean()
+
+
 def test_highlights_are_painted_where_the_annotation_peaks():
     spot = np.zeros((H, W), np.float32)
     spot[40, 40] = spot[120, 100] = 1.0
@@ -263,7 +274,8 @@ def test_svg_rendered_by_resvg_matches_the_png(tmp_path):
     resvg = pytest.importorskip("resvg_py", reason="resvg-py (the test extra) renders the SVG")
     from PIL import Image
 
-    assert main(["paint", "--demo", "-o", str(tmp_path / "p.png"), "--svg", str(tmp_path / "p.svg")]) == 0
+    flat = ["--set", "texture.impasto=0", "--set", "texture.canvas=0"]  # the SVG carries the strokes, not the relief
+    assert main(["paint", "--demo", "-o", str(tmp_path / "p.png"), "--svg", str(tmp_path / "p.svg"), *flat]) == 0
     svg = np.asarray(Image.open(io.BytesIO(bytes(resvg.svg_to_bytes(svg_path=str(tmp_path / "p.svg"))))).convert("RGB"))
     png = np.asarray(Image.open(tmp_path / "p.png").convert("RGB"))
     assert svg.shape == png.shape

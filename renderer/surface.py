@@ -1,0 +1,54 @@
+"""The paint's surface: a height field laid down by the strokes, lit by a raking light
+(impasto), and the canvas weave where the paint is thin.
+
+Each stroke is drawn a second time, in grey, into a height map: its body at the thickness
+of its paint (less where it ran dry), its bristle streaks as ridges on top; a later stroke
+covers the ridges of the one beneath, as wet paint does. The colour image is then shaded
+by the height map's slope towards a light from ``light_angle`` (``texture.impasto`` the
+strength), and where the height is low — thin paint, bare ground — the weave of the
+canvas shows (``texture.canvas``, a weave of period ``texture.weave`` of the long side).
+Pure numpy on the two images, so the cost is linear in the output's pixels.
+"""
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+BODY, RIDGE = 0.55, 0.12  # a stroke body's grey in the height map, and how much higher its ridges stand
+GAIN = 25.0               # slope (height units per 1/1000 of the long side) to a full shade
+
+
+def _shade(z: np.ndarray, long_side: int, angle: float) -> np.ndarray:
+    """-1..1: how far each pixel of the height map ``z`` faces away from / towards the light."""
+    z = cv2.GaussianBlur(z, (0, 0), max(0.6, long_side / 1000))  # paint's ridges are rounded
+    scale = long_side / 1000.0  # slopes in the same units at any output size
+    gx = cv2.Sobel(z, cv2.CV_32F, 1, 0, ksize=3) / 8 * scale
+    gy = cv2.Sobel(z, cv2.CV_32F, 0, 1, ksize=3) / 8 * scale
+    a = np.deg2rad(angle)
+    lx, ly = np.cos(a), -np.sin(a)  # 135 degrees: from the upper left (image y points down)
+    return np.tanh(-(gx * lx + gy * ly) * GAIN)
+
+
+def relief(colour: np.ndarray, height: np.ndarray, paint: dict, long_side: int) -> np.ndarray:
+    """``colour`` (RGBA uint8) shaded by ``height`` (float 0..1, same size) per the
+    stroke list's ``paint`` record (``impasto``, ``light_angle``, ``canvas``, ``weave``)."""
+    impasto, canvas = paint.get("impasto", 0.0), paint.get("canvas", 0.0)
+    if impasto <= 0 and canvas <= 0:
+        return colour
+    h, w = height.shape
+    angle = paint.get("light_angle", 135.0)
+    shade = np.zeros((h, w), np.float32)
+    if impasto > 0:
+        shade += impasto * _shade(height.astype(np.float32), long_side, angle)
+    if canvas > 0:  # the weave, showing where the paint is thin or the ground bare
+        period = max(4.0, paint["weave"] * long_side)  # finer would alias away
+        yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
+        weave = 0.5 * (np.sin(2 * np.pi * xx / period) * np.sin(2 * np.pi * yy / period) + 1)
+        thin = (1 - np.clip(height / BODY, 0, 1)) ** 2
+        shade += canvas * _shade((0.1 * weave).astype(np.float32), long_side, angle) * thin
+    rgb = colour[..., :3].astype(np.float32) / 255
+    s = np.clip(shade, -1, 1)[..., None]
+    lit = np.where(s > 0, rgb + (1 - rgb) * s * 0.35, rgb * (1 + s * 0.45))
+    out = colour.copy()
+    out[..., :3] = np.round(np.clip(lit, 0, 1) * 255).astype(np.uint8)
+    return out
