@@ -45,7 +45,7 @@ def relief(colour: np.ndarray, height: np.ndarray, paint: dict, long_side: int) 
         yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
         weave = 0.5 * (np.sin(2 * np.pi * xx / period) * np.sin(2 * np.pi * yy / period) + 1)
         thin = (1 - np.clip(height / BODY, 0, 1)) ** 2
-        shade += canvas * _shade((0.1 * weave).astype(np.float32), long_side, angle) * thin
+        shade += canvas * _shade((0.3 * weave).astype(np.float32), long_side, angle) * thin
     rgb = colour[..., :3].astype(np.float32) / 255
     s = np.clip(shade, -1, 1)[..., None]
     lit = np.where(s > 0, rgb + (1 - rgb) * s * 0.35, rgb * (1 + s * 0.45))

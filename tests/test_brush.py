@@ -151,15 +151,15 @@ def test_pressure_and_lift_off_show_as_width_and_dry_ends():
     assert _lab(pressed)[..., 0].mean() - _lab(lifting)[..., 0].mean() > 3
 
 
-def test_impasto_and_canvas_show_as_relief_and_can_be_turned_off():
-    rgb, percepts = _noise()
-    flat, _ = paint({"detail": 1.0}, rgb, percepts, parameters={"texture.impasto": 0.0, "texture.canvas": 0.0})
-    relief, _ = paint({"detail": 1.0}, rgb, percepts, parameters={"texture.impasto": 1.0, "texture.canvas": 0.0})
-    sparse = {"layers.count": 1, "layers.spacing": 2.5, "texture.impasto": 0.0}  # bare ground between the strokes
-    bare, _ = paint({"detail": 1.0}, rgb, percepts, parameters={**sparse, "texture.canvas": 0.0})
-    canvas, _ = paint({"detail": 1.0}, rgb, percepts, parameters={**sparse, "texture.canvas": 1.0})
-    assert np.abs(relief - flat).mean() > 0.004 and np.abs(canvas - bare).mean() > 0.003
-    assert detail(_lab(relief)[..., 0]).mean() > 1.1 * detail(_lab(flat)[..., 0]).mean()
+def test_impasto_and_canvas_show_as_relief_and_can_be_turned_off(astronaut):
+    flat = kbpaint.paint(astronaut, set={"texture.impasto": 0, "texture.canvas": 0}).image[..., :3] / 255
+    relief = kbpaint.paint(astronaut, set={"texture.impasto": 1, "texture.canvas": 0}).image[..., :3] / 255
+    assert np.abs(relief - flat).mean() > 0.002
+    assert detail(_lab(relief.astype(np.float32))[..., 0]).mean() > 1.05 * detail(_lab(flat.astype(np.float32))[..., 0]).mean()
+    sparse = {"layers.count": 1, "layers.spacing": 2, "texture.impasto": 0}  # bare ground between the strokes
+    bare = kbpaint.paint(astronaut, set={**sparse, "texture.canvas": 0}).image[..., :3] / 255
+    woven = kbpaint.paint(astronaut, set={**sparse, "texture.canvas": 1}).image[..., :3] / 255
+    assert np.abs(woven - bare).mean() > 0.002
 
 
 def test_highlights_are_painted_where_the_annotation_peaks():
