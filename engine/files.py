@@ -173,10 +173,6 @@ def npz_bytes(arrays: Mapping[str, np.ndarray], dtype=np.float32) -> bytes:
     return buf.getvalue()
 
 
-def save_arrays(path: str | os.PathLike, arrays: Mapping[str, np.ndarray], dtype=np.float32) -> None:
-    write_atomic(path, npz_bytes(arrays, dtype))
-
-
 def load_arrays(path: str | os.PathLike) -> dict[str, np.ndarray]:
     """Arrays of a ``.npz`` file (no pickled objects), by name; each array's header is read
     first, so one that would expand past :data:`MAX_ARRAY_ELEMENTS` is refused unread."""
@@ -256,13 +252,8 @@ def bundle_bytes(kind: str, version: int, arrays: Mapping[str, np.ndarray], meta
     return buf.getvalue()
 
 
-def save_bundle(path: str | os.PathLike, kind: str, version: int, arrays: Mapping[str, np.ndarray],
-                meta: dict) -> None:
-    write_atomic(path, bundle_bytes(kind, version, arrays, meta))
-
-
 def load_bundle(path: str | os.PathLike, kind: str, version: int, *, what: str) -> tuple[dict[str, np.ndarray], dict]:
-    """The arrays and the JSON record of a bundle written by :func:`save_bundle` (``what`` names
+    """The arrays and the JSON record of a bundle made by :func:`bundle_bytes` (``what`` names
     it in messages, e.g. 'a percepts bundle'); a clear error
     when the file is another kind of bundle, another version, or no bundle at all."""
     arrays = load_arrays(path)

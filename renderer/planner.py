@@ -45,10 +45,6 @@ def _lab(rgb):
     return cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
 
 
-def _rgb(lab):
-    return np.clip(cv2.cvtColor(np.ascontiguousarray(lab, np.float32), cv2.COLOR_Lab2RGB), 0, 1)
-
-
 def in_gamut(lab: np.ndarray) -> tuple[float, float, float]:
     """The sRGB colour of CIELAB ``lab`` with its value and hue kept: a colour outside sRGB
     (a dark, vivid orange, say) loses chroma until it fits, the way a painter greys a

@@ -16,7 +16,6 @@ from kbpaint.cli.main import main
 from kbpaint.engine.annotations import Annotations
 from kbpaint.engine.critique import critique, detail, sharpness
 from kbpaint.engine.fuzzy.knowledge_base import shipped_knowledge, shipped_parameters
-from kbpaint.engine.perception.photo import read_photo
 from kbpaint.renderer.brush import GROUND, PARAMETERS, Brush
 from kbpaint.renderer.model import StrokeList
 from kbpaint.renderer.planner import plan_strokes

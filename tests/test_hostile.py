@@ -336,3 +336,17 @@ def test_plans_load_or_fail_clearly(tmp_path_factory, data):
         read_plan(path)
     except KbpaintError as exc:
         assert str(path) in exc.problems[0].message
+
+
+def test_a_huge_photo_is_reduced_on_reading_and_says_so(tmp_path):
+    """A small file of 80 megapixels: reduced before it becomes a float image (memory stays bounded)."""
+    from kbpaint.engine.perception.photo import DECODE_BUDGET, read_photo
+
+    big = np.zeros((8000, 10000, 3), np.uint8)
+    big[::7] = 200
+    cv2.imwrite(str(tmp_path / "big.png"), big)
+    del big
+    photo = read_photo(tmp_path / "big.png")
+    h, w = photo.rgb.shape[:2]
+    assert h * w <= DECODE_BUDGET and abs(w / h - 1.25) < 0.01
+    assert "80 megapixels were reduced" in photo.notes[0]

@@ -16,7 +16,7 @@ import kbpaint
 from kbpaint.cli.main import main
 from kbpaint.engine import KbpaintError, load_knowledge, shipped_knowledge
 from kbpaint.engine.annotations import Annotations
-from kbpaint.engine.files import save_bundle
+from kbpaint.engine.files import bundle_bytes
 from kbpaint.engine.perception.analysis import Analysis
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -77,7 +77,7 @@ def test_options_that_cannot_apply_to_a_saved_stage_are_refused(staged, tmp_path
 
 
 def test_a_bundle_of_another_version_or_bare_arrays_is_a_clear_error(tmp_path):
-    save_bundle(tmp_path / "old.npz", "kbpaint-annotations", 99, {"photo": np.zeros((4, 4, 3), np.float32)}, {})
+    (tmp_path / "old.npz").write_bytes(bundle_bytes("kbpaint-annotations", 99, {"photo": np.zeros((4, 4, 3), np.float32)}, {}))
     with pytest.raises(KbpaintError, match="format version 99 of an annotations bundle; this kbpaint reads version 1"):
         Annotations.load(tmp_path / "old.npz")
     np.savez(tmp_path / "bare.npz", value=np.zeros((4, 4)))

@@ -196,7 +196,7 @@ def analyze(photo: Photo, *, options: Options | None = None, settings: Perceptio
 
     rgb = working_copy(photo.rgb, opt.long_side)
     shape = rgb.shape[:2]
-    notes: list[str] = []
+    notes: list[str] = list(photo.notes)
     faces: list = []
     backend = face_backend(opt.faces)
     if object_map is None:

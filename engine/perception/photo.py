@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import io
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -18,6 +18,9 @@ from ..errors import KbpaintError
 
 #: Largest image accepted, in pixels (a decompression-bomb guard as well).
 MAX_PIXELS = 80_000_000
+#: Photos larger than this many pixels are reduced right after decoding, before they become
+#: float images (four bytes a channel): the working memory stays bounded (docs/limits.md).
+DECODE_BUDGET = 24_000_000
 #: The shortest side a photo to perceive may have, in pixels: smaller ones hold no portrait to paint.
 MIN_SIDE = 32
 #: The colour transparent pixels are composited on: the white of a primed canvas.
@@ -42,6 +45,7 @@ class Photo:
     greyscale: bool          # the file carried no colour (or its channels are equal)
     had_alpha: bool
     icc_converted: bool
+    notes: list[str] = field(default_factory=list)   # what reading did to it
 
 
 def read_photo(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> Photo:
@@ -74,8 +78,20 @@ def read_photo(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> Photo:
     if fmt not in ("JPEG", "PNG", "TIFF", "MPO"):
         raise KbpaintError(f"{path}: {fmt} images are not supported", hint="use JPEG, PNG or TIFF")
     pixels = _decode(data, path, mode)
+    note = None
+    if w * h > DECODE_BUDGET:
+        import cv2
+
+        f = (DECODE_BUDGET / (w * h)) ** 0.5
+        pixels = cv2.resize(pixels, (max(1, int(pixels.shape[1] * f)), max(1, int(pixels.shape[0] * f))),
+                            interpolation=cv2.INTER_AREA)
+        note = (f"the photo's {w * h / 1e6:.0f} megapixels were reduced to {pixels.shape[1]}x{pixels.shape[0]} "
+                f"on reading (at most {DECODE_BUDGET / 1e6:.0f} megapixels are held)")
     pixels = _orient(pixels, orientation)
-    return _to_rgb(pixels, path, icc)
+    photo = _to_rgb(pixels, path, icc)
+    if note:
+        photo.notes.append(note)
+    return photo
 
 
 def photo_from_array(array, source: str = "array", *, max_pixels: int = MAX_PIXELS) -> Photo:
