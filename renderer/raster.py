@@ -78,10 +78,11 @@ def _height_surface(strokes: StrokeList, long_side: int) -> skia.Surface:
 
 
 def _as_height(m, paint: dict):
-    """The marks of a stroke in grey: its body one layer of paint thick, its streaks ridges as
-    high as its bristle marks show (a calm passage is smooth)."""
+    """The marks of a stroke in grey: its body one layer of paint thick (unblurred: the relief
+    is in the ridges, not in a melted outline), its streaks ridges as high as its bristle
+    marks show (a calm passage is smooth)."""
     full = max(paint.get("bristle_opacity", 0.0) * m.opacity, 1e-6)
-    return replace(m, colour=(BODY,) * 3, opacity=1.0, blur=m.blur, fade=None,
+    return replace(m, colour=(BODY,) * 3, opacity=1.0, blur=0.0, fade=None,
                    streaks=[(cmd, width, (BODY + RIDGE,) * 3, min(1.0, alpha / full) ** 2) for cmd, width, _, alpha in m.streaks])
 
 

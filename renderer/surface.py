@@ -42,13 +42,15 @@ def relief(colour: np.ndarray, height: np.ndarray, paint: dict, long_side: int) 
         shade += impasto * _shade(height.astype(np.float32), long_side, angle)
     if canvas > 0:  # the weave, showing where the paint is thin or the ground bare
         period = max(4.0, paint["weave"] * long_side)  # finer would alias away
-        yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
-        weave = 0.5 * (np.sin(2 * np.pi * xx / period) * np.sin(2 * np.pi * yy / period) + 1)
+        across = np.sin(2 * np.pi * np.arange(w, dtype=np.float32) / period)
+        down = np.sin(2 * np.pi * np.arange(h, dtype=np.float32) / period)
+        weave = 0.5 * (down[:, None] * across[None, :] + 1)
         thin = (1 - np.clip(height / BODY, 0, 1)) ** 2
         shade += canvas * _shade((0.3 * weave).astype(np.float32), long_side, angle) * thin
     rgb = colour[..., :3].astype(np.float32) / 255
     s = np.clip(shade, -1, 1)[..., None]
-    lit = np.where(s > 0, rgb + (1 - rgb) * s * 0.35, rgb * (1 + s * 0.45))
+    up, down = np.maximum(s, 0) * 0.35, np.minimum(s, 0) * 0.45  # towards white where lit, darker where turned away
+    lit = rgb + (1 - rgb) * up + rgb * down
     out = colour.copy()
-    out[..., :3] = np.round(np.clip(lit, 0, 1) * 255).astype(np.uint8)
+    out[..., :3] = np.clip(lit * 255 + 0.5, 0, 255).astype(np.uint8)
     return out
