@@ -19,3 +19,10 @@ def write(tmp_path):
         return path
 
     return _write
+
+
+# property-based tests draw the same examples on every run (a fixed seed), so a CI failure reproduces
+from hypothesis import settings  # noqa: E402
+
+settings.register_profile("kbpaint", derandomize=True)
+settings.load_profile("kbpaint")
