@@ -46,13 +46,13 @@ class Annotations:
 
     def map(self, name: str):
         """One annotation as a :class:`~.files.Picture` (viridis over its range) that a notebook shows."""
-        from .files import Picture, colour_map
+        from .files import Picture
 
         if name not in self.values:
             raise KbpaintError(f"no annotation '{name}'", hint="one of: " + ", ".join(sorted(self.values)))
         v = self.values[name]
         lo, hi = self.meta.get("ranges", {}).get(name, (float(v.min()), float(v.max())))
-        return Picture(colour_map((v - lo) / max(hi - lo, 1e-9)), name)
+        return Picture.of_map(v, lo, hi, name)
 
     def save(self, path) -> None:
         """Write :meth:`bundle` to ``path`` (atomically)."""
@@ -169,11 +169,10 @@ def borrowed_ab(analysis) -> tuple[float, float] | None:
     obj = analysis.percepts.get("object")
     if obj is None:
         return None
-    lab = None
     for code in (CLOTHES, BACKGROUND):
         sel = np.round(obj) == code
         if sel.sum() > 0.01 * sel.size:
-            lab = cv2.cvtColor(np.ascontiguousarray(analysis.rgb, np.float32), cv2.COLOR_RGB2Lab) if lab is None else lab
+            lab = cv2.cvtColor(np.ascontiguousarray(analysis.rgb, np.float32), cv2.COLOR_RGB2Lab)
             a, b = lab[sel][:, 1:].mean(axis=0)
             return float(np.float32(a)), float(np.float32(b))
     return None

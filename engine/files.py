@@ -39,7 +39,7 @@ def read_bytes(path: str | os.PathLike, what: str, limit: int | None = None) -> 
     name with ``limit``); a clear error for a missing file, a folder, a FIFO or a device
     (never opened, so never a hang) and a file over the limit (never read past it)."""
     p = Path(path)
-    limit = LIMITS.get(what, limit) if limit is None else limit
+    limit = LIMITS.get(what) if limit is None else limit
     try:
         st = p.stat()
     except FileNotFoundError:
@@ -229,6 +229,11 @@ class Picture:
 
     def save(self, path: str | os.PathLike) -> None:
         write_png(path, self.array)
+
+    @classmethod
+    def of_map(cls, values: np.ndarray, lo: float, hi: float, title: str) -> "Picture":
+        """A map of ``values`` over [lo, hi] in viridis."""
+        return cls(colour_map((np.asarray(values) - lo) / max(hi - lo, 1e-9)), title)
 
 
 def colour_map(values: np.ndarray) -> np.ndarray:

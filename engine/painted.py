@@ -122,10 +122,11 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     range, the knowledge's ``value_plan.*`` parameters (``contrast``, ``dominance``, ``key_bias``). Moving a value into the dominant
     group costs ``1 + value_plan.importance_cost x importance + value_plan.skin_cost x skin``
     times its distance: the centre of interest and the skin keep their modelling longest; a
-    value moves at most ``value_plan.massing_reach`` (on the skin and around the centre of
-    interest ``value_plan.skin_reach``): the sitter's face and hair are not repainted in another key."""
+    value moves at most ``value_plan.massing_reach`` (on the skin and where ``importance``
+    exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``): the sitter's face and hair are not repainted in another key."""
     vp = plan["value_plan"]
-    kept = (np.asarray(percepts.get("skin", 0.0)) > 0.5) | (np.asarray(percepts.get("importance", 0.0)) > 0.5)
+    kept = ((np.asarray(percepts.get("skin", 0.0)) > 0.5)
+            | (np.asarray(percepts.get("importance", 0.0)) > parameters["value_plan.kept_importance"]))
     reach = np.where(kept, parameters["value_plan.skin_reach"], parameters["value_plan.massing_reach"])
     weight = (1 + parameters["value_plan.importance_cost"] * np.asarray(percepts.get("importance", 0.0))
               + parameters["value_plan.skin_cost"] * np.asarray(percepts.get("skin", 0.0)))

@@ -27,6 +27,11 @@ parameters:
     range: [0.3, 2]
     unit: brush radii
     doc: Distance between the strokes' starting points on a layer's jittered grid.
+  layers.jitter:
+    default: 0.5
+    range: [0, 1]
+    unit: grid steps
+    doc: How far a stroke's starting point strays from its place on the layer's grid, either way; no mechanical rows.
   layers.first_detail:
     default: 0.3
     range: [-1, 1]
@@ -119,6 +124,16 @@ parameters:
     range: [0, 1]
     unit: pressure (0..1)
     doc: How much lower the end pressure is at lift_off 1.
+  brush.sees:
+    default: 0.5
+    range: [0.1, 2]
+    unit: brush radii
+    doc: A brush sees the photo blurred by this share of its radius (Gaussian sigma); its colour and its masses are what it sees.
+  brush.stops_at:
+    default: 0.166667
+    range: [0.05, 1]
+    unit: brush radii
+    doc: A growing stroke compares its colour with the photo blurred by this share of its radius, sharper than the brush sees, so it stops before smearing an edge.
   brush.opacity:
     default: 0.9
     range: [0.1, 1]
@@ -233,6 +248,21 @@ parameters:
     range: [0.0005, 0.03]
     unit: fraction of the long side
     doc: The width of a highlight where it is laid; it tapers to half that, and is as long as it is wide.
+  highlights.taper:
+    default: 0.5
+    range: [0.1, 1]
+    unit: share of its width
+    doc: A highlight ends this much narrower than it starts.
+  highlights.pressure:
+    default: 0.9
+    range: [0, 1]
+    unit: pressure (0..1)
+    doc: The pressure a highlight is laid with, a confident touch.
+  highlights.end_pressure:
+    default: 0.3
+    range: [0, 1]
+    unit: pressure (0..1)
+    doc: The pressure a highlight lifts off with.
   # -- marks and canvas -----------------------------------------------------
   texture.bristles:
     default: 4
@@ -254,6 +284,11 @@ parameters:
     range: [0.01, 0.5]
     unit: share of the width
     doc: The widest bristle streak; the others are down to 40% of this.
+  texture.bristle_thinnest:
+    default: 0.4
+    range: [0.05, 1]
+    unit: share of texture.bristle_width
+    doc: The thinnest bristle streak; the others lie between it and the widest.
   texture.bristle_opacity:
     default: 0.35
     range: [0, 1]
@@ -269,6 +304,21 @@ parameters:
     range: [0, 1]
     unit: strength
     doc: How much the paint's relief shows, the strokes' bodies and bristle ridges lit by a raking light; 0 a flat print (§7, paint you can feel).
+  texture.ridge:
+    default: 0.12
+    range: [0, 0.45]
+    unit: height (a stroke body is 0.55)
+    doc: How much higher than a stroke's body its bristle ridges stand in the paint's relief.
+  texture.relief:
+    default: 25
+    range: [1, 100]
+    unit: slope to a full shade
+    doc: How steeply the relief must rise, in height per thousandth of the long side, to be fully lit or fully shaded.
+  texture.weave_depth:
+    default: 0.3
+    range: [0, 0.45]
+    unit: height
+    doc: How deep the canvas weave is where it shows.
   texture.light_angle:
     default: 135
     range: [0, 360]

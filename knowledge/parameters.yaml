@@ -35,6 +35,11 @@ parameters:
     range: [0, 1]
     unit: share of the dark steps' spread
     doc: The dark group, where the shadows lie, is painted in this share of its three steps' spread, drawn together around its middle step; the shadows' narrower range of values (§3).
+  value_plan.kept_importance:
+    default: 0.5
+    range: [0, 1]
+    unit: importance (0..1)
+    doc: Around the centre of interest, where importance exceeds this, values move no farther than on the skin (value_plan.skin_reach); the painter keeps the modelling where the eye rests (§6).
   value_plan.key_reach:
     default: 0.25
     range: [0, 0.5]

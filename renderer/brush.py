@@ -22,7 +22,11 @@ PARAMETERS = {
     "segments": "brush.segments", "stop_delta_e": "brush.stop_delta_e", "curvature_memory": "brush.curvature_memory",
     "opposing_jitter": "brush.opposing_jitter", "dab": "brush.dab", "flat_layers": "brush.flat_layers",
     "width_floor": "brush.width_floor", "start_floor": "brush.start_floor", "end_pressure": "brush.end_pressure",
-    "lift_depth": "brush.lift_depth", "opacity": "brush.opacity", "background_opacity": "brush.background_opacity",
+    "lift_depth": "brush.lift_depth", "sees": "brush.sees", "stops_at": "brush.stops_at",
+    "jitter": "layers.jitter", "highlight_taper": "highlights.taper", "highlight_pressure": "highlights.pressure",
+    "highlight_end_pressure": "highlights.end_pressure",
+    "bristle_thinnest": "texture.bristle_thinnest", "ridge": "texture.ridge", "relief_gain": "texture.relief",
+    "weave_depth": "texture.weave_depth", "opacity": "brush.opacity", "background_opacity": "brush.background_opacity",
     "dry_end": "brush.dry_end", "dry_from": "brush.dry_from",
     "found_hardness": "edges.found_hardness", "found_strength": "edges.found_strength",
     "lost_reach": "edges.lost_reach", "melt": "edges.melt",
@@ -41,7 +45,7 @@ PARAMETERS = {
 GROUND = ("canvas.ground_red", "canvas.ground_green", "canvas.ground_blue")
 #: What the rasteriser needs of these, carried by the stroke list (its ``paint`` record).
 MARKS = ("bristles", "bristle_spread", "bristle_shade", "bristle_opacity", "bristle_width", "dry_from",
-         "impasto", "light_angle", "canvas", "weave")
+         "impasto", "light_angle", "canvas", "weave", "bristle_thinnest", "ridge", "relief_gain", "weave_depth")
 
 
 @dataclass(frozen=True)
@@ -69,6 +73,16 @@ class Brush:
     start_floor: float
     end_pressure: float
     lift_depth: float
+    sees: float
+    stops_at: float
+    jitter: float
+    highlight_taper: float
+    highlight_pressure: float
+    highlight_end_pressure: float
+    bristle_thinnest: float
+    ridge: float
+    relief_gain: float
+    weave_depth: float
     opacity: float
     background_opacity: float
     dry_end: float

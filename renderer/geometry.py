@@ -81,7 +81,7 @@ def marks(s, scale: float, paint: dict, *, texture: bool = True) -> Marks:
         for _ in range(count):
             off = rng.uniform(-spread, spread)
             shade = rng.uniform(-tint, tint)
-            thickness = rng.uniform(0.4, 1.0) * paint["bristle_width"]
+            thickness = rng.uniform(paint["bristle_thinnest"], 1.0) * paint["bristle_width"]
             line = pts + nrm * (off * widths[:, None])
             colour = tuple(min(1.0, max(0.0, float(c) * (1 + shade))) for c in s.colour)
             streaks.append(([("M", line[0])] + smooth(line), float(max(MIN_PX, widths.mean() * thickness)), colour,

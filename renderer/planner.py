@@ -163,14 +163,14 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     strokes: list[Stroke] = []
     for layer in range(b.layers):
         r = b.radius(layer, long)
-        target = target_colours(rgb, ann, r / 2, b, borrow, broad)
+        target = target_colours(rgb, ann, r * b.sees, b, borrow, broad)
         # the value plan's masses, islands smaller than this brush merged: strokes stay in them and fit them
         bands = _masses(ann["painted_value"], cuts, r, b.mass_merge) if cuts else np.zeros(shape, np.uint8)
         reach = [np.minimum(cv2.distanceTransform((bands == k).astype(np.uint8), cv2.DIST_L2, 3), long) for k in range(3)]
         step = max(1.0, b.spacing * r)
         ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]
-        xs = (xs + rng.uniform(-0.5, 0.5, xs.shape) * step).clip(0, w - 1).ravel()
-        ys = (ys + rng.uniform(-0.5, 0.5, ys.shape) * step).clip(0, h - 1).ravel()
+        xs = (xs + rng.uniform(-b.jitter, b.jitter, xs.shape) * step).clip(0, w - 1).ravel()
+        ys = (ys + rng.uniform(-b.jitter, b.jitter, ys.shape) * step).clip(0, h - 1).ravel()
         ix, iy = xs.astype(int), ys.astype(int)
         laying = np.zeros(xs.size, bool)  # strokes that lay in a mass rather than add detail
         if layer == 0:
@@ -199,7 +199,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             order = order[np.argsort(key, kind="stable")]
         xs, ys, laying = xs[order], ys[order], laying[order]
         # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
-        guide = target_colours(rgb, ann, r / 6, b, borrow, broad)
+        guide = target_colours(rgb, ann, r * b.stops_at, b, borrow, broad)
         paths, alive_len, grew = _trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b, rng)
         for k in range(xs.size):
             if layer and not grew[k] and detail[int(ys[k]), int(xs[k])] < b.admits(b.layers - 1):
@@ -337,6 +337,7 @@ def _highlights(rgb, ann, b: Brush, long, first_id, drivers, rng, broad) -> list
         d = np.array([np.cos(a), np.sin(a)]) * r / 2
         nodes = np.array([[x - d[0], y - d[1]], [x + d[0], y + d[1]]], np.float32) / long
         out.append(Stroke(first_id + len(out), b.layers, first_id + len(out), "highlight", nodes,
-                          np.array([r, r / 2]) / long, np.array([0.9, 0.3]),
+                          np.array([r, r * b.highlight_taper]) / long,
+                          np.array([b.highlight_pressure, b.highlight_end_pressure]),
                           colour, -1, b.opacity, _rules_at(drivers, y, x)))
     return out

@@ -14,11 +14,11 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-BODY, RIDGE = 0.55, 0.12  # a stroke body's grey in the height map, and how much higher its ridges stand
-GAIN = 25.0               # slope (height units per 1/1000 of the long side) to a full shade
+BODY = 0.55  # a stroke body's grey in the height map: one layer of paint (its ridges stand texture.ridge higher)
+LIT, TURNED = 0.35, 0.45  # how far a fully lit slope goes towards white, and a turned one towards black
 
 
-def _shade(z: np.ndarray, long_side: int, angle: float) -> np.ndarray:
+def _shade(z: np.ndarray, long_side: int, angle: float, gain: float) -> np.ndarray:
     """-1..1: how far each pixel of the height map ``z`` faces away from / towards the light."""
     z = cv2.GaussianBlur(z, (0, 0), max(0.6, long_side / 1000))  # paint's ridges are rounded
     scale = long_side / 1000.0  # slopes in the same units at any output size
@@ -26,7 +26,7 @@ def _shade(z: np.ndarray, long_side: int, angle: float) -> np.ndarray:
     gy = cv2.Sobel(z, cv2.CV_32F, 0, 1, ksize=3) / 8 * scale
     a = np.deg2rad(angle)
     lx, ly = np.cos(a), -np.sin(a)  # 135 degrees: from the upper left (image y points down)
-    return np.tanh(-(gx * lx + gy * ly) * GAIN)
+    return np.tanh(-(gx * lx + gy * ly) * gain)
 
 
 def relief(colour: np.ndarray, height: np.ndarray, paint: dict, long_side: int) -> np.ndarray:
@@ -39,17 +39,18 @@ def relief(colour: np.ndarray, height: np.ndarray, paint: dict, long_side: int) 
     angle = paint.get("light_angle", 135.0)
     shade = np.zeros((h, w), np.float32)
     if impasto > 0:
-        shade += impasto * _shade(height.astype(np.float32), long_side, angle)
+        shade += impasto * _shade(height.astype(np.float32), long_side, angle, paint["relief_gain"])
     if canvas > 0:  # the weave, showing where the paint is thin or the ground bare
         period = max(4.0, paint["weave"] * long_side)  # finer would alias away
         across = np.sin(2 * np.pi * np.arange(w, dtype=np.float32) / period)
         down = np.sin(2 * np.pi * np.arange(h, dtype=np.float32) / period)
         weave = 0.5 * (down[:, None] * across[None, :] + 1)
         thin = (1 - np.clip(height / BODY, 0, 1)) ** 2
-        shade += canvas * _shade((0.3 * weave).astype(np.float32), long_side, angle) * thin
+        shade += canvas * _shade((paint["weave_depth"] * weave).astype(np.float32), long_side, angle,
+                                 paint["relief_gain"]) * thin
     rgb = colour[..., :3].astype(np.float32) / 255
     s = np.clip(shade, -1, 1)[..., None]
-    up, down = np.maximum(s, 0) * 0.35, np.minimum(s, 0) * 0.45  # towards white where lit, darker where turned away
+    up, down = np.maximum(s, 0) * LIT, np.minimum(s, 0) * TURNED
     lit = rgb + (1 - rgb) * up + rgb * down
     out = colour.copy()
     out[..., :3] = np.clip(lit * 255 + 0.5, 0, 255).astype(np.uint8)

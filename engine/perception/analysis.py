@@ -102,13 +102,13 @@ class Analysis:
     def map(self, name: str):
         """One percept as a :class:`~kbpaint.engine.files.Picture` (viridis over its range from
         :data:`PERCEPTS`, else its own min..max) that a notebook shows."""
-        from ..files import Picture, colour_map
+        from ..files import Picture
 
         if name not in self.percepts:
             raise KbpaintError(f"no percept '{name}'", hint="one of: " + ", ".join(sorted(self.percepts)))
         v = self.percepts[name]
         lo, hi = PERCEPTS[name][0] if name in PERCEPTS else (float(v.min()), float(v.max()))
-        return Picture(colour_map((v - lo) / max(hi - lo, 1e-9)), name)
+        return Picture.of_map(v, lo, hi, name)
 
     def describe(self) -> list[str]:
         """What perception found, as lines for a report: faces, planes, light, notes."""
