@@ -7,7 +7,7 @@ from importlib.metadata import PackageNotFoundError, version
 
 from kbpaint.engine.errors import KbpaintError
 
-from . import analyze, critique, infer, knowledge, paint, rules, strokes
+from . import analyze, batch, critique, infer, knowledge, paint, rules, strokes
 
 
 class _Parser(argparse.ArgumentParser):
@@ -29,6 +29,7 @@ def parser() -> argparse.ArgumentParser:
     analyze.register(sub)
     infer.register(sub)
     paint.register(sub)
+    batch.register(sub)
     critique.register(sub)
     knowledge.register(sub)
     strokes.register(sub)
