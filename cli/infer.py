@@ -73,7 +73,7 @@ def _run(args, out) -> int:
         if not (0 <= x < w and 0 <= y < h):
             raise KbpaintError(f"--at {x},{y} lies outside the {w}x{h} percepts",
                                hint=f"x in 0..{w - 1}, y in 0..{h - 1}")
-        report["trace"] = explain.trace(result, (y, x))
+        report["trace"] = explain.trace(result, (y, x), all_rules=args.all)
     if args.maps:
         maps = explain.activation_maps(result)
         if not maps:
@@ -111,6 +111,7 @@ def register(sub) -> None:
     p.add_argument("--explain", action="store_true",
                    help="per rule: share fired, mean and max activation, where; per output: distribution")
     p.add_argument("--at", type=point, metavar="X,Y", help="trace one pixel (column X, row Y)")
+    p.add_argument("--all", action="store_true", help="with --at: list the rules that do not fire there too")
     p.add_argument("--maps", type=Path, metavar="DIR", help="write one PNG map per rule and per output")
     p.add_argument("--threshold", type=fraction, default=FIRED,
                    help=f"activation above which a rule counts as fired (default {FIRED})")

@@ -129,3 +129,8 @@ parameters:
     unit: -1 .. +1
     doc: Thicker paint with stronger relief and bristle marks (+1), or a flat, thin finish (-1, no relief) (a higher-level construct).
     combines: {texture.impasto: 0.3, texture.bristle_opacity: 0.2, texture.canvas: -0.2}
+  explain.weak_support:
+    default: 0.05
+    range: [0, 1]
+    unit: activation
+    doc: An output whose strongest rule at a pixel fires below this rests on weak support there (a defuzzified value can be strong from a barely firing rule); kbpaint infer --explain and --at warn of it.

@@ -73,6 +73,7 @@ variables:
     range: [0, 5]
     doc: The object class (0 background, 1 skin, 2 hair, 3 clothes, 4 eyes, 5 lips).
     terms:
+      background: {trapmf: [0, 0, 0, 0.5]}
       skin:    {trimf: [0.5, 1, 1.5]}
       hair:    {trimf: [1.5, 2, 2.5]}
       clothes: {trimf: [2.5, 3, 3.5]}

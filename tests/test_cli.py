@@ -60,6 +60,50 @@ def test_explain_json_and_trace(percepts, capsys):
     assert out["dominating_rule"] == "sharp-at-centre" and out["value"] > 0.7
 
 
+def test_explain_text_fits_long_ids_lists_disabled_rules_and_warns_of_weak_support(percepts, tmp_path, capsys):
+    long_id = "a-rule-whose-identifier-is-much-longer-than-thirty-characters"
+    overlay = tmp_path / "overlay.yaml"
+    overlay.write_text(f"""
+parameters:
+  explain.weak_support: {{default: 0.5, range: [0, 1]}}
+blocks:
+  - name: more
+    rules:
+      - id: {long_id}
+        if: value is light
+        then: edge_hardness is found
+disable: [soft-away-from-centre]
+""")
+    assert main(["infer", "--knowledge", EXAMPLE, "--knowledge", str(overlay), "--percepts", str(percepts),
+                 "--explain"]) == 0
+    text = capsys.readouterr().out
+    rows = [line for line in text.splitlines() if line.startswith(("rule ", long_id, "sharp-at-centre"))]
+    assert len(rows) == 3
+    # the columns line up: 'fired' and each share end in the same column, past the longest id
+    assert len({line.index("fired") + 5 if line.startswith("rule ") else line.index("%") + 1 for line in rows}) == 1
+    assert rows[0].index("fired") > len(long_id)
+    assert "soft-away-from-centre" in text and "disabled" in text.split("soft-away-from-centre", 1)[1].split("\n")[0]
+    # light values fire the long rule weakly at the edge of 'light': below 0.5 it is weak support
+    assert "warning: weak support at" in text
+
+
+def test_trace_hides_rules_that_do_not_fire_names_terms_and_has_no_float_noise(percepts, capsys):
+    args = ["infer", "--knowledge", EXAMPLE, "--percepts", str(percepts), "--at", "0,0"]
+    assert main(args) == 0
+    text = capsys.readouterr().out
+    assert "sharp-at-centre:" not in text  # it does not fire in the corner
+    assert "(1 rules do not fire here; --all lists them)" in text
+    assert "value = 0 (dark)" in text
+    assert main(args + ["--all"]) == 0
+    assert "0.000  sharp-at-centre" in capsys.readouterr().out
+    assert main(args + ["--format", "json"]) == 0
+    trace = json.loads(capsys.readouterr().out)["trace"]
+    assert [r["id"] for r in trace["rules"]] == ["soft-away-from-centre"] and trace["rules_not_firing"] == 1
+    numbers = [i["value"] for i in trace["inputs"]] + [o["value"] for o in trace["outputs"]]
+    numbers += [m for i in trace["inputs"] for m in i["memberships"].values()]
+    assert all(n == 0 or abs(n) > 1e-9 for n in numbers)
+
+
 def test_maps_are_pngs_of_the_percepts_size(percepts, tmp_path, capsys):
     maps = tmp_path / "maps"
     assert main(["infer", "--knowledge", EXAMPLE, "--percepts", str(percepts), "--maps", str(maps)]) == 0
