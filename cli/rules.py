@@ -106,6 +106,53 @@ def coverage(args) -> int:
     return 0 if encoded + justified == len(rows) else 2
 
 
+def export(args) -> int:
+    """The knowledge (after --extend, --style and --set) in fuzzylite's FLL."""
+    from kbpaint.engine.errors import KbpaintError
+    from kbpaint.engine.files import Outputs
+    from kbpaint.engine.fuzzy.fll import to_fll
+
+    with Outputs(_paths(args)) as out:
+        out.check(args.output, "FILE", suffix=".fll")
+        if args.format != "fll":
+            raise KbpaintError(f"--format {args.format}: only fll is written so far")
+        text, notes = to_fll(_load(args), name=args.output.stem)
+        out.add(args.output, text.encode())
+        out.commit()
+    for note in notes:
+        print(f"  not said exactly in FLL: {note}", file=sys.stderr)
+    print(f"{args.output}: {text.count(chr(10) + '  rule: ')} rules in FLL")
+    return 0
+
+
+def import_(args) -> int:
+    """An FLL engine as a kbpaint knowledge file, checked after it is written."""
+    import yaml
+
+    from kbpaint.engine.errors import KbpaintError
+    from kbpaint.engine.files import Outputs, read_text
+    from kbpaint.engine.fuzzy.fll import from_fll
+    from kbpaint.engine.fuzzy.knowledge_base import check_knowledge
+
+    if args.file.suffix.lower() != ".fll":
+        raise KbpaintError(f"{args.file}: expected an .fll file (fuzzylite)")
+    data, notes = from_fll(read_text(args.file, "knowledge file"), str(args.file))
+    text = f"# imported from {args.file.name} (fuzzylite FLL) by 'kbpaint rules import'\n" + yaml.safe_dump(
+        data, sort_keys=False, allow_unicode=True, width=120)
+    with Outputs([args.file]) as out:
+        out.check(args.output, "-o", suffix=".yaml")
+        out.add(args.output, text.encode())
+        check = check_knowledge([Path(out.pending[0][0])])
+        if check.errors:
+            raise KbpaintError(check.errors)
+        out.commit()
+    for note in notes:
+        print(f"  note: {note}", file=sys.stderr)
+    kb = check.knowledge_base
+    print(f"{args.output}: {len(kb.inputs)} inputs, {len(kb.outputs)} outputs, {len(kb.rules)} rules")
+    return 0
+
+
 def styles(args) -> int:
     from kbpaint.engine.fuzzy.loader import list_styles
 
@@ -129,7 +176,7 @@ def register(sub) -> None:
     from .options import setting
 
     p = sub.add_parser("rules", help="check, show or describe knowledge files")
-    rs = p.add_subparsers(dest="rules_command", required=True, metavar="{check,show,coverage,schema}")
+    rs = p.add_subparsers(dest="rules_command", required=True, metavar="{check,show,coverage,export,import,schema}")
     for name, fn, text in (("check", check, "load the knowledge and report every problem (exit 2 on errors)"),
                            ("show", show, "print the rules back as text, by block, with parameter values"),
                            ("coverage", coverage, "print which facts of docs/painter-knowledge.md the rules encode (Markdown)")):
@@ -146,5 +193,20 @@ def register(sub) -> None:
             c.add_argument("--parameters", action="store_true",
                            help="list every parameter with its group, value, range, unit and meaning (Markdown)")
         c.set_defaults(func=fn)
+    e = rs.add_parser("export", help="write the knowledge in fuzzylite's FLL",
+                      description="Write the knowledge (parameters resolved) as a fuzzylite FLL engine; what FLL "
+                                  "cannot say exactly is named on stderr.")
+    e.add_argument("output", type=Path, metavar="FILE.fll")
+    e.add_argument("paths", nargs="*", type=Path, metavar="PATH", help="knowledge instead of the shipped one")
+    e.add_argument("--format", choices=["fll"], default="fll")
+    e.add_argument("--extend", metavar="PATH", action="append", type=Path)
+    e.add_argument("--style")
+    e.add_argument("--set", metavar="NAME=VALUE", action="append", type=setting, default=[])
+    e.set_defaults(func=export)
+    i = rs.add_parser("import", help="turn a fuzzylite FLL engine into a kbpaint knowledge file",
+                      description="Read an FLL engine (Mamdani) and write it as kbpaint YAML, checked.")
+    i.add_argument("file", type=Path, metavar="FILE.fll")
+    i.add_argument("-o", "--output", type=Path, required=True, metavar="OUT.yaml")
+    i.set_defaults(func=import_)
     s = rs.add_parser("schema", help="print the JSON Schema of the knowledge language")
     s.set_defaults(func=schema)
