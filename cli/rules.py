@@ -112,16 +112,20 @@ def export(args) -> int:
     from kbpaint.engine.files import Outputs
     from kbpaint.engine.fuzzy.fll import to_fll
 
+    from kbpaint.engine.fuzzy.fis import to_fis
+
+    fmt = args.format or args.output.suffix.lower().lstrip(".")
+    if fmt not in ("fll", "fis"):
+        raise KbpaintError(f"{args.output}: give a .fll or .fis file, or --format fll|fis")
     with Outputs(_paths(args)) as out:
-        out.check(args.output, "FILE", suffix=".fll")
-        if args.format != "fll":
-            raise KbpaintError(f"--format {args.format}: only fll is written so far")
-        text, notes = to_fll(_load(args), name=args.output.stem)
+        out.check(args.output, "FILE", suffix=f".{fmt}")
+        kb = _load(args)
+        text, notes = (to_fll if fmt == "fll" else to_fis)(kb, name=args.output.stem)
         out.add(args.output, text.encode())
         out.commit()
     for note in notes:
-        print(f"  not said exactly in FLL: {note}", file=sys.stderr)
-    print(f"{args.output}: {text.count(chr(10) + '  rule: ')} rules in FLL")
+        print(f"  not said exactly in {fmt.upper()}: {note}", file=sys.stderr)
+    print(f"{args.output}: {len(kb.rules)} rules in {fmt.upper()}")
     return 0
 
 
@@ -134,10 +138,13 @@ def import_(args) -> int:
     from kbpaint.engine.fuzzy.fll import from_fll
     from kbpaint.engine.fuzzy.knowledge_base import check_knowledge
 
-    if args.file.suffix.lower() != ".fll":
-        raise KbpaintError(f"{args.file}: expected an .fll file (fuzzylite)")
-    data, notes = from_fll(read_text(args.file, "knowledge file"), str(args.file))
-    text = f"# imported from {args.file.name} (fuzzylite FLL) by 'kbpaint rules import'\n" + yaml.safe_dump(
+    from kbpaint.engine.fuzzy.fis import from_fis
+
+    kind = args.file.suffix.lower()
+    if kind not in (".fll", ".fis"):
+        raise KbpaintError(f"{args.file}: expected an .fll (fuzzylite) or .fis (MATLAB) file")
+    data, notes = (from_fll if kind == ".fll" else from_fis)(read_text(args.file, "knowledge file"), str(args.file))
+    text = f"# imported from {args.file.name} by 'kbpaint rules import'\n" + yaml.safe_dump(
         data, sort_keys=False, allow_unicode=True, width=120)
     with Outputs([args.file]) as out:
         out.check(args.output, "-o", suffix=".yaml")
@@ -193,19 +200,20 @@ def register(sub) -> None:
             c.add_argument("--parameters", action="store_true",
                            help="list every parameter with its group, value, range, unit and meaning (Markdown)")
         c.set_defaults(func=fn)
-    e = rs.add_parser("export", help="write the knowledge in fuzzylite's FLL",
-                      description="Write the knowledge (parameters resolved) as a fuzzylite FLL engine; what FLL "
-                                  "cannot say exactly is named on stderr.")
-    e.add_argument("output", type=Path, metavar="FILE.fll")
+    e = rs.add_parser("export", help="write the knowledge in fuzzylite's FLL or MATLAB's FIS",
+                      description="Write the knowledge (parameters resolved) as a fuzzylite FLL engine or a MATLAB "
+                                  "FIS (by the file's suffix or --format); what the format cannot say exactly is "
+                                  "named on stderr.")
+    e.add_argument("output", type=Path, metavar="FILE.fll|FILE.fis")
     e.add_argument("paths", nargs="*", type=Path, metavar="PATH", help="knowledge instead of the shipped one")
-    e.add_argument("--format", choices=["fll"], default="fll")
+    e.add_argument("--format", choices=["fll", "fis"], help="default: the file's suffix")
     e.add_argument("--extend", metavar="PATH", action="append", type=Path)
     e.add_argument("--style")
     e.add_argument("--set", metavar="NAME=VALUE", action="append", type=setting, default=[])
     e.set_defaults(func=export)
-    i = rs.add_parser("import", help="turn a fuzzylite FLL engine into a kbpaint knowledge file",
-                      description="Read an FLL engine (Mamdani) and write it as kbpaint YAML, checked.")
-    i.add_argument("file", type=Path, metavar="FILE.fll")
+    i = rs.add_parser("import", help="turn a fuzzylite FLL or MATLAB FIS file into a kbpaint knowledge file",
+                      description="Read an FLL engine or a FIS (Mamdani) and write it as kbpaint YAML, checked.")
+    i.add_argument("file", type=Path, metavar="FILE.fll|FILE.fis")
     i.add_argument("-o", "--output", type=Path, required=True, metavar="OUT.yaml")
     i.set_defaults(func=import_)
     s = rs.add_parser("schema", help="print the JSON Schema of the knowledge language")

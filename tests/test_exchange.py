@@ -1,4 +1,4 @@
-"""fuzzylite's FLL: the knowledge exported, imported back, and evaluated by pyfuzzylite itself."""
+"""Standard fuzzy formats: the knowledge exported to fuzzylite's FLL and MATLAB's FIS, imported back, and the FLL evaluated by pyfuzzylite itself."""
 from __future__ import annotations
 
 import os
@@ -103,3 +103,42 @@ def test_an_imported_rule_that_does_not_check_writes_nothing(tmp_path):
                         str(tmp_path / "out.yaml")], capture_output=True, text=True)
     assert r.returncode == 2 and "lowish" in r.stderr, r.stderr
     assert list(tmp_path.iterdir()) == [fll]
+
+
+def test_fis_export_and_import_give_the_same_knowledge(shipped, tmp_path):
+    fis, back = tmp_path / "shipped.fis", tmp_path / "back.yaml"
+    assert main(["rules", "export", str(fis)]) == 0
+    text = fis.read_text()
+    assert "Type='mamdani'" in text and f"NumInputs={len(shipped.inputs)}" in text
+    # a rule with not (a and b) is written as two conjunctions, and joined back into one rule
+    assert text.count("% rule no-detail-in-shadow\n") == 2
+    assert main(["rules", "import", str(fis), "-o", str(back)]) == 0
+    kb = kbpaint.knowledge_base(back)
+    assert [r.id for r in kb.rules] == [r.id for r in shipped.rules]
+    x = _inputs(shipped, 20_000, seed=2)
+    ours, theirs = shipped.infer(x).outputs, kb.infer(x).outputs
+    for name in ours:
+        assert np.max(np.abs(ours[name] - theirs[name])) < 1e-9, name
+
+
+def test_fis_in_matlab_parameter_order(tmp_path):
+    from kbpaint.engine.fuzzy.fis import from_fis
+
+    fis = tmp_path / "m.fis"
+    fis.write_text("[System]\nName='m'\nType='mamdani'\nNumInputs=1\nNumOutputs=1\nNumRules=1\n"
+                   "AndMethod='prod'\nOrMethod='probor'\nImpMethod='prod'\nAggMethod='sum'\nDefuzzMethod='bisector'\n\n"
+                   "[Input1]\nName='x'\nRange=[0 10]\nNumMFs=2\nMF1='low':'gaussmf',[2 0]\nMF2='high':'sigmf',[3 7]\n\n"
+                   "[Output1]\nName='y'\nRange=[0 1]\nNumMFs=1\nMF1='a':'trimf',[0 0.5 1]\n\n"
+                   "[Rules]\n1, 1 (0.5) : 1\n-2, 1 (1) : 1\n")
+    data, _ = from_fis(fis.read_text(), str(fis))
+    x = data["variables"]["x"]["terms"]
+    assert x["low"] == {"gaussmf": [0.0, 2.0]} and x["high"] == {"sigmf": [7.0, 3.0]}  # MATLAB: sigma, mean; slope, centre
+    block = data["blocks"][0]
+    assert block["operators"] == {"and": "product", "or": "probor", "implication": "product", "aggregation": "sum"}
+    assert [r["rule"] for r in block["rules"]] == ["if x is low then y is a", "if x is not high then y is a"]
+    assert block["rules"][0]["weight"] == 0.5 and data["variables"]["y"]["defuzzify"] == "bisector"
+    bad = tmp_path / "sugeno.fis"
+    bad.write_text("[System]\nName='s'\nType='sugeno'\n")
+    with pytest.raises(KbpaintError, match="Mamdani") as e:
+        from_fis(bad.read_text(), str(bad))
+    assert str(e.value.problems[0].location) == f"{bad}:3:6"
