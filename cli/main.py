@@ -7,7 +7,7 @@ from importlib.metadata import PackageNotFoundError, version
 
 from kbpaint.engine.errors import KbpaintError
 
-from . import analyze, batch, critique, infer, knowledge, paint, rules, strokes
+from . import analyze, batch, critique, infer, knowledge, paint, report, rules, strokes
 
 
 class _Parser(argparse.ArgumentParser):
@@ -31,6 +31,7 @@ def parser() -> argparse.ArgumentParser:
     paint.register(sub)
     batch.register(sub)
     critique.register(sub)
+    report.register(sub)
     knowledge.register(sub)
     strokes.register(sub)
     return p

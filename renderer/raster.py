@@ -70,6 +70,22 @@ def render(strokes: StrokeList, long_side: int, *, upto: int | None = None, text
     return relief(image, z, strokes.paint, long_side)
 
 
+def layer_images(strokes: StrokeList, long_side: int) -> list[np.ndarray]:
+    """Each layer's strokes alone, RGBA on a transparent canvas without the relief: laid
+    over the ground in order they give the painting's layers one by one."""
+    out = []
+    aw, ah = strokes.aspect
+    for layer in sorted({s.layer for s in strokes.strokes}):
+        surface = skia.Surface(max(1, round(aw * long_side)), max(1, round(ah * long_side)))
+        c = surface.getCanvas()
+        c.clear(skia.Color4f(0, 0, 0, 0))
+        for s in strokes.strokes:
+            if s.layer == layer:
+                _draw(c, marks(s, long_side, strokes.paint))
+        out.append(surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType))
+    return out
+
+
 def _height_surface(strokes: StrokeList, long_side: int) -> skia.Surface:
     aw, ah = strokes.aspect
     surface = skia.Surface(max(1, round(aw * long_side)), max(1, round(ah * long_side)))

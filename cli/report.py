@@ -1,0 +1,72 @@
+"""``kbpaint report PHOTO -o report.html``: the whole run in one page a browser opens offline."""
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+from kbpaint.engine.errors import KbpaintError
+
+from .options import add_knowledge_options, add_workers_option, load_kb, stage_file, whole, workers
+from .perceive import add_photo_options, perceive, refuse_photo_options
+
+
+def run(args) -> int:
+    from kbpaint.engine.annotations import annotate
+    from kbpaint.engine.critique import critique
+    from kbpaint.engine.files import Outputs
+    from kbpaint.engine.perception.analysis import Analysis
+    from kbpaint.renderer.brush import Brush
+    from kbpaint.renderer.planner import plan_strokes
+    from kbpaint.renderer.raster import layer_images, render
+    from kbpaint.report import LONG_SIDE, report_data, report_html
+
+    start = time.perf_counter()
+    with Outputs([args.photo, args.percepts]) as out:
+        out.check(args.output, "-o", suffix=".html")
+        kb = load_kb(args)
+        if args.percepts:
+            refuse_photo_options(args, "perception already ran: these do not apply to saved percepts (--percepts)")
+            analysis = Analysis.load(stage_file(args.percepts, "percepts.npz"))
+        else:
+            if args.long_side is None:
+                args.long_side = LONG_SIDE
+            analysis = perceive(args, kb.parameters, workers(args))
+        if len(analysis.rgb.shape) != 3:
+            raise KbpaintError("a report needs a photo's percepts")
+        inference = kb.infer(analysis.percepts, workers=workers(args))
+        annotations = annotate(analysis, inference, style=args.style)
+        brush = Brush.from_parameters(annotations.parameters)
+        strokes = plan_strokes(annotations, seed=args.seed, brush=brush)
+        strokes.meta["style"] = annotations.meta.get("style") or "default"
+        size = max(annotations.shape)
+        painting = render(strokes, size)
+        checks = critique(analysis.rgb, painting[..., :3] / 255.0, analysis.percepts, analysis.plan)
+        title = Path(analysis.source).name if analysis.source else "kbpaint"
+        data = report_data(analysis, inference, annotations, strokes, painting, layer_images(strokes, size), checks,
+                           title=title)
+        page = report_html(data).encode()
+        out.add(args.output, page)
+        out.commit()
+    h, w = inference.shape
+    print(f"{args.output}: {len(page) / 2**20:.1f} MiB, {w}x{h}, {len(data['maps'])} maps, "
+          f"{len(strokes.strokes):,} strokes in {len(data['layers'])} layers, {time.perf_counter() - start:.1f} s",
+          file=sys.stderr if args.output == Path("-") else sys.stdout)
+    return 0
+
+
+def register(sub) -> None:
+    p = sub.add_parser("report", help="one HTML page: photo, painting, layers, maps, traces, plan, critique",
+                       description="Perceive (or read saved percepts), infer, paint and critique, and write one "
+                                   "self-contained HTML page that opens offline in a browser: the photo, the "
+                                   "painting and its stroke layers (hover a stroke for its rules), every percept, "
+                                   "annotation and rule map over the photo with a legend, the trace of any pixel "
+                                   "(click), the value plan, the palettes and the critique. The page holds every "
+                                   "pixel's inputs, so it perceives at --long-side 512 by default.")
+    add_photo_options(p)
+    p.add_argument("--percepts", type=Path, metavar="DIR|FILE.npz", help="a percepts bundle instead of a photo")
+    p.add_argument("-o", "--output", type=Path, required=True, metavar="REPORT.html")
+    p.add_argument("--seed", type=whole(0, 2**63 - 1), default=0)
+    add_workers_option(p)
+    add_knowledge_options(p)
+    p.set_defaults(func=run)
