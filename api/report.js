@@ -356,6 +356,14 @@ function ruleDetail(map) {
     (map.source ? `<p class="dim">source: ${esc(map.source)}</p>` : "") + (map.why ? `<p>${esc(map.why)}</p>` : "");
 }
 
+function compareTab() {
+  if (!D.compare) return;
+  $("compare-button").hidden = false;
+  $("tab-compare").innerHTML = `<p>a: <b>${esc(D.compare.a)}</b> · b: <b>${esc(D.compare.b)}</b> (this report)</p>` +
+    D.compare.images.map((src) => `<img src="${src}" style="max-width:100%">`).join("") +
+    `<pre>${esc(D.compare.summary)}</pre>`;
+}
+
 function planTab() {
   $("value-plan").textContent = D.value_plan || "(no value plan)";
   $("palettes").innerHTML = Object.entries(D.palettes).map(([name, cols]) =>
@@ -386,7 +394,7 @@ async function start() {
     select.appendChild(og);
   }
   indexStrokes();
-  sizeCanvases(); drawBase(); planTab(); rulesTable();
+  sizeCanvases(); drawBase(); planTab(); compareTab(); rulesTable();
   $("base").onchange = () => { drawBase(); };
   $("layers").onchange = () => { if ($("base").value !== "layers") $("base").value = "layers"; drawBase(); };
   $("map").onchange = async () => { chosenMap = select.value; await drawMap(); rulesTable(); };

@@ -27,7 +27,8 @@ LONG_SIDE = 512
 LEGEND_POINTS = 201
 
 
-def _uri(png: bytes) -> str:
+def uri(png: bytes) -> str:
+    """A PNG as a data URI, for an <img> that needs no file."""
     return "data:image/png;base64," + base64.b64encode(png).decode()
 
 
@@ -35,7 +36,7 @@ def _grey(values: np.ndarray, lo: float, hi: float) -> str:
     from kbpaint.engine.files import png_bytes
 
     v = (np.asarray(values, np.float64) - lo) / max(hi - lo, 1e-12)
-    return _uri(png_bytes(np.round(np.clip(np.nan_to_num(v), 0, 1) * 255).astype(np.uint8)))
+    return uri(png_bytes(np.round(np.clip(np.nan_to_num(v), 0, 1) * 255).astype(np.uint8)))
 
 
 def _term_positions(var) -> list[list]:
@@ -135,8 +136,8 @@ def report_data(analysis, inference, annotations, strokes, painting: np.ndarray,
     return {
         "lut": colour_map(np.arange(256) / 255.0).reshape(256, 3).tolist(),   # the maps' colours: viridis
         "title": title, "width": w, "height": h, "style": annotations.meta.get("style") or "default",
-        "photo": _uri(png_bytes(np.round(np.clip(analysis.rgb, 0, 1) * 255).astype(np.uint8))),
-        "painting": _uri(png_bytes(painting)), "layers": [_uri(png_bytes(layer)) for layer in layers],
+        "photo": uri(png_bytes(np.round(np.clip(analysis.rgb, 0, 1) * 255).astype(np.uint8))),
+        "painting": uri(png_bytes(painting)), "layers": [uri(png_bytes(layer)) for layer in layers],
         "ground": "#%02x%02x%02x" % tuple(int(round(255 * c)) for c in strokes.ground),
         "maps": maps, "engine": engine_data(inference),
         "inputs": _packed([inference.inputs[v.name].reshape(h, w) for v in kb.inputs]),

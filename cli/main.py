@@ -7,7 +7,7 @@ from importlib.metadata import PackageNotFoundError, version
 
 from kbpaint.engine.errors import KbpaintError
 
-from . import analyze, batch, critique, infer, knowledge, paint, report, rules, strokes
+from . import analyze, batch, compare, critique, infer, knowledge, paint, report, rules, strokes
 
 
 class _Parser(argparse.ArgumentParser):
@@ -32,6 +32,7 @@ def parser() -> argparse.ArgumentParser:
     batch.register(sub)
     critique.register(sub)
     report.register(sub)
+    compare.register(sub)
     knowledge.register(sub)
     strokes.register(sub)
     return p

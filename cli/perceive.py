@@ -55,7 +55,7 @@ def _side(text: str) -> float:
 
 def refuse_photo_options(args, reason: str) -> None:
     refuse(args, PHOTO_OPTIONS, reason)
-    perception = [name for name, _ in args.set if name.startswith("perception.")]
+    perception = [name for name, _ in getattr(args, "set", []) if name.startswith("perception.")]
     if perception:
         raise KbpaintError(f"--set {', '.join(perception)}: {reason}")
 
