@@ -60,6 +60,12 @@ def annotations_for(args):
 def paint(args) -> int:
     from kbpaint.engine.files import Outputs
 
+    if args.watch:
+        from .watch import watch
+
+        Outputs(_inputs(args)).check(args.output, "-o", suffix=".png")
+        return watch(args)
+
     with Outputs(_inputs(args)) as out:
         out.check(args.output, "-o", suffix=".png")
         for path, option, suffix in ((args.strokes, "--strokes", ".json"), (args.svg, "--svg", ".svg"),
@@ -151,6 +157,9 @@ def register(sub) -> None:
     p.add_argument("--xml", type=Path, metavar="FILE.xml", help="also write the stroke list as XML")
     p.add_argument("--timelapse", type=Path, metavar="FILE.gif|DIR",
                    help="also write the painting as it grows: an animated GIF, or PNG frames in a folder")
+    p.add_argument("--watch", action="store_true",
+                   help="repaint -o whenever a knowledge or style file changes, perception done once "
+                        "(pip install 'kbpaint[watch]'; Ctrl-C to stop)")
     add_workers_option(p)
     add_knowledge_options(p)
     p.set_defaults(func=paint)
