@@ -45,7 +45,9 @@ def _disabled(kb) -> list[dict]:
 
 
 def summary(inf: Inference, *, threshold: float = FIRED) -> dict:
-    """Per rule: share fired, mean (where fired) and max activation, centroid and bounding box."""
+    """Per rule: share fired, mean (where fired) and max activation, centroid, bounding box,
+    and the box of the middle 90% of its fired samples (a few stray pixels make the
+    bounding box the whole image)."""
     kb = inf.knowledge_base
     n = int(np.prod(inf.shape)) if inf.shape else 1
     rules = []
@@ -61,6 +63,9 @@ def summary(inf: Inference, *, threshold: float = FIRED) -> dict:
             w = a[on]
             entry["centroid"] = [clean((xs * w).sum() / w.sum()), clean((ys * w).sum() / w.sum())]
             entry["bbox"] = [int(xs.min()), int(ys.min()), int(xs.max()), int(ys.max())]
+            # where most of it is: the box holding the middle 90% of its fired samples on each axis
+            qx, qy = np.percentile(xs, [5, 95]), np.percentile(ys, [5, 95])
+            entry["core_box"] = [int(qx[0]), int(qy[0]), int(qx[1]), int(qy[1])]
         rules.append(entry)
     outputs = []
     for var in kb.outputs:
@@ -136,6 +141,9 @@ def summary_text(s: dict) -> str:
             cx, cy = r["centroid"]
             x0, y0, x1, y1 = r["bbox"]
             where = f"centre ({cx:.0f}, {cy:.0f}) box ({x0}, {y0})-({x1}, {y1})"
+            if "core_box" in r and r["core_box"] != r["bbox"]:
+                a0, b0, a1, b1 = r["core_box"]
+                where += f", 90% in ({a0}, {b0})-({a1}, {b1})"
         lines.append(f"{r['id']:<{width}} {100 * r['share']:6.1f}% {_bar(r['share'])} {r['mean']:5.2f} "
                      f"{r['max']:5.2f}  {where}")
     for r in s.get("disabled", []):
