@@ -14,6 +14,8 @@ import pytest
 
 from kbpaint.cli.main import main
 
+from conftest import SHARED_PHOTOS
+
 CHROMIUM = os.environ.get("KBPAINT_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
 HAS_PLAYWRIGHT = importlib.util.find_spec("playwright") is not None
 browser = pytest.mark.skipif(not (CHROMIUM and HAS_PLAYWRIGHT),
@@ -22,23 +24,36 @@ browser = pytest.mark.skipif(not (CHROMIUM and HAS_PLAYWRIGHT),
 #: Chromium's flags on a machine with no network and no screen.
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync"]
-POINTS = [(230, 103), (100, 400), (400, 50)]   # lit skin by the eye, the suit, the background
+POINTS = [(230, 103), (100, 400), (400, 50)]   # on the astronaut: lit skin by the eye, the suit, the background
+SIDE_LIT = SHARED_PHOTOS / "side-lit-shadowed-cheek.jpg"
+
+
+def _made(d: Path, photo: list[str]) -> Path:
+    assert main(["analyze", *photo, "--long-side", "512", "-o", str(d / "an")]) == 0
+    assert main(["report", "--percepts", str(d / "an"), "-o", str(d / "report.html")]) == 0
+    return d
 
 
 @pytest.fixture(scope="module")
 def made(tmp_path_factory):
-    d = tmp_path_factory.mktemp("report")
-    assert main(["analyze", "--demo", "--long-side", "512", "-o", str(d / "an")]) == 0
-    assert main(["report", "--percepts", str(d / "an"), "-o", str(d / "report.html")]) == 0
-    return d
+    return _made(tmp_path_factory.mktemp("report"), ["--demo"])
+
+
+@pytest.fixture(scope="module")
+def made_shared(tmp_path_factory):
+    if not SIDE_LIT.is_file():
+        pytest.skip(f"{SIDE_LIT} is not here (the shared photos sit beside the repository)")
+    return _made(tmp_path_factory.mktemp("report-shared"), [str(SIDE_LIT)])
 
 
 def test_the_report_is_one_file_that_needs_no_network(made):
     page = (made / "report.html").read_text()
     assert len(page.encode()) < 25 * 2**20
     # nothing fetched: no src or href pointing anywhere but into the page itself
-    assert not re.search(r"""(src|href)\s*=\s*["'](?!data:|#)""", page)
-    assert "<script src" not in page and "@import" not in page
+    markup = re.sub(r"<script\b[^>]*>.*?</script>", "", page, flags=re.S)
+    assert not re.search(r"""(src|href)\s*=\s*["'](?!data:|#)""", markup)
+    assert "<script src" not in page and "@import" not in page and "url(http" not in page
+    assert not re.search(r"fetch\(|XMLHttpRequest|import\(", page)   # the script loads nothing either
     data = json.loads(re.search(r'<script type="application/json" id="data">(.*?)</script>', page, re.S)[1]
                       .replace("<\\/", "</"))
     assert (data["width"], data["height"]) == (512, 512)
@@ -86,19 +101,18 @@ def _same(a, b, path="trace"):
         assert a == b, (path, a, b)
 
 
-@browser
-def test_a_click_shows_the_trace_infer_at_prints(made, capsys):
+def _clicks_match_infer_at(made, points, capsys):
     from playwright.sync_api import sync_playwright
 
     expected = {}
-    for x, y in POINTS:
+    for x, y in points:
         assert main(["infer", "--percepts", str(made / "an"), "--at", f"{x},{y}", "--all", "--format", "json"]) == 0
         expected[(x, y)] = json.loads(capsys.readouterr().out)["trace"]
     with sync_playwright() as p:
         chromium, page, errors = _open(made, p)
         box = page.locator("#mark-canvas").bounding_box()
-        zoom = box["width"] / 512
-        for x, y in POINTS:
+        zoom = box["width"] / page.evaluate("JSON.parse(document.getElementById('data').textContent).width")
+        for x, y in points:
             page.mouse.click(box["x"] + (x + 0.5) * zoom, box["y"] + (y + 0.5) * zoom)
             shown = json.loads(page.locator("#trace-json").text_content())
             _same(expected[(x, y)], shown)
@@ -108,6 +122,24 @@ def test_a_click_shows_the_trace_infer_at_prints(made, capsys):
             assert top["id"] in text
         chromium.close()
     assert not errors, errors
+
+
+@browser
+def test_a_click_shows_the_trace_infer_at_prints(made, capsys):
+    _clicks_match_infer_at(made, POINTS, capsys)
+
+
+@browser
+def test_a_click_on_a_shared_photo_shows_the_trace_infer_at_prints(made_shared, capsys):
+    import numpy as np
+
+    from kbpaint.engine.perception.analysis import Analysis
+
+    a = Analysis.load(made_shared / "an" / "percepts.npz")
+    h, w = a.rgb.shape[:2]
+    skin = np.argwhere(np.round(a.percepts["object"]) == 1)       # a pixel on the face, one anywhere else
+    y, x = skin[len(skin) // 2]
+    _clicks_match_infer_at(made_shared, [(int(x), int(y)), (w // 8, h // 8), (w - 3, h - 3)], capsys)
 
 
 @browser
