@@ -127,7 +127,14 @@ def rerender(args) -> int:
         path = args.strokes_file
         strokes = StrokeList.from_json(read_text(path, "stroke list"), str(path))
         size = _size(args, max(strokes.width, strokes.height))
-        out.add(args.output, encode_png(render(strokes, size)))
+        if args.engine == "mypaint":
+            from kbpaint.renderer.mypaint import PRESETS_FILE, Presets, render_mypaint
+
+            out.add(args.output, encode_png(render_mypaint(strokes, size, Presets.read(args.presets or PRESETS_FILE))))
+        else:
+            if args.presets:
+                raise KbpaintError("--presets: only with --engine mypaint")
+            out.add(args.output, encode_png(render(strokes, size)))
         out.commit()
     print(f"{args.output}: {len(strokes.strokes):,} strokes, {size}px long side")
     return 0
@@ -168,4 +175,9 @@ def register(sub) -> None:
     r.add_argument("-o", "--output", type=Path, required=True, metavar="PICTURE.png")
     r.add_argument("--size", type=whole(64, 16384), metavar="PX",
                    help="long side in pixels, 64..16384 (default: the stroke list's)")
+    r.add_argument("--engine", choices=["skia", "mypaint"], default="skia",
+                   help="skia (kbpaint's own marks, default) or mypaint: replay the strokes through libmypaint's "
+                        "natural-media brushes (apt-get install libmypaint-1.5-1 mypaint-brushes)")
+    r.add_argument("--presets", type=Path, metavar="TABLE.json",
+                   help="with --engine mypaint: brush type -> MyPaint preset table (default: the shipped one)")
     r.set_defaults(func=rerender)
