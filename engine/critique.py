@@ -66,10 +66,15 @@ def _ratio(a: float | None, b: float | None) -> float | None:
     return None if a is None or b is None or b <= 1e-9 else a / b
 
 
-def critique(photo_rgb: np.ndarray, painting_rgb: np.ndarray, percepts: dict[str, np.ndarray], plan: dict
-             ) -> list[Check]:
+#: Likeness: the feature landmarks of the painting's face within this share of the inter-ocular distance.
+LIKENESS = 0.02
+
+
+def critique(photo_rgb: np.ndarray, painting_rgb: np.ndarray, percepts: dict[str, np.ndarray], plan: dict,
+             *, likeness: bool | None = None) -> list[Check]:
     """Every check that the regions allow, painting against photo (both float sRGB, the
-    working size; ``percepts`` and ``plan`` from perception of the photo)."""
+    working size; ``percepts`` and ``plan`` from perception of the photo). ``likeness``
+    (default: when the face mesh is installed) adds the face mesh's checks."""
     h, w = photo_rgb.shape[:2]
     if painting_rgb.shape[:2] != (h, w):
         painting_rgb = cv2.resize(np.ascontiguousarray(painting_rgb, np.float32), (w, h), interpolation=cv2.INTER_AREA)
@@ -148,6 +153,28 @@ def critique(photo_rgb: np.ndarray, painting_rgb: np.ndarray, percepts: dict[str
     if rp is not None and rq is not None:
         out.append(Check("edge sharpness near the centre of interest / far from it", "sharp-at-centre (§4, §6)",
                          round(rp, 3), round(rq, 3), "painting's ratio above the photo's", rq > rp))
+    from .perception import face_mesh
+
+    if likeness or (likeness is None and face_mesh.available()):
+        out += _likeness(photo_rgb, painting_rgb, face_mesh)
+    return out
+
+
+def _likeness(photo_rgb, painting_rgb, face_mesh) -> list[Check]:
+    """The face mesh on the painting: is the face found where the photo's is, and how far do
+    its feature landmarks (brows, eyes, nose, lips, jaw) lie from the photo's?"""
+    def eight(rgb):
+        return np.ascontiguousarray(np.round(np.clip(rgb[..., :3], 0, 1) * 255).astype(np.uint8))
+
+    found = face_mesh.likeness(eight(photo_rgb), eight(painting_rgb))
+    if not found.get("photo_face"):
+        return []
+    out = [Check("the face mesh finds the painting's face (1) as it finds the photo's", "likeness (§6)", 1.0,
+                 1.0 if found["painting_face"] else 0.0, "1", bool(found["painting_face"]))]
+    if found["painting_face"]:
+        e = found["median_error"]
+        out.append(Check("feature landmarks' median distance from the photo's / inter-ocular distance",
+                         "likeness (§6)", None, e, f"<= {LIKENESS}", e <= LIKENESS))
     return out
 
 

@@ -170,3 +170,26 @@ def test_greyscale_photo_is_painted_neutral_and_says_what_it_found():
     assert a.plan["face"]["found"] == len(a.faces)
     if not a.faces:
         assert any("no face found" in n for n in a.notes)
+
+
+@needs_mesh
+@needs_photos
+def test_likeness_is_measured_by_the_face_mesh_on_the_painting():
+    import cv2
+
+    from kbpaint.engine.critique import critique
+
+    photo = read_photo(SHARED_PHOTOS / "smiling-outdoor-daylight.jpg").rgb
+    s = 640 / max(photo.shape[:2])
+    photo = np.clip(cv2.resize(photo, None, fx=s, fy=s, interpolation=cv2.INTER_AREA), 0, 1)
+    rgb8 = np.round(photo * 255).astype(np.uint8)
+    same = face_mesh.likeness(rgb8, rgb8)
+    assert same["painting_face"] and same["median_error"] < 0.005
+    shifted = face_mesh.likeness(rgb8, np.roll(rgb8, round(0.1 * same["inter_ocular"]), axis=1))
+    assert 0.07 < shifted["median_error"] < 0.13           # a tenth of the eyes' distance to the side
+    blank = face_mesh.likeness(rgb8, np.full_like(rgb8, 128))
+    assert blank == {"photo_face": True, "painting_face": False}
+    a = analyze(Photo(photo, "smiling", 8, False, False, False), options=Options(long_side=640, faces="mesh"))
+    checks = {c.name: c for c in critique(a.rgb, a.rgb, a.percepts, a.plan)}
+    found = checks["the face mesh finds the painting's face (1) as it finds the photo's"]
+    assert found.ok and checks["feature landmarks' median distance from the photo's / inter-ocular distance"].ok

@@ -82,6 +82,34 @@ def detect(rgb8: np.ndarray, max_faces: int = 4) -> list[Face]:
     return faces
 
 
+#: The feature landmarks likeness is measured on: brows, eyes, nose, lips and the jaw line.
+FEATURES = ("FACEMESH_LEFT_EYEBROW", "FACEMESH_RIGHT_EYEBROW", "FACEMESH_LEFT_EYE", "FACEMESH_RIGHT_EYE",
+            "FACEMESH_NOSE", "FACEMESH_LIPS", "FACEMESH_FACE_OVAL")
+
+
+@lru_cache(maxsize=1)
+def feature_landmarks() -> np.ndarray:
+    fm, _ = _solutions()
+    return np.array(sorted({i for name in FEATURES for e in getattr(fm, name) for i in e}))
+
+
+def likeness(photo8: np.ndarray, painting8: np.ndarray) -> dict:
+    """The face mesh run on a photo and on its painting (same size): whether the painting's
+    face is found where the photo's is, and how far its feature landmarks lie from the
+    photo's, as the median distance over the inter-ocular distance (the photo's irises)."""
+    ours, theirs = detect(photo8, max_faces=1), detect(painting8, max_faces=1)
+    if not ours:
+        return {"photo_face": False}
+    if not theirs:
+        return {"photo_face": True, "painting_face": False}
+    idx = feature_landmarks()
+    a, b = ours[0].landmarks[idx, :2], theirs[0].landmarks[idx, :2]
+    iod = float(np.hypot(*np.subtract(*ours[0].eyes[:2])))
+    err = np.hypot(*(a - b).T) / max(iod, 1e-6)
+    return {"photo_face": True, "painting_face": True, "inter_ocular": round(iod, 2),
+            "median_error": round(float(np.median(err)), 4), "p90_error": round(float(np.percentile(err, 90)), 4)}
+
+
 def person_mask(rgb8: np.ndarray) -> np.ndarray:
     """Probability that each pixel is the person (selfie segmentation, general model)."""
     _, ss = _solutions()
