@@ -116,10 +116,24 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
     return (lo + (hi - lo) * nine_steps(v, thresholds, dark_range)).astype(np.float32), report
 
 
+#: The photo's key as a direction on ``value_plan.key_bias``'s scale.
+KEY_SIGN = {"low": -1.0, "middle": 0.0, "high": 1.0}
+
+
+def key_bias(photo_key: str, parameters: dict[str, float]) -> float:
+    """The style's ``value_plan.key_bias`` moved towards the photo's own key by
+    ``value_plan.key_follow``: a high-key photo is painted in a light key unless the style
+    says otherwise (KNOWLEDGE §1: high, middle and low key paintings use different parts of
+    the scale); within -1..1."""
+    b = parameters["value_plan.key_bias"] + parameters["value_plan.key_follow"] * KEY_SIGN.get(photo_key, 0.0)
+    return max(-1.0, min(1.0, b))
+
+
 def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, plan: dict,
                      parameters: dict[str, float]) -> tuple[np.ndarray, Dominance]:
     """:func:`painted_value` of a perceived photo: the analysis plan's thresholds and painted
-    range, the knowledge's ``value_plan.*`` parameters (``contrast``, ``dominance``, ``key_bias``). Moving a value into the dominant
+    range, the knowledge's ``value_plan.*`` parameters (``contrast``, ``dominance``, ``key_bias`` with
+    ``key_follow`` of the photo's key: :func:`key_bias`). Moving a value into the dominant
     group costs ``1 + value_plan.importance_cost x importance + value_plan.skin_cost x skin``
     times its distance: the centre of interest and the skin keep their modelling longest; a
     value moves at most ``value_plan.massing_reach`` (on the skin and where ``importance``
@@ -132,7 +146,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
               + parameters["value_plan.skin_cost"] * np.asarray(percepts.get("skin", 0.0)))
     return painted_value(percepts["value"], value_scale, tuple(vp["thresholds"]),
                          dominance=parameters["value_plan.dominance"], weight=weight,
-                         key_bias=parameters["value_plan.key_bias"] * parameters["value_plan.key_reach"],
+                         key_bias=key_bias(vp.get("key", "middle"), parameters) * parameters["value_plan.key_reach"],
                          contrast=parameters["value_plan.contrast"], reach=reach,
                          dark_range=parameters["value_plan.dark_range"],
                          painted_range=tuple(vp.get("painted_range", (0.0, 1.0))))

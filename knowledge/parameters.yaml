@@ -40,6 +40,11 @@ parameters:
     range: [0, 1]
     unit: importance (0..1)
     doc: Around the centre of interest, where importance exceeds this, values move no farther than on the skin (value_plan.skin_reach); the painter keeps the modelling where the eye rests (§6).
+  value_plan.key_follow:
+    default: 1
+    range: [0, 1]
+    unit: share of the photo's key
+    doc: How far the photo's own key (perception's low, middle or high) moves key_bias before the dominant value is chosen; at 1 a high-key photo's light group dominates when within key_reach of the largest, so a high-key portrait is not painted in a middle key (§1, high, middle and low key paintings use different parts of the scale).
   value_plan.key_reach:
     default: 0.25
     range: [0, 0.5]

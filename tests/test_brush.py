@@ -240,12 +240,7 @@ def test_the_default_painting_of_the_astronaut_obeys_the_knowledge(astronaut):
 SHARED = ["side-lit-shadowed-cheek", "warm-key-light-dark-background", "elderly-overcast-soft",
           "studio-official-portrait", "frontal-flat-daylight-busy-background", "smiling-outdoor-daylight",
           "profile-hat-directional-daylight", "grayscale-black-and-white",
-          pytest.param("frontal-glasses-even-light", marks=pytest.mark.xfail(strict=True, reason=(
-              "the glasses carry the photo's detail at the centre (its ratio 2.23); the painting's "
-              "3.2 is 1.45 times it, short of 1.5 with margin"))),
-          pytest.param("high-key-fair-skin", marks=pytest.mark.xfail(strict=True, reason=(
-              "the photo's shadowed skin is 11.9 C* more vivid than its light; the painting greys it to "
-              "about equal, not below")))]
+          "frontal-glasses-even-light", "high-key-fair-skin"]
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
@@ -310,3 +305,18 @@ def test_the_stroke_list_has_a_schema_and_every_output_obeys_it(tmp_path, capsys
     with pytest.raises(kbpaint.KbpaintError, match=r"at \$\.strokes\[3\]\.colour: 2 lies outside \[0, 1\]"):
         StrokeList.from_json(json.dumps(doc))
     assert (shipped_knowledge() / "brush.yaml").is_file()
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_a_high_key_photo_is_painted_in_a_light_key():
+    a = kbpaint.analyze(SHARED_PHOTOS / "high-key-fair-skin.jpg")
+    assert a.plan["value_plan"]["key"] == "high"
+
+    def checks(**values):
+        image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
+        return {c.checks: c for c in critique(a.rgb, image, a.percepts, a.plan, likeness=False)}
+
+    followed, ignored = checks(), checks(**{"value_plan.key_follow": 0})
+    darker = "respect for the sitter"
+    assert followed[darker].painting <= 0.02 < 0.05 <= ignored[darker].painting   # lit skin kept light
+    assert followed["skin tone kept"].ok and not ignored["skin tone kept"].ok
