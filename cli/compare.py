@@ -6,8 +6,8 @@ from pathlib import Path
 
 from kbpaint.engine.errors import KbpaintError
 
-from .options import SHORTCUTS, add_workers_option, setting, stage_file, whole, workers
-from .perceive import add_photo_options, perceive, refuse_photo_options
+from .options import SHORTCUTS, add_workers_option, setting, whole, workers
+from .perceive import add_percepts_option, add_photo_options, analysis_for
 
 SIDES = ("a", "b")
 
@@ -32,18 +32,13 @@ def _variant(args, side: str):
 def run(args) -> int:
     from kbpaint.compare import compare, differences_sheet, paintings_sheet, summary
     from kbpaint.engine.files import Outputs, png_bytes
-    from kbpaint.engine.perception.analysis import Analysis
 
     (kb_a, style_a, label_a), (kb_b, style_b, label_b) = (_variant(args, s) for s in SIDES)
     if label_a == label_b:
         raise KbpaintError("the two variants are the same", hint="give --a-… or --b-… options that differ")
     with Outputs([args.photo, args.percepts]) as out:
         out.check(args.output, "-o", folder=True)
-        if args.percepts:
-            refuse_photo_options(args, "perception already ran: these do not apply to saved percepts (--percepts)")
-            analysis = Analysis.load(stage_file(args.percepts, "percepts.npz"))
-        else:
-            analysis = perceive(args, kb_a.parameters, workers(args))
+        analysis = analysis_for(args, kb_a.parameters, workers(args))
         c = compare(analysis, kb_a, kb_b, labels=(label_a, label_b), styles=(style_a, style_b), seed=args.seed)
         text = summary(c)
         out.folder(args.output)
@@ -83,7 +78,7 @@ def register(sub) -> None:
                                    "annotation's change b - a), and the rules whose firing changed most with both "
                                    "critiques (printed, and OUT/summary.txt); with --report, variant b's report with a Compare tab.")
     add_photo_options(p)
-    p.add_argument("--percepts", type=Path, metavar="DIR|FILE.npz", help="a percepts bundle instead of a photo")
+    add_percepts_option(p)
     p.add_argument("-o", "--output", type=Path, required=True, metavar="OUT/")
     p.add_argument("--seed", type=whole(0, 2**63 - 1), default=0)
     p.add_argument("--report", action="store_true",

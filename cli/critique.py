@@ -6,20 +6,15 @@ from pathlib import Path
 
 from kbpaint.engine.errors import KbpaintError
 
-from .options import add_knowledge_options, add_workers_option, load_kb, stage_file, workers
-from .perceive import add_photo_options, perceive, refuse_photo_options
+from .options import add_knowledge_options, add_workers_option, load_kb, workers
+from .perceive import add_percepts_option, add_photo_options, analysis_for
 
 
 def run(args) -> int:
     from kbpaint.engine.critique import critique, table
-    from kbpaint.engine.perception.analysis import Analysis
     from kbpaint.engine.perception.photo import read_photo
 
-    if args.percepts:
-        refuse_photo_options(args, "perception already ran: these do not apply to saved percepts (--percepts)")
-        analysis = Analysis.load(stage_file(args.percepts, "percepts.npz"))
-    else:
-        analysis = perceive(args, load_kb(args).parameters, workers(args))
+    analysis = analysis_for(args, load_kb(args).parameters, workers(args))
     if not args.painting.is_file():
         raise KbpaintError(f"{args.painting}: no such painting")
     painting = read_photo(args.painting).rgb
@@ -45,8 +40,7 @@ def register(sub) -> None:
                                    "the same measurement on the photo (docs/critique.md).")
     add_photo_options(p)
     p.add_argument("painting", type=Path, metavar="PAINTING.png", help="the painting of PHOTO")
-    p.add_argument("--percepts", type=Path, metavar="DIR|FILE.npz",
-                   help="the photo's percepts bundle instead of the photo ('kbpaint analyze -o DIR')")
+    add_percepts_option(p)
     p.add_argument("--json", action="store_true", help="print the checks as JSON")
     add_workers_option(p)
     add_knowledge_options(p)

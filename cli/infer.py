@@ -8,7 +8,7 @@ from pathlib import Path
 from kbpaint.engine.errors import KbpaintError
 
 from .options import add_knowledge_options, add_workers_option, fraction, load_kb, point, stage_file, workers
-from .perceive import add_photo_options, perceive, refuse_photo_options
+from .perceive import SAVED, add_photo_options, perceive, refuse_photo_options
 
 FIRED = 0.1  # the default of --threshold: kbpaint.engine.fuzzy.explain.FIRED (checked by a test)
 
@@ -46,7 +46,7 @@ def _run(args, out) -> int:
     from kbpaint.engine.fuzzy import explain
 
     if args.percepts:
-        refuse_photo_options(args, "perception already ran: these do not apply to saved percepts (--percepts)")
+        refuse_photo_options(args, SAVED)
     kb = load_kb(args)
     loaded = load_percepts(args.percepts) if args.percepts else perceive(args, kb.parameters, workers(args))
     analysis = None if isinstance(loaded, dict) else loaded

@@ -8,7 +8,7 @@ from pathlib import Path
 from kbpaint.engine.errors import KbpaintError
 
 from .options import add_knowledge_options, add_workers_option, load_kb, refuse, stage_file, whole, workers
-from .perceive import add_photo_options, perceive, refuse_photo_options
+from .perceive import SAVED, add_photo_options, perceive, refuse_photo_options
 
 KNOWLEDGE_OPTIONS = {"knowledge": "--knowledge", "extend": "--extend", "style": "--style", "set": "--set"}
 
@@ -47,7 +47,7 @@ def annotations_for(args):
         refuse(args, KNOWLEDGE_OPTIONS, reason)
         return Annotations.load(stage_file(args.annotations, "annotations.npz"))
     if args.percepts:
-        refuse_photo_options(args, "perception already ran: these do not apply to saved percepts (--percepts)")
+        refuse_photo_options(args, SAVED)
     kb = load_kb(args)
     analysis = (Analysis.load(stage_file(args.percepts, "percepts.npz")) if args.percepts
                 else perceive(args, kb.parameters, workers(args)))

@@ -60,6 +60,27 @@ def refuse_photo_options(args, reason: str) -> None:
         raise KbpaintError(f"--set {', '.join(perception)}: {reason}")
 
 
+#: Why the photo options are refused beside ``--percepts``.
+SAVED = "perception already ran: these do not apply to saved percepts (--percepts)"
+
+
+def add_percepts_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--percepts", type=Path, metavar="DIR|FILE.npz",
+                   help="a percepts bundle ('kbpaint analyze -o DIR': the folder or its percepts.npz) instead of a photo")
+
+
+def analysis_for(args, parameters: dict[str, float], workers: int):
+    """The photo's :class:`Analysis`: read from ``--percepts`` (the photo options refused), or perceived."""
+    if args.percepts:
+        from kbpaint.engine.perception.analysis import Analysis
+
+        from .options import stage_file
+
+        refuse_photo_options(args, SAVED)
+        return Analysis.load(stage_file(args.percepts, "percepts.npz"))
+    return perceive(args, parameters, workers)
+
+
 def perceive(args, parameters: dict[str, float], workers: int):
     """Perception of the photo the options name, with the knowledge's ``perception.*`` parameters."""
     import cv2

@@ -1,21 +1,19 @@
 """``kbpaint report PHOTO -o report.html``: the whole run in one page a browser opens offline."""
 from __future__ import annotations
 
-import sys
 import time
 from pathlib import Path
 
 from kbpaint.engine.errors import KbpaintError
 
-from .options import add_knowledge_options, add_workers_option, load_kb, stage_file, whole, workers
-from .perceive import add_photo_options, perceive, refuse_photo_options
+from .options import add_knowledge_options, add_workers_option, load_kb, whole, workers
+from .perceive import add_percepts_option, add_photo_options, analysis_for
 
 
 def run(args) -> int:
     from kbpaint.engine.annotations import annotate
     from kbpaint.engine.critique import critique
     from kbpaint.engine.files import Outputs
-    from kbpaint.engine.perception.analysis import Analysis
     from kbpaint.renderer.brush import Brush
     from kbpaint.renderer.planner import plan_strokes
     from kbpaint.renderer.raster import layer_images, render
@@ -25,13 +23,9 @@ def run(args) -> int:
     with Outputs([args.photo, args.percepts]) as out:
         out.check(args.output, "-o", suffix=".html")
         kb = load_kb(args)
-        if args.percepts:
-            refuse_photo_options(args, "perception already ran: these do not apply to saved percepts (--percepts)")
-            analysis = Analysis.load(stage_file(args.percepts, "percepts.npz"))
-        else:
-            if args.long_side is None:
-                args.long_side = LONG_SIDE
-            analysis = perceive(args, kb.parameters, workers(args))
+        if not args.percepts and args.long_side is None:
+            args.long_side = LONG_SIDE
+        analysis = analysis_for(args, kb.parameters, workers(args))
         if len(analysis.rgb.shape) != 3:
             raise KbpaintError("a report needs a photo's percepts")
         inference = kb.infer(analysis.percepts, workers=workers(args))
@@ -50,8 +44,7 @@ def run(args) -> int:
         out.commit()
     h, w = inference.shape
     print(f"{args.output}: {len(page) / 2**20:.1f} MiB, {w}x{h}, {len(data['maps'])} maps, "
-          f"{len(strokes.strokes):,} strokes in {len(data['layers'])} layers, {time.perf_counter() - start:.1f} s",
-          file=sys.stderr if args.output == Path("-") else sys.stdout)
+          f"{len(strokes.strokes):,} strokes in {len(data['layers'])} layers, {time.perf_counter() - start:.1f} s")
     return 0
 
 
@@ -64,7 +57,7 @@ def register(sub) -> None:
                                    "(click), the value plan, the palettes and the critique. The page holds every "
                                    "pixel's inputs, so it perceives at --long-side 512 by default.")
     add_photo_options(p)
-    p.add_argument("--percepts", type=Path, metavar="DIR|FILE.npz", help="a percepts bundle instead of a photo")
+    add_percepts_option(p)
     p.add_argument("-o", "--output", type=Path, required=True, metavar="REPORT.html")
     p.add_argument("--seed", type=whole(0, 2**63 - 1), default=0)
     add_workers_option(p)

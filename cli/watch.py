@@ -12,8 +12,8 @@ from pathlib import Path
 
 from kbpaint.engine.errors import KbpaintError
 
-from .options import knowledge_paths, load_kb, stage_file, workers
-from .perceive import perceive, refuse_photo_options
+from .options import knowledge_paths, load_kb, workers
+from .perceive import analysis_for
 
 #: Milliseconds of quiet after a change before repainting (an editor's save is several writes).
 DEBOUNCE_MS = 200
@@ -65,17 +65,12 @@ def watch(args) -> int:
         from watchfiles import watch as changes
     except ImportError:
         raise KbpaintError("--watch needs watchfiles", hint="pip install 'kbpaint[watch]'") from None
-    from kbpaint.engine.perception.analysis import Analysis
 
     for flag, value in (("--strokes", args.strokes), ("--svg", args.svg), ("--xml", args.xml),
                         ("--timelapse", args.timelapse), ("--annotations", args.annotations)):
         if value:
             raise KbpaintError(f"{flag}: --watch repaints the preview (-o) only")
-    if args.percepts:
-        refuse_photo_options(args, "perception already ran: these do not apply to saved percepts (--percepts)")
-        analysis = Analysis.load(stage_file(args.percepts, "percepts.npz"))
-    else:
-        analysis = perceive(args, load_kb(args).parameters, workers(args))
+    analysis = analysis_for(args, load_kb(args).parameters, workers(args))
     before = _stamps(watched(args, None))
     kb = repaint(args, analysis)
     paths = watched(args, kb)

@@ -17,7 +17,7 @@ from __future__ import annotations
 import re
 
 from ..errors import KbpaintError, Location, Problem
-from .rule_text import And, Is, Or
+from .rule_text import Is, Or
 
 #: kbpaint's parameter order -> MATLAB's, for the functions whose orders differ.
 ORDER = {"gaussmf": (1, 0), "gauss2mf": (1, 0, 3, 2), "sigmf": (1, 0), "dsigmf": (1, 0, 3, 2),
