@@ -34,7 +34,7 @@ from kbpaint.engine.colour import WARM_AXIS
 
 from .brush import Brush
 from .model import Stroke, StrokeList
-from .raster import render
+from .raster import Canvas
 
 #: The annotations whose dominating rules a stroke records: its value, colour, size and edges.
 DRIVEN = ("value_scale", "temperature", "chroma_scale", "detail", "stroke_length", "edge_hardness")
@@ -161,6 +161,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     masses = gross if gross is not None else np.zeros(shape, np.float32)
 
     strokes: list[Stroke] = []
+    view = Canvas(StrokeList(w, h, b.ground, [], paint=b.marks()), max(16, long // 2))  # the painting so far
     for layer in range(b.layers):
         r = b.radius(layer, long)
         target = target_colours(rgb, ann, r * b.sees, b, borrow, broad)
@@ -176,9 +177,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         if layer == 0:
             keep = np.ones(xs.size, bool)
         else:
-            half = max(16, long // 2)
-            canvas = render(StrokeList(w, h, b.ground, strokes, paint=b.marks()), half,
-                            texture=False)[..., :3].astype(np.float32) / 255
+            view.add(strokes[view.count:])
+            canvas = view.image()[..., :3].astype(np.float32) / 255
             painted = _lab(canvas)
             py = np.minimum((iy * painted.shape[0]) // h, painted.shape[0] - 1)
             px = np.minimum((ix * painted.shape[1]) // w, painted.shape[1] - 1)

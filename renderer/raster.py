@@ -70,6 +70,26 @@ def render(strokes: StrokeList, long_side: int, *, upto: int | None = None, text
     return relief(image, z, strokes.paint, long_side)
 
 
+class Canvas:
+    """A canvas that strokes are added to in order and that can be looked at between
+    additions, without the texture: the same pixels as :func:`render` of all the strokes
+    added so far with ``texture=False``, each stroke drawn once (the planner looks at its
+    painting after every layer)."""
+
+    def __init__(self, strokes: StrokeList, long_side: int):
+        self.paint, self.long_side, self.count = strokes.paint, long_side, 0
+        self.surface = _surface(strokes, long_side)
+
+    def add(self, strokes) -> None:
+        c = self.surface.getCanvas()
+        for s in strokes:
+            _draw(c, marks(s, self.long_side, self.paint, texture=False))
+            self.count += 1
+
+    def image(self) -> np.ndarray:
+        return self.surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
+
+
 def layer_images(strokes: StrokeList, long_side: int) -> list[np.ndarray]:
     """Each layer's strokes alone, RGBA on a transparent canvas without the relief: laid
     over the ground in order they give the painting's layers one by one."""

@@ -55,8 +55,18 @@ def shipped_parameters() -> dict[str, float]:
     return _shipped().parameters
 
 
+@lru_cache(maxsize=1)
 def shipped_outputs() -> dict[str, tuple[float, tuple[float, float]]]:
-    """The shipped knowledge's outputs (the annotations contract): name -> (default, range)."""
+    """The shipped knowledge's outputs (the annotations contract): name -> (default, range),
+    read from its annotations.yaml alone (compiling the whole knowledge for them costs
+    0.7 s), unless a default or range there is an expression of parameters."""
+    reader = Reader(ProblemLog())
+    reader.read_file(shipped_knowledge() / "annotations.yaml")
+    outputs = [v for v in reader.kb.variables.values() if v.is_output]
+    plain = all(isinstance(v.raw_default, (int, float)) and all(isinstance(r, (int, float)) for r in v.range)
+                for v in outputs)
+    if outputs and plain:
+        return {v.name: (float(v.raw_default), tuple(float(r) for r in v.range)) for v in outputs}
     return {v.name: (v.default, v.range) for v in _shipped().outputs}
 
 
