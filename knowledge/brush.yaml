@@ -165,6 +165,11 @@ parameters:
     range: [0, 1]
     unit: edge_strength (0..1)
     doc: A photo edge this strong or stronger counts as an edge a stroke can stop at.
+  edges.found_overlap:
+    default: 0.15
+    range: [0, 4]
+    unit: brush radii
+    doc: A stroke beside a found edge is no wider than its distance to the edge plus this overlap, so it is laid against the edge rather than across it (a found edge is cut in, crisp; §4). Large values leave the width to the value bands alone.
   edges.lost_reach:
     default: 12
     range: [0, 80]

@@ -29,6 +29,7 @@ PARAMETERS = {
     "weave_depth": "texture.weave_depth", "opacity": "brush.opacity", "background_opacity": "brush.background_opacity",
     "dry_end": "brush.dry_end", "dry_from": "brush.dry_from",
     "found_hardness": "edges.found_hardness", "found_strength": "edges.found_strength",
+    "found_overlap": "edges.found_overlap",
     "lost_reach": "edges.lost_reach", "melt": "edges.melt",
     "temperature_shift": "colour.temperature_shift", "core_chroma": "colour.core_chroma",
     "borrowing": "colour.borrowing", "palette_pull": "colour.palette_pull", "palette_window": "colour.palette_window",
@@ -88,6 +89,7 @@ class Brush:
     dry_end: float
     dry_from: float
     found_hardness: float
+    found_overlap: float
     found_strength: float
     lost_reach: float
     melt: float

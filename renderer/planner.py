@@ -168,6 +168,9 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         # the value plan's masses, islands smaller than this brush merged: strokes stay in them and fit them
         bands = _masses(ann["painted_value"], cuts, r, b.mass_merge) if cuts else np.zeros(shape, np.uint8)
         reach = [np.minimum(cv2.distanceTransform((bands == k).astype(np.uint8), cv2.DIST_L2, 3), long) for k in range(3)]
+        # and no wider than its distance to a found edge: it is laid against the edge, not across it
+        found = (hardness > b.found_hardness) & (edge > b.found_strength)
+        to_found = cv2.distanceTransform((~found).astype(np.uint8), cv2.DIST_L2, 3) if found.any() else None
         step = max(1.0, b.spacing * r)
         ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]
         xs = (xs + rng.uniform(-b.jitter, b.jitter, xs.shape) * step).clip(0, w - 1).ravel()
@@ -217,6 +220,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             # the brush fits the value mass it paints: no wider than the band is around each node
             pi = np.clip(pts.astype(int), 0, [w - 1, h - 1])
             room = reach[bands[sy, sx]][pi[:, 1], pi[:, 0]] + b.band_overlap * r
+            if to_found is not None:
+                room = np.minimum(room, to_found[pi[:, 1], pi[:, 0]] + b.found_overlap * r)
             widths = np.maximum(np.minimum(widths, 2 * room), 2 * b.radius(b.layers - 1, long)) / long
             lab = target[sy, sx].copy()
             if len(steps):  # a value first: the step of the value plan nearest to what this brush sees, in its band

@@ -320,3 +320,24 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
     darker = "respect for the sitter"
     assert followed[darker].painting <= 0.02 < 0.05 <= ignored[darker].painting   # lit skin kept light
     assert followed["skin tone kept"].ok and not ignored["skin tone kept"].ok
+
+
+def test_a_rule_that_finds_the_far_edges_shows_in_the_painting(astronaut, tmp_path):
+    """The issue's experiment: ``soft-away-from-centre`` made to conclude ``hard``. The painting's
+    contrast across the photo's edges far from the centre of interest (L* range in 5 px,
+    among edges of 15..35 L* in the photo) must rise by a fifth."""
+    overlay = tmp_path / "hard.yaml"
+    overlay.write_text("disable: [soft-away-from-centre]\nblocks:\n  - name: hard_far\n    rules:\n"
+                       "      - id: hard-away-from-centre\n        if: coi_distance is far\n"
+                       "        then: edge_hardness is hard\n        weight: 0.8\n")
+    k = np.ones((5, 5), np.uint8)
+    span = lambda L: cv2.dilate(L, k) - cv2.erode(L, k)  # noqa: E731
+    photo = span(_lab(astronaut.rgb)[..., 0])
+    far = (astronaut.percepts["coi_distance"] > 0.6) & (photo > 15) & (photo < 35)
+
+    def contrast(p):
+        return span(_lab(p.image[..., :3].astype(np.float32) / 255)[..., 0])[far].mean()
+
+    soft, hard = kbpaint.paint(astronaut), kbpaint.paint(astronaut, extend=[overlay])
+    assert hard.annotations.values["edge_hardness"][far].mean() > soft.annotations.values["edge_hardness"][far].mean() + 0.15
+    assert contrast(hard) > 1.2 * contrast(soft)
