@@ -222,6 +222,11 @@ parameters:
     range: [0, 1]
     unit: share of the chroma
     doc: The broad colour a receding background merges into keeps this share of its chroma.
+  background.merge_sees:
+    default: 0.5
+    range: [0.1, 2]
+    unit: radii of the largest brush
+    doc: The broad colour a receding background merges into is the photo seen at this blur, in radii of the first brush; larger, the background's colours melt into fewer.
   background.texture_loss:
     default: 0.8
     range: [0, 1]
@@ -248,6 +253,11 @@ parameters:
     range: [0, 30]
     unit: CIELAB L*
     doc: A highlight is this much lighter than the colour it sits on.
+  highlights.sees:
+    default: 0.5
+    range: [0.3, 5]
+    unit: working pixels
+    doc: A highlight's colour is the photo's seen at this blur, a sharp one (the light source mirrored on the surface is small and bright).
   highlights.size:
     default: 0.004
     range: [0.0005, 0.03]
@@ -319,6 +329,21 @@ parameters:
     range: [1, 100]
     unit: slope to a full shade
     doc: How steeply the relief must rise, in height per thousandth of the long side, to be fully lit or fully shaded.
+  texture.relief_light:
+    default: 0.35
+    range: [0, 1]
+    unit: share of the way to white
+    doc: How far a slope of paint facing the raking light fully is lightened towards white (the sheen on the ridges).
+  texture.relief_shadow:
+    default: 0.45
+    range: [0, 1]
+    unit: share of the way to black
+    doc: How far a slope of paint turned fully away from the raking light is darkened towards black (the ridges' shadows).
+  texture.ridge_round:
+    default: 1
+    range: [0, 10]
+    unit: thousandths of the long side
+    doc: How rounded the paint's ridges are in the relief (the height map seen at this blur); 0 sharp-edged ridges.
   texture.weave_depth:
     default: 0.3
     range: [0, 0.45]

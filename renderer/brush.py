@@ -34,19 +34,21 @@ PARAMETERS = {
     "temperature_shift": "colour.temperature_shift", "core_chroma": "colour.core_chroma",
     "borrowing": "colour.borrowing", "palette_pull": "colour.palette_pull", "palette_window": "colour.palette_window",
     "palette_reach": "colour.palette_reach",
-    "merge": "background.merge", "broad_chroma": "background.broad_chroma", "texture_loss": "background.texture_loss",
+    "merge": "background.merge", "merge_sees": "background.merge_sees", "broad_chroma": "background.broad_chroma", "texture_loss": "background.texture_loss",
     "background_melt": "background.melt",
     "highlight_threshold": "highlights.threshold", "highlight_count": "highlights.count",
-    "highlight_lift": "highlights.lift", "highlight_size": "highlights.size",
+    "highlight_lift": "highlights.lift", "highlight_size": "highlights.size", "highlight_sees": "highlights.sees",
     "bristles": "texture.bristles", "bristle_spread": "texture.bristle_spread", "bristle_shade": "texture.bristle_shade",
     "bristle_opacity": "texture.bristle_opacity", "bristle_width": "texture.bristle_width",
     "texture_floor": "texture.floor", "impasto": "texture.impasto", "light_angle": "texture.light_angle",
-    "canvas": "texture.canvas", "weave": "texture.weave",
+    "canvas": "texture.canvas", "weave": "texture.weave", "relief_light": "texture.relief_light",
+    "relief_shadow": "texture.relief_shadow", "ridge_round": "texture.ridge_round",
 }
 GROUND = ("canvas.ground_red", "canvas.ground_green", "canvas.ground_blue")
 #: What the rasteriser needs of these, carried by the stroke list (its ``paint`` record).
 MARKS = ("bristles", "bristle_spread", "bristle_shade", "bristle_opacity", "bristle_width", "dry_from",
-         "impasto", "light_angle", "canvas", "weave", "bristle_thinnest", "ridge", "relief_gain", "weave_depth")
+         "impasto", "light_angle", "canvas", "weave", "bristle_thinnest", "ridge", "relief_gain", "weave_depth",
+         "relief_light", "relief_shadow", "ridge_round")
 
 
 @dataclass(frozen=True)
@@ -84,6 +86,9 @@ class Brush:
     ridge: float
     relief_gain: float
     weave_depth: float
+    relief_light: float
+    relief_shadow: float
+    ridge_round: float
     opacity: float
     background_opacity: float
     dry_end: float
@@ -100,6 +105,7 @@ class Brush:
     palette_window: float
     palette_reach: float
     merge: float
+    merge_sees: float
     broad_chroma: float
     texture_loss: float
     background_melt: float
@@ -107,6 +113,7 @@ class Brush:
     highlight_count: int
     highlight_lift: float
     highlight_size: float
+    highlight_sees: float
     bristles: int
     bristle_spread: float
     bristle_shade: float

@@ -12,7 +12,7 @@ import numpy as np
 
 from kbpaint.engine.errors import KbpaintError
 
-FORMAT, VERSION = "kbpaint-strokes", 2
+FORMAT, VERSION = "kbpaint-strokes", 3
 
 
 @dataclass

@@ -93,12 +93,14 @@ class Presets:
     """kbpaint brush type -> MyPaint preset and overrides, and the replay's own settings:
     the brush's speed along a stroke (pixels per second at a 1000-px long side; the
     presets' speed-dependent settings read it), the radius against the stroke's
-    half-width, and how far apart the events along a stroke lie (in radii)."""
+    half-width, how far apart the events along a stroke lie (in radii), and the least
+    pressure an event has (a brush that is down touches the canvas)."""
 
     brushes: dict[str, Brush]
     speed: float
     radius_scale: float
     spacing: float
+    pressure_floor: float
 
     @classmethod
     def read(cls, path: Path = PRESETS_FILE) -> "Presets":
@@ -108,13 +110,14 @@ class Presets:
             data = json.loads(read_text(path, "plan file"))
             brushes = {k: Brush(str(v["preset"]), {n: float(x) for n, x in v.get("settings", {}).items()})
                        for k, v in data["brushes"].items()}
-            out = cls(brushes, float(data["speed"]), float(data["radius_scale"]), float(data["spacing"]))
+            out = cls(brushes, float(data["speed"]), float(data["radius_scale"]), float(data["spacing"]),
+                      float(data["pressure_floor"]))
         except (ValueError, KeyError, TypeError, AttributeError) as exc:
             raise KbpaintError(f"{path}: not a preset table ({exc})",
                                hint='{"brushes": {"flat": {"preset": "classic/brush", "settings": {}}, ...}, '
-                                    '"speed": 800, "radius_scale": 1, "spacing": 0.5}') from None
-        if not (out.speed > 0 and out.radius_scale > 0 and out.spacing > 0):
-            raise KbpaintError(f"{path}: speed, radius_scale and spacing must be > 0")
+                                    '"speed": 800, "radius_scale": 1, "spacing": 0.5, "pressure_floor": 0.05}') from None
+        if not (out.speed > 0 and out.radius_scale > 0 and out.spacing > 0 and 0 <= out.pressure_floor <= 1):
+            raise KbpaintError(f"{path}: speed, radius_scale and spacing must be > 0, pressure_floor in 0..1")
         return out
 
 
@@ -164,7 +167,7 @@ def render_mypaint(strokes: StrokeList, long_side: int, presets: Presets | None 
             lib.mypaint_brush_reset(b)
             lib.mypaint_brush_new_stroke(b)
             xs, ys, ps, dts = events(s.nodes * scale, s.pressure, radius * presets.spacing,
-                                     presets.speed * long_side / 1000)
+                                     presets.speed * long_side / 1000, presets.pressure_floor)
             lib.mypaint_brush_stroke_to(b, surface, xs[0], ys[0], 0.0, 0.0, 0.0, 1.0)   # the brush above the canvas
             for x, y, p, dt in zip(xs, ys, ps, dts):
                 lib.mypaint_brush_stroke_to(b, surface, x, y, p, 0.0, 0.0, dt)
@@ -185,16 +188,16 @@ def render_mypaint(strokes: StrokeList, long_side: int, presets: Presets | None 
     return out
 
 
-def events(nodes: np.ndarray, pressure: np.ndarray, step: float, speed: float):
+def events(nodes: np.ndarray, pressure: np.ndarray, step: float, speed: float, floor: float):
     """A stroke's nodes (pixels) as pointer events at most ``step`` apart, moving at ``speed``
-    pixels per second: x, y, pressure (interpolated, at least 0.05) and the seconds since
+    pixels per second: x, y, pressure (interpolated, at least ``floor``) and the seconds since
     the event before."""
     seg = np.hypot(*np.diff(nodes, axis=0).T) if len(nodes) > 1 else np.zeros(0)
     t = np.concatenate([[0.0], np.cumsum(seg)])
     count = max(2, int(np.ceil(t[-1] / max(step, 0.25))) + 1)
     at = np.linspace(0.0, t[-1], count)
     xs, ys = np.interp(at, t, nodes[:, 0]), np.interp(at, t, nodes[:, 1])
-    ps = np.maximum(0.05, np.interp(at, t, pressure))
+    ps = np.maximum(floor, np.interp(at, t, pressure))
     dts = np.full(count, max(at[1] - at[0], 1e-3) / speed)
     return xs, ys, ps, dts
 

@@ -90,10 +90,10 @@ def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float,
 
 
 def broad_colours(rgb: np.ndarray, b: Brush) -> np.ndarray:
-    """The hue and chroma (CIELAB a*, b*) of the photo seen at the largest brush, the chroma
-    reduced to ``background.broad_chroma``: what a receding background merges into. Its
+    """The hue and chroma (CIELAB a*, b*) of the photo seen at ``background.merge_sees`` radii of
+    the largest brush, the chroma reduced to ``background.broad_chroma``: what a receding background merges into. Its
     value stays the plan's: the background greys and simplifies, the one dominant value holds."""
-    s = max(0.5, b.radius(0, max(rgb.shape[:2])) / 2)
+    s = max(0.5, b.radius(0, max(rgb.shape[:2])) * b.merge_sees)
     return _lab(cv2.GaussianBlur(rgb, (0, 0), s))[..., 1:] * b.broad_chroma
 
 
@@ -332,7 +332,7 @@ def _highlights(rgb, ann, b: Brush, long, first_id, drivers, rng, broad) -> list
     if len(xs) > b.highlight_count:  # sparse: the strongest few
         top = np.argsort(-hl[ys, xs], kind="stable")[:b.highlight_count]
         ys, xs = ys[top], xs[top]
-    target = target_colours(rgb, ann, 0.5, b, None, broad)
+    target = target_colours(rgb, ann, b.highlight_sees, b, None, broad)
     out = []
     for y, x in zip(ys, xs):
         lab = target[y, x].copy()

@@ -15,12 +15,13 @@ import cv2
 import numpy as np
 
 BODY = 0.55  # a stroke body's grey in the height map: one layer of paint (its ridges stand texture.ridge higher)
-LIT, TURNED = 0.35, 0.45  # how far a fully lit slope goes towards white, and a turned one towards black
+MIN_ROUND_PX = 0.6  # the ridges' rounding is at least this many output pixels (sharper aliases)
 
 
-def _shade(z: np.ndarray, long_side: int, angle: float, gain: float) -> np.ndarray:
-    """-1..1: how far each pixel of the height map ``z`` faces away from / towards the light."""
-    z = cv2.GaussianBlur(z, (0, 0), max(0.6, long_side / 1000))  # paint's ridges are rounded
+def _shade(z: np.ndarray, long_side: int, angle: float, gain: float, rounding: float) -> np.ndarray:
+    """-1..1: how far each pixel of the height map ``z`` faces away from / towards the light,
+    the ridges rounded by ``rounding`` thousandths of the long side."""
+    z = cv2.GaussianBlur(z, (0, 0), max(MIN_ROUND_PX, rounding * long_side / 1000))
     scale = long_side / 1000.0  # slopes in the same units at any output size
     gx = cv2.Sobel(z, cv2.CV_32F, 1, 0, ksize=3) / 8 * scale
     gy = cv2.Sobel(z, cv2.CV_32F, 0, 1, ksize=3) / 8 * scale
@@ -31,15 +32,16 @@ def _shade(z: np.ndarray, long_side: int, angle: float, gain: float) -> np.ndarr
 
 def relief(colour: np.ndarray, height: np.ndarray, paint: dict, long_side: int) -> np.ndarray:
     """``colour`` (RGBA uint8) shaded by ``height`` (float 0..1, same size) per the
-    stroke list's ``paint`` record (``impasto``, ``light_angle``, ``canvas``, ``weave``)."""
+    stroke list's ``paint`` record (``impasto``, ``light_angle``, ``canvas``, ``weave``, the
+    relief's ``relief_light``, ``relief_shadow`` and ``ridge_round``): no record, no relief."""
     impasto, canvas = paint.get("impasto", 0.0), paint.get("canvas", 0.0)
     if impasto <= 0 and canvas <= 0:
         return colour
     h, w = height.shape
-    angle = paint.get("light_angle", 135.0)
+    angle, rounding = paint["light_angle"], paint["ridge_round"]
     shade = np.zeros((h, w), np.float32)
     if impasto > 0:
-        shade += impasto * _shade(height.astype(np.float32), long_side, angle, paint["relief_gain"])
+        shade += impasto * _shade(height.astype(np.float32), long_side, angle, paint["relief_gain"], rounding)
     if canvas > 0:  # the weave, showing where the paint is thin or the ground bare
         period = max(4.0, paint["weave"] * long_side)  # finer would alias away
         across = np.sin(2 * np.pi * np.arange(w, dtype=np.float32) / period)
@@ -47,10 +49,10 @@ def relief(colour: np.ndarray, height: np.ndarray, paint: dict, long_side: int) 
         weave = 0.5 * (down[:, None] * across[None, :] + 1)
         thin = (1 - np.clip(height / BODY, 0, 1)) ** 2
         shade += canvas * _shade((paint["weave_depth"] * weave).astype(np.float32), long_side, angle,
-                                 paint["relief_gain"]) * thin
+                                 paint["relief_gain"], rounding) * thin
     rgb = colour[..., :3].astype(np.float32) / 255
     s = np.clip(shade, -1, 1)[..., None]
-    up, down = np.maximum(s, 0) * LIT, np.minimum(s, 0) * TURNED
+    up, down = np.maximum(s, 0) * paint["relief_light"], np.minimum(s, 0) * paint["relief_shadow"]
     lit = rgb + (1 - rgb) * up + rgb * down
     out = colour.copy()
     out[..., :3] = np.clip(lit * 255 + 0.5, 0, 255).astype(np.uint8)
