@@ -171,10 +171,8 @@ def perceive_task(task: PerceptionTask) -> dict:
 
 def paint_task(task: PaintTask) -> dict:
     """One painting from saved percepts: PNG (and stroke list), critique, then its record."""
-    import numpy as np
-
     from kbpaint.engine.annotations import annotate
-    from kbpaint.engine.critique import critique
+    from kbpaint.engine.critique import of_painting
     from kbpaint.engine.files import write_atomic
     from kbpaint.engine.perception.analysis import Analysis
     from kbpaint.renderer.brush import Brush
@@ -207,7 +205,7 @@ def paint_task(task: PaintTask) -> dict:
     if task.strokes:
         write_atomic(out / task.strokes, strokes.to_json().encode())
     lap("render")
-    checks = critique(analysis.rgb, image[..., :3].astype(np.float32) / 255, analysis.percepts, analysis.plan)
+    checks = of_painting(analysis, image)
     lap("critique")
     row = {"status": "done", "key": task.key, "photo": task.photo, "variant": task.variant.label,
            "style": task.variant.style or "default", **{f"set.{n}": v for n, v in task.variant.settings},

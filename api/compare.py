@@ -54,18 +54,11 @@ def perception_differences(kb_a, kb_b) -> list[str]:
 
 
 def _side(label, analysis, kb, style, seed) -> Side:
-    from kbpaint.engine.annotations import annotate
-    from kbpaint.engine.critique import critique
-    from kbpaint.renderer.brush import Brush
-    from kbpaint.renderer.planner import plan_strokes
-    from kbpaint.renderer.raster import render
+    import kbpaint
+    from kbpaint.engine.critique import of_painting
 
-    inference = kb.infer(analysis.percepts)
-    annotations = annotate(analysis, inference, style=style)
-    strokes = plan_strokes(annotations, seed=seed, brush=Brush.from_parameters(annotations.parameters))
-    painting = render(strokes, max(annotations.shape))
-    checks = critique(analysis.rgb, painting[..., :3] / 255.0, analysis.percepts, analysis.plan)
-    return Side(label, inference, annotations, strokes, painting, checks)
+    p = kbpaint.paint(analysis, knowledge=kb, style=style, seed=seed)
+    return Side(label, p.inference, p.annotations, p.strokes, p.image, of_painting(analysis, p.image))
 
 
 def compare(analysis, kb_a, kb_b, *, labels=("a", "b"), styles=(None, None), seed: int = 0) -> Comparison:

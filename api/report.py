@@ -97,7 +97,8 @@ def report_data(analysis, inference, annotations, strokes, painting: np.ndarray,
     kb = inference.knowledge_base
     variables = kb.knowledge.variables
     h, w = inference.shape
-    summary = explain.summary(inference)
+    firing_png = {}
+    summary = explain.summary(inference, each=lambda rid, a: firing_png.__setitem__(rid, _grey(a.reshape(h, w), 0, 1)))
     maps = []
     for name in sorted(analysis.percepts):
         a = np.asarray(analysis.percepts[name])
@@ -117,7 +118,7 @@ def report_data(analysis, inference, annotations, strokes, painting: np.ndarray,
     by_id = {r["id"]: r for r in summary["rules"]}
     for rule in kb.rules:
         s = by_id[rule.id]
-        maps.append({"group": "rules", "name": rule.id, "png": _grey(inference.firing[rule.id], 0, 1), "lo": 0,
+        maps.append({"group": "rules", "name": rule.id, "png": firing_png[rule.id], "lo": 0,
                      "hi": 1, "doc": rule.text, "terms": [], "share": s["share"], "mean": s["mean"], "max": s["max"],
                      "block": rule.block, "source": rule.source or "", "why": rule.why or ""})
     rules_of = {r.id: i for i, r in enumerate(kb.rules)}
@@ -159,3 +160,15 @@ def report_html(data: dict) -> str:
              "DATA": json.dumps(data, separators=(",", ":")).replace("</", "<\\/"),
              "JS": (here / "report.js").read_text(encoding="utf-8")}
     return re.sub(r"@(TITLE|CSS|DATA|JS)@", lambda m: parts[m[1]], (here / "report.html.in").read_text(encoding="utf-8"))
+
+
+def report_page(painting, checks: list, *, title: str, compare: dict | None = None) -> str:
+    """The report of a :class:`kbpaint.Painting` painted from a photo (its analysis and inference
+    kept), with ``checks`` from the critique and, optionally, a comparison's section."""
+    from kbpaint.renderer.raster import layer_images
+
+    data = report_data(painting.analysis, painting.inference, painting.annotations, painting.strokes, painting.image,
+                       layer_images(painting.strokes, max(painting.annotations.shape)), checks, title=title)
+    if compare is not None:
+        data["compare"] = compare
+    return report_html(data)

@@ -57,18 +57,14 @@ def run(args) -> int:
 
 def _report(analysis, c, sheets: dict[str, bytes], text: str) -> bytes:
     """Variant b's report, with the comparison as a tab of its own."""
-    from pathlib import Path as P
-
-    from kbpaint.renderer.raster import layer_images
-    from kbpaint.report import report_data, report_html, uri
+    import kbpaint
+    from kbpaint.report import report_page, uri
 
     b = c.b
-    data = report_data(analysis, b.inference, b.annotations, b.strokes, b.painting,
-                       layer_images(b.strokes, max(b.annotations.shape)), b.checks,
-                       title=f"{P(analysis.source).name if analysis.source else 'kbpaint'}: {c.b.label}")
-    data["compare"] = {"a": c.a.label, "b": c.b.label, "images": [uri(png) for png in sheets.values()],
-                       "summary": text}
-    return report_html(data).encode()
+    painting = kbpaint.Painting(b.painting, b.strokes, b.annotations, analysis, b.inference)
+    title = f"{Path(analysis.source).name if analysis.source else 'kbpaint'}: {b.label}"
+    return report_page(painting, b.checks, title=title, compare={
+        "a": c.a.label, "b": b.label, "images": [uri(png) for png in sheets.values()], "summary": text}).encode()
 
 
 def register(sub) -> None:

@@ -4,20 +4,15 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from kbpaint.engine.errors import KbpaintError
-
 from .options import add_knowledge_options, add_workers_option, load_kb, whole, workers
 from .perceive import add_percepts_option, add_photo_options, analysis_for
 
 
 def run(args) -> int:
-    from kbpaint.engine.annotations import annotate
-    from kbpaint.engine.critique import critique
+    import kbpaint
+    from kbpaint.engine.critique import of_painting
     from kbpaint.engine.files import Outputs
-    from kbpaint.renderer.brush import Brush
-    from kbpaint.renderer.planner import plan_strokes
-    from kbpaint.renderer.raster import layer_images, render
-    from kbpaint.report import LONG_SIDE, report_data, report_html
+    from kbpaint.report import LONG_SIDE, report_page
 
     start = time.perf_counter()
     with Outputs([args.photo, args.percepts]) as out:
@@ -26,25 +21,14 @@ def run(args) -> int:
         if not args.percepts and args.long_side is None:
             args.long_side = LONG_SIDE
         analysis = analysis_for(args, kb.parameters, workers(args))
-        if len(analysis.rgb.shape) != 3:
-            raise KbpaintError("a report needs a photo's percepts")
-        inference = kb.infer(analysis.percepts, workers=workers(args))
-        annotations = annotate(analysis, inference, style=args.style)
-        brush = Brush.from_parameters(annotations.parameters)
-        strokes = plan_strokes(annotations, seed=args.seed, brush=brush)
-        strokes.meta["style"] = annotations.meta.get("style") or "default"
-        size = max(annotations.shape)
-        painting = render(strokes, size)
-        checks = critique(analysis.rgb, painting[..., :3] / 255.0, analysis.percepts, analysis.plan)
+        painting = kbpaint.paint(analysis, knowledge=kb, style=args.style, seed=args.seed, workers=workers(args))
         title = Path(analysis.source).name if analysis.source else "kbpaint"
-        data = report_data(analysis, inference, annotations, strokes, painting, layer_images(strokes, size), checks,
-                           title=title)
-        page = report_html(data).encode()
+        page = report_page(painting, of_painting(analysis, painting.image), title=title).encode()
         out.add(args.output, page)
         out.commit()
-    h, w = inference.shape
-    print(f"{args.output}: {len(page) / 2**20:.1f} MiB, {w}x{h}, {len(data['maps'])} maps, "
-          f"{len(strokes.strokes):,} strokes in {len(data['layers'])} layers, {time.perf_counter() - start:.1f} s")
+    h, w = painting.annotations.shape
+    print(f"{args.output}: {len(page) / 2**20:.1f} MiB, {w}x{h}, {len(painting.strokes.strokes):,} strokes in "
+          f"{painting.strokes.meta['layers']} layers, {time.perf_counter() - start:.1f} s")
     return 0
 
 

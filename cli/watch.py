@@ -33,11 +33,9 @@ def watched(args, kb) -> list[Path]:
 
 def repaint(args, analysis) -> object | None:
     """One preview; the knowledge base it used, or None when the knowledge has errors."""
-    from kbpaint.engine.annotations import annotate
+    import kbpaint
     from kbpaint.engine.files import write_atomic
-    from kbpaint.renderer.brush import Brush
-    from kbpaint.renderer.planner import plan_strokes
-    from kbpaint.renderer.raster import encode_png, render
+    from kbpaint.renderer.raster import encode_png
 
     start = time.perf_counter()
     try:
@@ -51,11 +49,10 @@ def repaint(args, analysis) -> object | None:
     if moved:
         print(f"  note: {', '.join(moved)} changed, but perception ran once: restart to perceive again",
               file=sys.stderr)
-    annotations = annotate(analysis, kb.infer(analysis.percepts, workers=workers(args)), style=args.style)
-    brush = Brush.from_parameters(annotations.parameters, ground=args.ground, follow_planes=not args.no_planes)
-    strokes = plan_strokes(annotations, seed=args.seed, brush=brush)
-    write_atomic(args.output, encode_png(render(strokes, args.size or max(annotations.shape))))
-    print(f"painted {args.output}: {len(strokes.strokes):,} strokes in {time.perf_counter() - start:.1f} s",
+    painting = kbpaint.paint(analysis, knowledge=kb, style=args.style, seed=args.seed, size=args.size,
+                             follow_planes=not args.no_planes, ground=args.ground, workers=workers(args))
+    write_atomic(args.output, encode_png(painting.image))
+    print(f"painted {args.output}: {len(painting.strokes.strokes):,} strokes in {time.perf_counter() - start:.1f} s",
           flush=True)
     return kb
 

@@ -160,6 +160,12 @@ def critique(photo_rgb: np.ndarray, painting_rgb: np.ndarray, percepts: dict[str
     return out
 
 
+def of_painting(analysis, image: np.ndarray, *, likeness: bool | None = None) -> list[Check]:
+    """:func:`critique` of a painting (uint8 RGB or RGBA, as rendered) of the photo ``analysis`` perceived."""
+    return critique(analysis.rgb, image[..., :3].astype(np.float32) / 255, analysis.percepts, analysis.plan,
+                    likeness=likeness)
+
+
 def _likeness(photo_rgb, painting_rgb, face_mesh) -> list[Check]:
     """The face mesh on the painting: is the face found where the photo's is, and how far do
     its feature landmarks (brows, eyes, nose, lips, jaw) lie from the photo's?"""

@@ -18,6 +18,21 @@ TEXTURE_PX = 3.0   # strokes narrower than this at the output size get no bristl
 MIN_BLUR_PX = 0.3  # a melt narrower than this many output pixels is invisible: the outline stays sharp
 
 
+def arc_lengths(pts: np.ndarray) -> np.ndarray:
+    """The length of a polyline from its first point to each of its points."""
+    seg = np.hypot(*np.diff(pts, axis=0).T) if len(pts) > 1 else np.zeros(0)
+    return np.concatenate([[0.0], np.cumsum(seg)])
+
+
+def resample(pts: np.ndarray, count: int, *values: np.ndarray) -> tuple[np.ndarray, ...]:
+    """``count`` points evenly spaced along the polyline ``pts``, and each of ``values`` (one
+    number per point of ``pts``) interpolated at them."""
+    t = arc_lengths(pts)
+    at = np.linspace(0.0, t[-1], count)
+    points = np.stack([np.interp(at, t, pts[:, 0]), np.interp(at, t, pts[:, 1])], axis=1)
+    return (points, *(np.interp(at, t, v) for v in values))
+
+
 def directions(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Unit tangents and unit normals (the tangent turned a quarter towards +y) at the nodes."""
     d = np.gradient(pts, axis=0)

@@ -26,6 +26,7 @@ import numpy as np
 
 from kbpaint.engine.errors import KbpaintError
 
+from .geometry import arc_lengths, resample
 from .model import StrokeList
 
 LIBRARY_NAMES = ("libmypaint-1.5.so.1", "libmypaint.so.0", "libmypaint")
@@ -192,14 +193,11 @@ def events(nodes: np.ndarray, pressure: np.ndarray, step: float, speed: float, f
     """A stroke's nodes (pixels) as pointer events at most ``step`` apart, moving at ``speed``
     pixels per second: x, y, pressure (interpolated, at least ``floor``) and the seconds since
     the event before."""
-    seg = np.hypot(*np.diff(nodes, axis=0).T) if len(nodes) > 1 else np.zeros(0)
-    t = np.concatenate([[0.0], np.cumsum(seg)])
-    count = max(2, int(np.ceil(t[-1] / max(step, 0.25))) + 1)
-    at = np.linspace(0.0, t[-1], count)
-    xs, ys = np.interp(at, t, nodes[:, 0]), np.interp(at, t, nodes[:, 1])
-    ps = np.maximum(floor, np.interp(at, t, pressure))
-    dts = np.full(count, max(at[1] - at[0], 1e-3) / speed)
-    return xs, ys, ps, dts
+    length = arc_lengths(nodes)[-1]
+    count = max(2, int(np.ceil(length / max(step, 0.25))) + 1)
+    points, ps = resample(nodes, count, pressure)
+    dts = np.full(count, max(length / (count - 1), 1e-3) / speed)
+    return points[:, 0], points[:, 1], np.maximum(floor, ps), dts
 
 
 def _read(lib, surface, w: int, h: int) -> np.ndarray:

@@ -161,7 +161,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     masses = gross if gross is not None else np.zeros(shape, np.float32)
 
     strokes: list[Stroke] = []
-    view = Canvas(StrokeList(w, h, b.ground, [], paint=b.marks()), max(16, long // 2))  # the painting so far
+    view = Canvas(StrokeList(w, h, b.ground, [], paint=b.marks()), max(16, long // 2), texture=False)  # so far
     for layer in range(b.layers):
         r = b.radius(layer, long)
         target = target_colours(rgb, ann, r * b.sees, b, borrow, broad)

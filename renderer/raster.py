@@ -43,10 +43,11 @@ def _path(commands) -> skia.Path:
     return path
 
 
-def _surface(strokes: StrokeList, long_side: int) -> skia.Surface:
+def _surface(strokes: StrokeList, long_side: int, *, ground: bool = True) -> skia.Surface:
+    """A canvas of the stroke list's shape at ``long_side``: its ground, or transparent."""
     aw, ah = strokes.aspect
     surface = skia.Surface(max(1, round(aw * long_side)), max(1, round(ah * long_side)))
-    surface.getCanvas().clear(skia.Color4f(*strokes.ground, 1.0))
+    surface.getCanvas().clear(skia.Color4f(*strokes.ground, 1.0) if ground else skia.Color4f(0, 0, 0, 0))
     return surface
 
 
@@ -72,18 +73,18 @@ def render(strokes: StrokeList, long_side: int, *, upto: int | None = None, text
 
 class Canvas:
     """A canvas that strokes are added to in order and that can be looked at between
-    additions, without the texture: the same pixels as :func:`render` of all the strokes
-    added so far with ``texture=False``, each stroke drawn once (the planner looks at its
-    painting after every layer)."""
+    additions, each stroke drawn once, without the relief: the planner's view of its painting
+    after every layer (``texture=False``), the time-lapse's frames, the report's layers
+    (``ground=False``: on a transparent canvas)."""
 
-    def __init__(self, strokes: StrokeList, long_side: int):
-        self.paint, self.long_side, self.count = strokes.paint, long_side, 0
-        self.surface = _surface(strokes, long_side)
+    def __init__(self, strokes: StrokeList, long_side: int, *, texture: bool = True, ground: bool = True):
+        self.paint, self.long_side, self.texture, self.count = strokes.paint, long_side, texture, 0
+        self.surface = _surface(strokes, long_side, ground=ground)
 
     def add(self, strokes) -> None:
         c = self.surface.getCanvas()
         for s in strokes:
-            _draw(c, marks(s, self.long_side, self.paint, texture=False))
+            _draw(c, marks(s, self.long_side, self.paint, texture=self.texture))
             self.count += 1
 
     def image(self) -> np.ndarray:
@@ -94,15 +95,10 @@ def layer_images(strokes: StrokeList, long_side: int) -> list[np.ndarray]:
     """Each layer's strokes alone, RGBA on a transparent canvas without the relief: laid
     over the ground in order they give the painting's layers one by one."""
     out = []
-    aw, ah = strokes.aspect
     for layer in sorted({s.layer for s in strokes.strokes}):
-        surface = skia.Surface(max(1, round(aw * long_side)), max(1, round(ah * long_side)))
-        c = surface.getCanvas()
-        c.clear(skia.Color4f(0, 0, 0, 0))
-        for s in strokes.strokes:
-            if s.layer == layer:
-                _draw(c, marks(s, long_side, strokes.paint))
-        out.append(surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType))
+        view = Canvas(strokes, long_side, ground=False)
+        view.add(s for s in strokes.strokes if s.layer == layer)
+        out.append(view.image())
     return out
 
 
@@ -125,16 +121,11 @@ def _as_height(m, paint: dict):
 def frames(strokes: StrokeList, long_side: int, count: int = 30):
     """The painting as it grows: ``count`` RGBA images at evenly spaced numbers of strokes,
     drawn on one canvas (the last is the finished painting)."""
-    surface = _surface(strokes, long_side)
-    c = surface.getCanvas()
+    view = Canvas(strokes, long_side)
     n = len(strokes.strokes)
-    stops = sorted({max(1, round(n * (k + 1) / count)) for k in range(count)}) if n else [0]
-    done = 0
-    for stop in stops:
-        for s in strokes.strokes[done:stop]:
-            _draw(c, marks(s, long_side, strokes.paint))
-        done = stop
-        yield surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
+    for stop in sorted({max(1, round(n * (k + 1) / count)) for k in range(count)}) if n else [0]:
+        view.add(strokes.strokes[view.count:stop])
+        yield view.image()
 
 
 def _draw(c: skia.Canvas, m) -> None:

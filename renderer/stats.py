@@ -11,19 +11,13 @@ import numpy as np
 
 from kbpaint.engine.perception.objects import SKIN
 
+from .geometry import arc_lengths, resample
 from .model import StrokeList
 
 #: Skin area the density is given per, in working pixels.
 PER_AREA = 10_000
 #: Points sampled along each stroke to see which masses it passes.
 SAMPLES = 16
-
-
-def _path_points(nodes: np.ndarray, n: int) -> np.ndarray:
-    seg = np.hypot(*np.diff(nodes, axis=0).T) if len(nodes) > 1 else np.zeros(0)
-    t = np.concatenate([[0.0], np.cumsum(seg)])
-    at = np.linspace(0.0, t[-1], n)
-    return np.stack([np.interp(at, t, nodes[:, 0]), np.interp(at, t, nodes[:, 1])], axis=1)
 
 
 def stroke_stats(strokes: StrokeList, percepts: dict[str, np.ndarray]) -> list[dict]:
@@ -39,11 +33,10 @@ def stroke_stats(strokes: StrokeList, percepts: dict[str, np.ndarray]) -> list[d
     per = {}
     for s in strokes.strokes:
         pts = s.nodes * scale
-        seg = np.hypot(*np.diff(pts, axis=0).T) if len(pts) > 1 else np.zeros(0)
-        path = np.clip(_path_points(pts, SAMPLES).astype(int), 0, [w - 1, h - 1])
+        path = np.clip(resample(pts, SAMPLES)[0].astype(int), 0, [w - 1, h - 1])
         masses = np.unique(gross[path[:, 1], path[:, 0]])
         x0, y0 = path[0]
-        per.setdefault(s.layer, []).append((float(seg.sum()), float(np.median(s.widths)) * scale,
+        per.setdefault(s.layer, []).append((float(arc_lengths(pts)[-1]), float(np.median(s.widths)) * scale,
                                             bool(skin[y0, x0]), len(masses) > 1))
     rows = []
     for layer in [*sorted(per), None]:

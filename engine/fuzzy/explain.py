@@ -32,28 +32,32 @@ def weak_support(kb) -> float:
     return float(kb.parameters.get("explain.weak_support", WEAK_SUPPORT))
 
 
-def support(inf: Inference, name: str) -> np.ndarray:
-    """The strongest activation among the rules concluding output ``name``, per sample."""
-    comp = inf.knowledge_base.compiled
-    acts = [inf.firing[comp.rules[r].id] for r, _, _ in comp.outputs[name].contributions]
-    return np.max(np.stack([np.asarray(a, np.float32).reshape(inf.shape) for a in acts]), axis=0) if acts else \
-        np.zeros(inf.shape, np.float32)
-
-
 def _disabled(kb) -> list[dict]:
     return [{"id": r.id, "block": r.block, "text": r.text} for r in kb.knowledge.rules if not r.enabled]
 
 
-def summary(inf: Inference, *, threshold: float = FIRED) -> dict:
+def summary(inf: Inference, *, threshold: float = FIRED, each=None) -> dict:
     """Per rule: share fired, mean (where fired) and max activation, centroid, bounding box,
     and the box of the middle 90% of its fired samples (a few stray pixels make the
-    bounding box the whole image)."""
+    bounding box the whole image); per output its distribution and where it rests on weak
+    support. Each rule's activation is computed once, and given to ``each(rule_id, activation)``
+    when a caller wants it too (the report's maps)."""
     kb = inf.knowledge_base
+    comp = kb.compiled
     n = int(np.prod(inf.shape)) if inf.shape else 1
     rules = []
     weak = weak_support(kb)
+    concludes: dict[str, set[str]] = {}
+    for name, plan in comp.outputs.items():
+        for r, _, _ in plan.contributions:
+            concludes.setdefault(comp.rules[r].id, set()).add(name)
+    top = {name: np.zeros(inf.shape, np.float32) for name in comp.outputs}  # each output's strongest rule
     for rule in kb.rules:
-        a = inf.firing[rule.id]
+        a = np.asarray(inf.firing[rule.id])
+        if each is not None:
+            each(rule.id, a)
+        for name in concludes.get(rule.id, ()):
+            np.maximum(top[name], a.reshape(inf.shape), out=top[name])
         on = a > threshold
         count = int(np.count_nonzero(on))
         entry = {"id": rule.id, "block": rule.block, "text": rule.text, "source": rule.source,
@@ -72,8 +76,7 @@ def summary(inf: Inference, *, threshold: float = FIRED) -> dict:
         v = inf.outputs[var.name]
         q = np.percentile(v, [0, 10, 50, 90, 100])
         hist, edges = np.histogram(v, bins=10, range=var.range)
-        top = support(inf, var.name)
-        thin = (top > 0) & (top < weak)
+        thin = (top[var.name] > 0) & (top[var.name] < weak)
         outputs.append({"name": var.name, "range": list(var.range), "mean": clean(v.mean()),
                         "min": clean(q[0]), "p10": clean(q[1]), "median": clean(q[2]), "p90": clean(q[3]),
                         "max": clean(q[4]), "histogram": hist.tolist(), "bin_edges": [clean(e) for e in edges],

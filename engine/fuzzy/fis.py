@@ -17,6 +17,7 @@ from __future__ import annotations
 import re
 
 from ..errors import KbpaintError, Location, Problem
+from .fll import conditions_inward, number_text
 from .rule_text import Is, Or
 
 #: kbpaint's parameter order -> MATLAB's, for the functions whose orders differ.
@@ -28,11 +29,6 @@ DEFUZZ = {"sampled_centroid": "centroid", "centroid": "centroid", "bisector": "b
 OPS = {"and": {"min": "min", "product": "prod"}, "or": {"max": "max", "probor": "probor"},
        "implication": {"min": "min", "product": "prod"}, "aggregation": {"max": "max", "sum": "sum",
                                                                          "probor": "probor"}}
-
-
-def _n(v: float) -> str:
-    text = repr(float(v))
-    return text[:-2] if text.endswith(".0") else text
 
 
 def _dnf(expr) -> list[list[Is]]:
@@ -49,8 +45,6 @@ def _dnf(expr) -> list[list[Is]]:
 
 def to_fis(kb, name: str = "kbpaint") -> tuple[str, list[str]]:
     """The knowledge base as FIS text, and notes on what FIS could not say exactly."""
-    from .fll import _pushed
-
     k = kb.knowledge
     notes: set[str] = set()
     inputs, outputs = kb.inputs, kb.outputs
@@ -87,7 +81,7 @@ def to_fis(kb, name: str = "kbpaint") -> tuple[str, list[str]]:
             then = [0] * len(outputs)
             for c in r.consequents:
                 then[oindex[c.variable.text]] = terms[c.variable.text].index(c.term.text) + 1
-            conjunctions = _dnf(_pushed(r.antecedent, b.operators, notes, r.id))
+            conjunctions = _dnf(conditions_inward(r, b.operators, notes))
             rows = []
             for conj in conjunctions:
                 cells = [0] * len(inputs)
@@ -118,7 +112,7 @@ def to_fis(kb, name: str = "kbpaint") -> tuple[str, list[str]]:
                 rows, connection = [merged], 2
             for row in rows:
                 lines.append(f"% rule {r.id}")
-                lines.append(f"{' '.join(map(str, row))}, {' '.join(map(str, then))} ({_n(r.weight)}) : {connection}")
+                lines.append(f"{' '.join(map(str, row))}, {' '.join(map(str, then))} ({number_text(r.weight)}) : {connection}")
     out = [f"% {name}: kbpaint knowledge in MATLAB's FIS; '% rule' and '% default' comments are kbpaint's own",
            "[System]", f"Name='{name}'", "Type='mamdani'", "Version=2.0", f"NumInputs={len(inputs)}",
            f"NumOutputs={len(outputs)}", f"NumRules={sum(1 for ln in lines if not ln.startswith('%'))}",
@@ -127,16 +121,16 @@ def to_fis(kb, name: str = "kbpaint") -> tuple[str, list[str]]:
            f"AggMethod='{OPS['aggregation'][system['aggregation']]}'", f"DefuzzMethod='{DEFUZZ[method]}'"]
     for kind, variables in (("Input", inputs), ("Output", outputs)):
         for i, v in enumerate(variables, 1):
-            out += ["", f"[{kind}{i}]", f"Name='{v.name}'", f"Range=[{_n(v.range[0])} {_n(v.range[1])}]",
+            out += ["", f"[{kind}{i}]", f"Name='{v.name}'", f"Range=[{number_text(v.range[0])} {number_text(v.range[1])}]",
                     f"NumMFs={len(v.terms)}"]
             if kind == "Output":
-                out.insert(len(out) - 3, f"% default {_n(v.default)} resolution {v.resolution or 101}")
+                out.insert(len(out) - 3, f"% default {number_text(v.default)} resolution {v.resolution or 101}")
                 if v.default != (v.range[0] + v.range[1]) / 2:
                     notes.add("MATLAB answers the middle of an output's range where no rule fires, not "
                               "kbpaint's default (kept in a comment)")
             for j, t in enumerate(v.terms.values(), 1):
                 order = ORDER.get(t.function, range(len(t.params)))
-                out.append(f"MF{j}='{t.name}':'{t.function}',[{' '.join(_n(t.params[p]) for p in order)}]")
+                out.append(f"MF{j}='{t.name}':'{t.function}',[{' '.join(number_text(t.params[p]) for p in order)}]")
     out += ["", "[Rules]", *lines]
     if k.parameters:
         notes.add(f"{len(k.parameters)} parameters are not in FIS: their values are written into the numbers")

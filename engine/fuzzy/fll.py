@@ -25,7 +25,7 @@ from __future__ import annotations
 import re
 
 from ..errors import KbpaintError, Location, Problem
-from .rule_text import And, Is, Not, Or, to_text
+from .rule_text import negates_compound, negations_inward, to_text
 
 #: kbpaint membership function -> (FLL term, order of kbpaint's parameters in FLL's).
 TERMS = {
@@ -51,32 +51,19 @@ HEDGES = {"very", "somewhat"}
 DUAL = {"min": "max", "max": "min", "product": "probor", "probor": "product"}
 
 
-def _n(v: float) -> str:
+def number_text(v: float) -> str:
     """The shortest text that reads back as the same float."""
     text = repr(float(v))
     return text[:-2] if text.endswith(".0") else text
 
 
-def _negated(expr, ops: dict, notes: set, rule: str):
-    """``not expr`` with the negation pushed onto the conditions (De Morgan)."""
-    if isinstance(expr, Is):
-        return Is(expr.variable, expr.term, expr.hedges, not expr.negated)
-    if isinstance(expr, Not):
-        return _pushed(expr.item, ops, notes, rule)
-    if DUAL.get(ops["and"]) != ops["or"]:
-        notes.add(f"rule '{rule}': not (...) by De Morgan's law is approximate with and: {ops['and']}, "
+def conditions_inward(rule, ops: dict, notes: set):
+    """``rule``'s condition with its negations on the conditions (De Morgan), noting when the
+    block's operators are not duals and the rewrite is approximate."""
+    if negates_compound(rule.antecedent) and DUAL.get(ops["and"]) != ops["or"]:
+        notes.add(f"rule '{rule.id}': not (...) by De Morgan's law is approximate with and: {ops['and']}, "
                   f"or: {ops['or']}")
-    items = tuple(_negated(i, ops, notes, rule) for i in expr.items)
-    return Or(items) if isinstance(expr, And) else And(items)
-
-
-def _pushed(expr, ops: dict, notes: set, rule: str):
-    if isinstance(expr, Is):
-        return expr
-    if isinstance(expr, Not):
-        return _negated(expr.item, ops, notes, rule)
-    items = tuple(_pushed(i, ops, notes, rule) for i in expr.items)
-    return And(items) if isinstance(expr, And) else Or(items)
+    return negations_inward(rule.antecedent)
 
 
 def _comment(text: str | None) -> str:
@@ -94,7 +81,7 @@ def to_fll(kb, name: str = "kbpaint") -> tuple[str, list[str]]:
         out += [f"InputVariable: {var.name}"]
         if var.doc:
             out.append(f"  description: {_comment(var.doc)}")
-        out += ["  enabled: true", f"  range: {_n(var.range[0])} {_n(var.range[1])}", "  lock-range: true"]
+        out += ["  enabled: true", f"  range: {number_text(var.range[0])} {number_text(var.range[1])}", "  lock-range: true"]
         out += [_term(t) for t in var.terms.values()]
     for plan in kb.compiled.outputs.values():
         var = plan.variable
@@ -105,9 +92,9 @@ def to_fll(kb, name: str = "kbpaint") -> tuple[str, list[str]]:
         if method == "centroid":
             notes.add("the exact centroid becomes fuzzylite's sampled Centroid")
         resolution = f" {var.resolution or 101}" if DEFUZZIFY[method] in ("Centroid", "Bisector") else ""
-        out += ["  enabled: true", f"  range: {_n(var.range[0])} {_n(var.range[1])}", "  lock-range: false",
+        out += ["  enabled: true", f"  range: {number_text(var.range[0])} {number_text(var.range[1])}", "  lock-range: false",
                 f"  aggregation: {AGGREGATION[plan.aggregation]}", f"  defuzzifier: {DEFUZZIFY[method]}{resolution}",
-                f"  default: {_n(var.default)}", "  lock-previous: false"]
+                f"  default: {number_text(var.default)}", "  lock-previous: false"]
         out += [_term(t) for t in var.terms.values()]
     for block in k.blocks.values():
         rules = [r for r in block.rules if r.enabled]
@@ -128,8 +115,8 @@ def to_fll(kb, name: str = "kbpaint") -> tuple[str, list[str]]:
             out += [f"  # {key}: {_comment(v)}" for key, v in (("source", r.source), ("why", r.why)) if v]
             then = " and ".join(f"{c.variable.text} is {' '.join([h.text for h in c.hedges] + [c.term.text])}"
                                 for c in r.consequents)
-            weight = f" with {_n(r.weight)}" if r.weight != 1 else ""
-            out.append(f"  rule: if {to_text(_pushed(r.antecedent, ops, notes, r.id))} then {then}{weight}")
+            weight = f" with {number_text(r.weight)}" if r.weight != 1 else ""
+            out.append(f"  rule: if {to_text(conditions_inward(r, ops, notes))} then {then}{weight}")
     if k.parameters:
         notes.add(f"{len(k.parameters)} parameters are not in FLL: their values are written into the terms, "
                   "weights and defaults")
@@ -145,7 +132,7 @@ def _hedges(rule) -> list[str]:
 
 def _term(t) -> str:
     fll, order = TERMS[t.function]
-    return f"  term: {t.name} {fll} " + " ".join(_n(t.params[i]) for i in order)
+    return f"  term: {t.name} {fll} " + " ".join(number_text(t.params[i]) for i in order)
 
 
 # -- FLL -> kbpaint -----------------------------------------------------------------------

@@ -232,3 +232,25 @@ def to_text(expr: Expr, top: bool = True) -> str:
     joiner = " and " if isinstance(expr, And) else " or "
     text = joiner.join(to_text(i, False) for i in expr.items)
     return text if top else f"({text})"
+
+
+def negations_inward(expr: Expr, negate: bool = False) -> Expr:
+    """The same condition with every ``not (...)`` moved onto its conditions by De Morgan's law
+    (``not (a and b)`` is ``a is not ... or b is not ...``): exact when the block's ``or`` is
+    its ``and``'s dual (max for min, probor for product). Formats whose rules negate only
+    conditions (fuzzylite's, MATLAB's) need it."""
+    if isinstance(expr, Is):
+        return Is(expr.variable, expr.term, expr.hedges, expr.negated != negate)
+    if isinstance(expr, Not):
+        return negations_inward(expr.item, not negate)
+    items = tuple(negations_inward(i, negate) for i in expr.items)
+    return (Or if isinstance(expr, And) == negate else And)(items)
+
+
+def negates_compound(expr: Expr) -> bool:
+    """Whether ``not`` stands before a parenthesised condition somewhere in ``expr``."""
+    if isinstance(expr, Is):
+        return False
+    if isinstance(expr, Not):
+        return not isinstance(expr.item, Is) or negates_compound(expr.item)
+    return any(negates_compound(i) for i in expr.items)
