@@ -118,9 +118,11 @@ EXPECT = {
     ("elderly-overcast-soft.jpg", "opencv"): (0.85, 0.23, 0.72, None),
     ("side-lit-shadowed-cheek.jpg", "opencv"): (0.66, 0.5, 0.7, 8),
     ("warm-key-light-dark-background.jpg", "opencv"): (0.77, 0.07, None, None),
+    ("profile-hat-directional-daylight.jpg", "opencv"): (0.65, 0.25, 0.57, None),
     ("elderly-overcast-soft.jpg", "mesh"): (0.81, 0.3, 0.87, 8),
     ("side-lit-shadowed-cheek.jpg", "mesh"): (0.65, 0.6, 0.83, 8),
     ("warm-key-light-dark-background.jpg", "mesh"): (0.76, 0.49, 0.29, 25),
+    ("profile-hat-directional-daylight.jpg", "mesh"): (0.65, 0.54, 0.88, None),
 }
 
 

@@ -22,6 +22,8 @@ from ..errors import KbpaintError
 from .face import Face
 
 BACKGROUND, SKIN, HAIR, CLOTHES, EYES, LIPS = range(6)
+#: The largest feature (a share of the face box) that the skin colour leaves out and that is still the face's.
+FEATURE_SHARE = 0.04
 NAMES = ("background", "skin", "hair", "clothes", "eyes", "lips")
 LEVEL = 40
 
@@ -131,25 +133,48 @@ def _figure(rgb8: np.ndarray, face: Face | None) -> np.ndarray:
     return cv2.ximgproc.guidedFilter(rgb8, up, r, 1e-2 * 255 * 255 / 64) > 0.5
 
 
-def _skin(rgb8: np.ndarray, face: Face | None, greyscale: bool) -> np.ndarray:
+def _skin(rgb8: np.ndarray, face: Face | None, greyscale: bool) -> tuple[np.ndarray, np.ndarray | None]:
+    """Skin by colour, and where the colour is on the warm side of the face's own skin hue
+    (None without a face or colour)."""
     ycc = cv2.cvtColor(rgb8, cv2.COLOR_RGB2YCrCb).astype(np.float32)
     h, w = rgb8.shape[:2]
     if face is None:
         cr, cb = ycc[..., 1], ycc[..., 2]
-        return (cr > 135) & (cr < 180) & (cb > 85) & (cb < 135)
+        return (cr > 135) & (cr < 180) & (cb > 85) & (cb < 135), None
     x, y, fw, fh = face.box
     core = ycc[y + int(0.45 * fh):y + int(0.7 * fh), x + int(0.3 * fw):x + int(0.7 * fw)].reshape(-1, 3)
     if greyscale:  # no colour: skin is the face's own range of values, near the face
         lo, hi = np.percentile(core[:, 0], [5, 95])
-        return _face_ellipse((h, w), face, 1.6) & (ycc[..., 0] >= lo - 10) & (ycc[..., 0] <= hi + 10)
-    feats = core[:, 1:]
+        return _face_ellipse((h, w), face, 1.6) & (ycc[..., 0] >= lo - 10) & (ycc[..., 0] <= hi + 10), None
+    lab = cv2.cvtColor(rgb8, cv2.COLOR_RGB2Lab).astype(np.float32)
+    ab = lab[..., 1:] - 128
+    core_ab = ab[y + int(0.45 * fh):y + int(0.7 * fh), x + int(0.3 * fw):x + int(0.7 * fw)].reshape(-1, 2)
+    chroma = np.hypot(core_ab[:, 0], core_ab[:, 1])
+    # the skin proper of the core: its coloured pixels, not the glasses, shadows and highlights in it
+    proper = chroma >= 0.5 * np.median(chroma)
+    feats = core[proper, 1:] if proper.sum() >= 16 else core[:, 1:]
     mean = feats.mean(axis=0)
     cov = np.cov(feats.T) + np.eye(2) * 2.0
     inv = np.linalg.inv(cov)
     d = ycc[..., 1:] - mean
     maha = np.einsum("...i,ij,...j->...", d, inv, d)
+    # skin is warm: on the side of the skin's own hue, never a grey (a cool sweater, a hat's felt)
+    hue = np.median(core_ab[proper] if proper.sum() >= 16 else core_ab, axis=0)
+    strength = float(np.hypot(*hue))
+    # seen a little blurred: a dark pixel's hue is noise, its neighbourhood's is not
+    warmth = cv2.GaussianBlur(ab, (0, 0), max(1.0, 0.004 * max(h, w))) @ (hue / max(strength, 1e-6))
     # shadowed skin is greyer: a looser colour match inside the face's own ellipse
-    return (maha < 6.0) | (_face_ellipse((h, w), face) & (maha < 30.0) & (ycc[..., 0] > 20))
+    skin = (((maha < 6.0) & (warmth > 0.25 * strength))
+            | (_face_ellipse((h, w), face) & (maha < 30.0) & (ycc[..., 0] > 20) & (warmth > 0)))
+    return skin, warmth > 0
+
+
+def _features(skin: np.ndarray, inside: np.ndarray, largest: float) -> np.ndarray:
+    """What ``skin`` leaves out ``inside`` the face that is a feature of it (brows, nostrils, an
+    open mouth): the pieces smaller than ``largest`` pixels, not a hat or hair reaching in."""
+    n, labels, stats, _ = cv2.connectedComponentsWithStats((inside & ~skin).astype(np.uint8), connectivity=8)
+    small = np.flatnonzero(stats[:, cv2.CC_STAT_AREA] < largest)
+    return np.isin(labels, small[small > 0])
 
 
 def _hair(rgb8: np.ndarray, face: Face, skin: np.ndarray, figure: np.ndarray) -> np.ndarray:
@@ -227,7 +252,8 @@ def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index
         person = face_mesh.person_mask(rgb8) > 0.5
     face = faces[face_index] if len(faces) > face_index else None
     figure = person if person is not None and person.any() else _figure(rgb8, face)
-    skin = _skin(rgb8, face, greyscale) & figure
+    skin, warm = _skin(rgb8, face, greyscale)
+    skin &= figure
     if face is not None:  # above the chin, skin is the face and its ears: skin-coloured hair or hat is not
         skin &= _below_chin(skin.shape, face) | _head(skin.shape, face)
     k = max(3, int(0.01 * max(rgb.shape[:2])) | 1)
@@ -247,8 +273,11 @@ def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index
                 out[region_mask(face, name, out.shape)] = code
             return out, faces
         out[skin] = SKIN
-        # inside the face what is not skin-coloured is a feature of it (brows, nostrils, an open mouth)
-        out[_face_ellipse(out.shape, face, 0.8) & (out == HAIR)] = SKIN
+        # inside the face what is not skin-coloured is a feature of it (brows, nostrils, an open mouth),
+        # or skin in shadow; not a hat's cool felt reaching in
+        inside = _face_ellipse(out.shape, face, 0.8)
+        feature = _features(out == SKIN, inside, FEATURE_SHARE * fw * fh)
+        out[inside & (out == HAIR) & (feature if warm is None else feature | warm)] = SKIN
         for ex, ey in face.eyes:
             cv2.ellipse(out, (int(ex), int(ey)), (max(2, fw // 12), max(1, fh // 24)), 0, 0, 360, EYES, -1)
         lab = cv2.cvtColor(rgb8, cv2.COLOR_RGB2Lab).astype(np.float32)
