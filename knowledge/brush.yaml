@@ -278,6 +278,52 @@ parameters:
     range: [0, 1]
     unit: pressure (0..1)
     doc: The pressure a highlight lifts off with.
+  # -- drawing the features (renderer/drawing.py) --------------------------------
+  features.draw:
+    default: 1
+    range: [0, 1]
+    unit: switch (0 off, 1 on)
+    doc: Draw the face's features (eyes and lids, brows, nose, mouth) with small strokes along their contours after the layers (§6, features drawn at the centre of interest); 0 leaves them to the layers.
+  features.threshold:
+    default: 0.5
+    range: [0, 1]
+    unit: feature (0..1)
+    doc: Where the feature percept is at least this, a feature is drawn.
+  features.least_detail:
+    default: 0.5
+    range: [0, 1]
+    unit: detail (0..1)
+    doc: Only where the detail annotation asks for at least this are features drawn; elsewhere they stay suggested (§6, detail at the centre of interest).
+  features.size:
+    default: 0.0022
+    range: [0.0005, 0.02]
+    unit: fraction of the long side
+    doc: The drawing brush's radius.
+  features.spacing:
+    default: 1.2
+    range: [0.3, 6]
+    unit: brush radii
+    doc: Distance between the places a drawn stroke may start.
+  features.delta_e:
+    default: 10
+    range: [0, 100]
+    unit: CIELAB ΔE
+    doc: A feature is drawn only where the painting so far misses the drawn colour by more than this (the layers may have drawn it already).
+  features.sees:
+    default: 0.7
+    range: [0.3, 5]
+    unit: brush radii
+    doc: A drawn stroke's colour is what the annotations give at this blur of the photo and painted value.
+  features.segments:
+    default: 4
+    range: [1, 16]
+    unit: segments
+    doc: The most segments (each one radius long) a drawn stroke follows a contour for.
+  features.opacity:
+    default: 0.9
+    range: [0, 1]
+    unit: opacity
+    doc: A drawn stroke's opacity.
   # -- marks and canvas -----------------------------------------------------
   texture.bristles:
     default: 4

@@ -203,7 +203,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         xs, ys, laying = xs[order], ys[order], laying[order]
         # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
         guide = target_colours(rgb, ann, r * b.stops_at, b, borrow, broad)
-        paths, alive_len, grew = _trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b, rng)
+        paths, alive_len, grew = trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b, rng)
         for k in range(xs.size):
             if layer and not grew[k] and detail[int(ys[k]), int(xs[k])] < b.admits(b.layers - 1):
                 continue  # a dab is a drawn accent (a catchlight, a nostril) or nothing: no confetti on the planes
@@ -234,7 +234,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             idx = int(np.argmin(np.linalg.norm(pal_lab - lab, axis=1))) if len(pal_lab) else -1
             opacity = b.background_opacity if background[sy, sx] > 0.5 else b.opacity
             soft = 1 - float(hardness[pi[:, 1], pi[:, 0]].min())  # its edges melt as much as its softest node asks
-            rules = _rules_at(drivers, sy, sx)
+            rules = rules_at(drivers, sy, sx)
             # the bristle marks show where detail is asked for; a receding background is calm
             texture = ((b.texture_floor + (1 - b.texture_floor) * float(np.clip(detail[sy, sx], 0, 1)))
                        * (1 - b.texture_loss * float(ann["background_treatment"][sy, sx])))
@@ -245,6 +245,14 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
                                   dryness=b.dry_end * lift * soft, texture=texture))
         if progress:
             progress(layer, b.layers, xs.size)
+    from .drawing import Drawing, feature_strokes  # drawing builds on this module's colours and tracing
+
+    def look():  # the painting so far, CIELAB
+        view.add(strokes[view.count:])
+        return _lab(view.image()[..., :3].astype(np.float32) / 255)
+
+    strokes += feature_strokes(rgb, ann, percepts, look, b, Drawing.from_parameters(annotations.parameters),
+                               long, len(strokes), np.random.default_rng([seed, 1]), drivers)  # its own draws
     strokes += _highlights(rgb, ann, b, long, len(strokes), drivers, rng, broad)
     return StrokeList(w, h, b.ground, strokes, {"seed": seed, "layers": b.layers}, paint=b.marks())
 
@@ -262,7 +270,7 @@ def _palette_lab(colours) -> np.ndarray:
     return _lab(pal.reshape(-1, 1, 3)).reshape(-1, 3) if len(pal) else np.zeros((0, 3), np.float32)
 
 
-def _trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush, rng):
+def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush, rng):
     """Grow all strokes of a layer together, one segment of one radius at a time; a stroke
     stops where ``guide`` (the photo seen sharper) no longer matches its colour — the more
     tolerantly the more lost the edge there —, at a found edge, or where the value plan's
@@ -313,7 +321,7 @@ def _trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brus
     return paths, count, grew
 
 
-def _rules_at(drivers, y, x) -> list[str]:
+def rules_at(drivers, y, x) -> list[str]:
     out = []
     for _, (index, ids) in drivers.items():
         i = int(index[y, x])
@@ -344,5 +352,5 @@ def _highlights(rgb, ann, b: Brush, long, first_id, drivers, rng, broad) -> list
         out.append(Stroke(first_id + len(out), b.layers, first_id + len(out), "highlight", nodes,
                           np.array([r, r * b.highlight_taper]) / long,
                           np.array([b.highlight_pressure, b.highlight_end_pressure]),
-                          colour, -1, b.opacity, _rules_at(drivers, y, x)))
+                          colour, -1, b.opacity, rules_at(drivers, y, x)))
     return out

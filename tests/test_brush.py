@@ -341,3 +341,26 @@ def test_a_rule_that_finds_the_far_edges_shows_in_the_painting(astronaut, tmp_pa
     soft, hard = kbpaint.paint(astronaut), kbpaint.paint(astronaut, extend=[overlay])
     assert hard.annotations.values["edge_hardness"][far].mean() > soft.annotations.values["edge_hardness"][far].mean() + 0.15
     assert contrast(hard) > 1.2 * contrast(soft)
+
+
+def _near_photo(analysis, painting, mask, channels=slice(0, 3)):
+    """Mean CIELAB difference (or of ``channels``) between painting and photo in ``mask``, both seen at 1.5 px."""
+    blur = lambda x: cv2.GaussianBlur(_lab(x), (0, 0), 1.5)[..., channels]  # noqa: E731
+    d = blur(painting.image[..., :3].astype(np.float32) / 255) - blur(analysis.rgb)
+    return float(np.linalg.norm(d.reshape(*d.shape[:2], -1), axis=2)[mask].mean())
+
+
+def test_features_are_drawn_where_the_feature_percept_and_detail_ask(astronaut):
+    """Drawn features keep the photo's own modelling: inside the features the painting comes
+    nearer the photo (its lids, irises, nostrils, the line of the lips); away from them
+    nothing changes."""
+    drawn = kbpaint.paint(astronaut)
+    left = kbpaint.paint(astronaut, set={"features.draw": 0})
+    f = astronaut.percepts["feature"]
+    inside, far = f > 0.5, cv2.dilate((f > 0.01).astype(np.uint8), np.ones((25, 25), np.uint8)) == 0
+    assert inside.mean() > 0.005  # the astronaut's eyes, brows, nose and mouth
+    assert _near_photo(astronaut, drawn, inside) < _near_photo(astronaut, left, inside) - 1.5
+    on, off = (p.image[..., :3].astype(np.int16) for p in (drawn, left))
+    assert np.abs(on - off)[far].max() == 0
+    last = max(s.layer for s in drawn.strokes.strokes)
+    assert sum(s.layer == last and s.brush == "round" for s in drawn.strokes.strokes) > 50

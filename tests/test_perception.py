@@ -255,3 +255,17 @@ def test_painted_range_rescales_the_class_values(astronaut):
     low = analyze(Photo(rgb, "astronaut", 8, False, False, False), overrides={"painted_range": (0.1, 0.6)})
     v0, v1 = astronaut.percepts["class_value"], low.percepts["class_value"]
     assert np.allclose(v1, 0.1 + 0.5 * v0, atol=1e-6)
+
+
+def test_the_feature_map_marks_eyes_brows_nose_and_mouth_from_the_face():
+    from kbpaint.engine.perception.drawn import feature_map
+    from kbpaint.engine.perception.face import Face
+
+    assert feature_map((200, 200), None).max() == 0
+    f = feature_map((200, 200), Face((50, 40, 100, 120), eyes=[(80.0, 88.0)]))
+    assert f[88, 80] == 1 and f[88, 120] == 1          # the eye found and its mirror
+    assert f[int(88 - 0.09 * 120), 80] == 1           # its brow
+    assert f[int(40 + 0.62 * 120), 100] == 1 and f[int(40 + 0.8 * 120), 100] == 1  # nose, mouth
+    assert f[60, 60] == 0 and f[150, 60] == 0         # the forehead's corner and the jaw are planes
+    side = feature_map((200, 200), Face((50, 40, 100, 120), profile=True, facing=-1))
+    assert side[int(40 + 0.43 * 120), int(50 + 0.27 * 100)] == 1 and side[int(40 + 0.43 * 120), 130] == 0

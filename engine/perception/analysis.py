@@ -8,7 +8,7 @@ from typing import Callable
 import numpy as np
 
 from . import coi as coi_mod
-from . import features, objects, planes, tone
+from . import drawn, features, objects, planes, tone
 from ..errors import KbpaintError
 from .photo import MIN_SIDE, Photo, working_copy
 from .plan import hex_rgb, make_plan
@@ -37,6 +37,7 @@ PERCEPTS = {
     "tone_core": ((0, 1), "membership: the core (halftone on the turn into the shadow, on the figure's skin)"),
     "object": ((0, 5), "object class: 0 background, 1 skin, 2 hair, 3 clothes, 4 eyes, 5 lips"),
     "skin": ((0, 1), "1 on skin, eyes and lips"),
+    "feature": ((0, 1), "1 on the face's features to be drawn (eyes and lids, brows, nose, mouth), fading out around them"),
     "background": ((0, 1), "1 on the background"),
     "coi_distance": ((0, 1), "distance to the centre of interest, 1 = farthest point of the image"),
     "importance": ((0, 1), "importance: 1 at the centre of interest"),
@@ -253,6 +254,7 @@ def analyze(photo: Photo, *, options: Options | None = None, settings: Perceptio
         "fine_tone": fine_map.astype(np.float32), "class_value": tone.class_values(fine_v, fine_map, vp),
         **{f"tone_{k}": v for k, v in tones.items()},
         "object": objs.astype(np.float32), "skin": skin.astype(np.float32),
+        "feature": drawn.feature_map(shape, face, objs, objects.LIPS),
         "background": (~figure).astype(np.float32),
         "coi_distance": c.distance, "importance": c.importance,
         "contrast": features.local_contrast(value, st.mass_size),

@@ -41,6 +41,8 @@ def _regions() -> dict[str, np.ndarray]:
     return {"oval": points(fm.FACEMESH_FACE_OVAL), "lips": points(fm.FACEMESH_LIPS),
             "left_eye": points(fm.FACEMESH_LEFT_EYE), "right_eye": points(fm.FACEMESH_RIGHT_EYE),
             "left_iris": points(fm.FACEMESH_LEFT_IRIS), "right_iris": points(fm.FACEMESH_RIGHT_IRIS),
+            "left_brow": points(fm.FACEMESH_LEFT_EYEBROW), "right_brow": points(fm.FACEMESH_RIGHT_EYEBROW),
+            "nose": points(fm.FACEMESH_NOSE),
             "triangles": np.array(_triangles(fm.FACEMESH_TESSELATION))}
 
 
@@ -118,7 +120,8 @@ def person_mask(rgb8: np.ndarray) -> np.ndarray:
 
 
 def polygon(face: Face, name: str) -> np.ndarray:
-    """The outline of a face region (``oval``, ``lips``, ``left_eye``, ``right_eye``) in
+    """The outline of a face region (``oval``, ``lips``, ``left_eye``, ``right_eye``, ``left_brow``,
+    ``right_brow``, ``nose``) in
     pixels: the convex hull of its landmarks (eyes and lips are two chains, upper and lower)."""
     import cv2
 

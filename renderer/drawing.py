@@ -1,0 +1,94 @@
+"""Drawing the features: after the masses and planes are laid in, the eyes (lids, iris,
+pupil), the brows, the nose (its wings and shadow side) and the mouth (the line between the
+lips, its corners) are drawn with small strokes along their contours, where the percept
+``feature`` marks them and the ``detail`` annotation asks for the finest detail (the centre
+of interest; elsewhere features stay suggested, KNOWLEDGE §6).
+
+A drawn stroke has the colour the layers would give a brush of its size
+(:func:`.planner.target_colours`: ``painted_value`` and the colour annotations seen at
+that size), not snapped to its band's step nor pulled to the palette: the lid's dark line,
+the white of the eye, the lip's shadow keep the shapes the photo gives them, in the
+painting's values. A stroke is only drawn where the painting so far still misses that
+colour by ``features.delta_e``. Every choice is a ``features.*`` parameter
+(knowledge/brush.yaml).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Mapping
+
+import numpy as np
+
+from .brush import Brush
+from .model import Stroke
+from .planner import in_gamut, rules_at, target_colours, trace
+
+#: Field -> knowledge parameter.
+PARAMETERS = {"draw": "features.draw", "threshold": "features.threshold", "least_detail": "features.least_detail",
+              "size": "features.size", "spacing": "features.spacing", "delta_e": "features.delta_e",
+              "sees": "features.sees", "segments": "features.segments", "opacity": "features.opacity"}
+
+
+@dataclass(frozen=True)
+class Drawing:
+    draw: bool
+    threshold: float
+    least_detail: float
+    size: float
+    spacing: float
+    delta_e: float
+    sees: float
+    segments: int
+    opacity: float
+
+    @classmethod
+    def from_parameters(cls, values: Mapping[str, float]) -> "Drawing":
+        v = {k: float(values[p]) for k, p in PARAMETERS.items()}
+        return cls(**{**v, "draw": v["draw"] >= 0.5, "segments": int(round(v["segments"]))})
+
+
+def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
+                    first_id: int, rng, drivers) -> list[Stroke]:
+    """The drawn strokes (layer ``b.layers``, round brush), given how to look at the painting
+    so far (``look()``: CIELAB, any size); they grow the way the layers' strokes do
+    (:func:`.planner.trace`), along the image structure, never across it."""
+    feature = percepts.get("feature")
+    if not d.draw or feature is None:
+        return []
+    h, w = feature.shape
+    where = (np.asarray(feature) >= d.threshold) & (np.asarray(ann["detail"]) >= d.least_detail)
+    if not where.any():
+        return []
+    r = max(0.5, d.size * long)
+    step = max(1.0, d.spacing * r)
+    ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]
+    xs = (xs + rng.uniform(-0.5, 0.5, xs.shape) * step).clip(0, w - 1).ravel()
+    ys = (ys + rng.uniform(-0.5, 0.5, ys.shape) * step).clip(0, h - 1).ravel()
+    ix, iy = xs.astype(int), ys.astype(int)
+    inside = where[iy, ix]
+    xs, ys, ix, iy = xs[inside], ys[inside], ix[inside], iy[inside]
+    lab = target_colours(rgb, ann, r * d.sees, b, None, np.zeros((h, w, 2), np.float32))
+    painted_so_far = look()
+    ph, pw = painted_so_far.shape[:2]
+    py, px = np.minimum((iy * ph) // h, ph - 1), np.minimum((ix * pw) // w, pw - 1)
+    misses = np.linalg.norm(lab[iy, ix] - painted_so_far[py, px], axis=1) > d.delta_e
+    xs, ys = xs[misses], ys[misses]
+    if xs.size == 0:
+        return []
+    order = rng.permutation(xs.size)
+    xs, ys = xs[order], ys[order]
+    along = {"stroke_length": np.ones((h, w), np.float32), "opposing_strokes": np.zeros((h, w), np.float32)}
+    drawn = replace(b, segments=d.segments)
+    paths, counts, _ = trace(xs, ys, r, lab, lab, percepts["orientation"], percepts["edge_strength"],
+                             np.zeros((h, w), np.float32), np.zeros((h, w), np.uint8), along, drawn, rng)
+    out = []
+    for k in range(xs.size):
+        pts = paths[k, :counts[k]]
+        sx, sy = int(pts[0, 0]), int(pts[0, 1])
+        n = len(pts)
+        press = np.linspace(1.0, b.end_pressure, n)
+        widths = 2 * r * (b.width_floor + (1 - b.width_floor) * press) / long
+        out.append(Stroke(first_id + len(out), b.layers, first_id + len(out), "round", pts / long, widths, press,
+                          in_gamut(lab[sy, sx]), -1, d.opacity, rules_at(drivers, sy, sx)))
+    return out
+
