@@ -254,11 +254,14 @@ def never_firing(kb: Knowledge, strength_of, log: ProblemLog, points: int = 41, 
                 log.error(f"rule '{rule.id}' can never fire: its weight is 0", rule.src.at("weight"))
             continue
         names = sorted({c.variable.text for c in names_in(rule.antecedent)})
-        n = max(3, min(points, int(budget ** (1 / max(len(names), 1)))))
-        axes = [_axis(kb.variables[v], n) for v in names]
-        grids = np.meshgrid(*axes, indexing="ij") if names else []
-        strength = strength_of(rule, {v: g.ravel() for v, g in zip(names, grids)})
-        if not np.max(strength) > 0:
+        full = max(3, min(points, int(budget ** (1 / max(len(names), 1)))))
+        for n in sorted({min(5, full), full}):  # a coarse grid first: most rules fire on it, proven at once
+            axes = [_axis(kb.variables[v], n) for v in names]
+            grids = np.meshgrid(*axes, indexing="ij") if names else []
+            fires = np.max(strength_of(rule, {v: g.ravel() for v, g in zip(names, grids)})) > 0
+            if fires:
+                break
+        if not fires:
             log.error(f"rule '{rule.id}' can never fire: its condition is 0 for every input value",
                       rule.src.inside(rule.text_key), "check for contradictory conditions")
 

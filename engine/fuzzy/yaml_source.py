@@ -70,11 +70,24 @@ def _loc(file: str, mark) -> Location:
     return Location(file, mark.line + 1, mark.column + 1)
 
 
+def _compose(text: str):
+    """The YAML node tree with its marks: by libyaml when PyYAML has it (several times
+    faster), else, or when the text has a problem, by PyYAML's own parser, whose messages
+    and marks the problems report."""
+    fast = getattr(yaml, "CSafeLoader", None)
+    if fast is not None:
+        try:
+            return yaml.compose(text, Loader=fast)
+        except yaml.YAMLError:
+            pass
+    return yaml.compose(text, Loader=yaml.SafeLoader)
+
+
 def load_yaml(text: str, file: str, log: ProblemLog) -> tuple[Any, SourceMap]:
     """Parse ``text``; problems go to ``log``. Returns (data or None, source map)."""
     smap = SourceMap(file, text.splitlines())
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        node = _compose(text)
     except RecursionError:
         log.error("nested more deeply than a knowledge file may be", Location(file, 1, 1),
                   "flatten the lists and mappings")
@@ -111,7 +124,7 @@ def _build(node, path: Path, smap: SourceMap, constructor, log: ProblemLog, coun
             log.error(f"more than {MAX_NODES:,} YAML nodes (aliases expanding?)", loc)
         return None
     if isinstance(node, yaml.ScalarNode):
-        exact = node.style in (None, "'", '"') and node.start_mark.line == node.end_mark.line
+        exact = node.style in (None, "", "'", '"') and node.start_mark.line == node.end_mark.line  # libyaml: ""
         quote = 1 if node.style in ("'", '"') else 0
         smap.values[path] = ScalarSpan(loc.shifted(quote), exact and not (node.style == '"' and "\\" in node.value))
         if node.tag not in _PLAIN_TAGS:
