@@ -35,8 +35,10 @@ def resample(pts: np.ndarray, count: int, *values: np.ndarray) -> tuple[np.ndarr
 
 def directions(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Unit tangents and unit normals (the tangent turned a quarter towards +y) at the nodes."""
-    d = np.gradient(pts, axis=0)
-    d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-9)
+    d = np.empty_like(pts, dtype=np.float64)  # np.gradient's differences, without its overhead per call
+    d[0], d[-1] = pts[1] - pts[0], pts[-1] - pts[-2]
+    d[1:-1] = (pts[2:] - pts[:-2]) / 2.0
+    d /= np.maximum(np.sqrt((d * d).sum(axis=1, keepdims=True)), 1e-9)
     return d, np.stack([-d[:, 1], d[:, 0]], axis=1)
 
 
@@ -51,10 +53,10 @@ def smooth(pts: np.ndarray) -> list[tuple]:
     return out
 
 
-def outline(pts: np.ndarray, widths: np.ndarray) -> list[tuple]:
+def outline(pts: np.ndarray, widths: np.ndarray, tangents=None) -> list[tuple]:
     """The body's outline: along one side, a round cap past the last node, back along the
-    other side, a round cap before the first node."""
-    d, unit = directions(pts)
+    other side, a round cap before the first node (``tangents``: :func:`directions` of ``pts``)."""
+    d, unit = tangents or directions(pts)
     nrm = unit * (widths[:, None] / 2)
     left, right = pts + nrm, pts - nrm
     end, r_end = pts[-1], widths[-1] / 2
@@ -83,7 +85,8 @@ def marks(s, scale: float, paint: dict, *, texture: bool = True) -> Marks:
     with the stroke list's ``paint`` record (bristles, spread, shade, width, opacity, dry_from)."""
     pts = s.nodes * scale
     widths = np.maximum(s.widths * scale, MIN_PX)
-    _, nrm = directions(pts)
+    tangents = directions(pts)
+    nrm = tangents[1]
     sigma = s.softness * float(widths.mean()) / 2
     fade = None
     if s.dryness > 0 and float(np.linalg.norm(pts[-1] - pts[0])) > 1:
@@ -101,4 +104,4 @@ def marks(s, scale: float, paint: dict, *, texture: bool = True) -> Marks:
             colour = tuple(min(1.0, max(0.0, float(c) * (1 + shade))) for c in s.colour)
             streaks.append(([("M", line[0])] + smooth(line), float(max(MIN_PX, widths.mean() * thickness)), colour,
                             paint["bristle_opacity"] * s.texture * s.opacity))
-    return Marks(outline(pts, widths), s.colour, s.opacity, sigma if sigma >= MIN_BLUR_PX else 0.0, fade, streaks)
+    return Marks(outline(pts, widths, tangents), s.colour, s.opacity, sigma if sigma >= MIN_BLUR_PX else 0.0, fade, streaks)

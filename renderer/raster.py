@@ -61,9 +61,10 @@ def render(strokes: StrokeList, long_side: int, *, upto: int | None = None, text
     height = _height_surface(strokes, long_side) if relief_on else None
     for s in strokes.strokes[:upto]:
         m = marks(s, long_side, strokes.paint, texture=texture)
-        _draw(c, m)
+        paths = _paths(m)
+        _draw(c, m, paths)
         if height is not None:
-            _draw(height.getCanvas(), _as_height(m, strokes.paint))
+            _draw(height.getCanvas(), _as_height(m, strokes.paint), paths)
     image = surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
     if height is None:
         return image
@@ -128,7 +129,13 @@ def frames(strokes: StrokeList, long_side: int, count: int = 30):
         yield view.image()
 
 
-def _draw(c: skia.Canvas, m) -> None:
+def _paths(m) -> tuple[skia.Path, list[skia.Path]]:
+    """The Skia paths of a stroke's body and streaks, built once for the paint and its relief."""
+    return _path(m.body), [_path(commands) for commands, *_ in m.streaks]
+
+
+def _draw(c: skia.Canvas, m, paths=None) -> None:
+    body_path, streak_paths = paths or _paths(m)
     body = skia.Paint(AntiAlias=True, Style=skia.Paint.kFill_Style)
     if m.blur:
         body.setMaskFilter(skia.MaskFilter.MakeBlur(skia.kNormal_BlurStyle, m.blur))
@@ -139,12 +146,12 @@ def _draw(c: skia.Canvas, m) -> None:
                                                       [0.0, start, 1.0]))
     else:
         body.setColor4f(_colour(m.colour, m.opacity))
-    c.drawPath(_path(m.body), body)
-    for commands, width, colour, alpha in m.streaks:
+    c.drawPath(body_path, body)
+    for path, (_, width, colour, alpha) in zip(streak_paths, m.streaks):
         streak = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style, StrokeCap=skia.Paint.kRound_Cap,
                             StrokeWidth=width)
         streak.setColor4f(_colour(colour, alpha))
-        c.drawPath(_path(commands), streak)
+        c.drawPath(path, streak)
 
 
 def encode_png(rgba: np.ndarray) -> bytes:

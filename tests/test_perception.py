@@ -269,3 +269,16 @@ def test_the_feature_map_marks_eyes_brows_nose_and_mouth_from_the_face():
     assert f[60, 60] == 0 and f[150, 60] == 0         # the forehead's corner and the jaw are planes
     side = feature_map((200, 200), Face((50, 40, 100, 120), profile=True, facing=-1))
     assert side[int(40 + 0.43 * 120), int(50 + 0.27 * 100)] == 1 and side[int(40 + 0.43 * 120), 130] == 0
+
+
+def test_three_class_otsu_is_scikit_images_multi_otsu():
+    from skimage.filters import threshold_multiotsu
+
+    from kbpaint.engine.perception.tone import three_class_otsu
+
+    rng = np.random.default_rng(0)
+    tone_value = data.astronaut().astype(np.float32).mean(axis=2).ravel() / 255
+    cases = [rng.random(5000), rng.normal(0.5, 0.1, 20000), rng.random(17) ** 3, tone_value,
+             np.concatenate([rng.normal(m, 0.05, 3000) for m in (0.2, 0.5, 0.8)])]
+    for v in cases:
+        assert np.allclose(three_class_otsu(v), threshold_multiotsu(v, classes=3, nbins=128), atol=1e-7)

@@ -11,8 +11,6 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from skimage.filters import threshold_multiotsu
-
 from .filters import blur
 from .settings import Perception
 
@@ -65,15 +63,35 @@ def _smoothstep(a: float, b: float, x: np.ndarray) -> np.ndarray:
     return t * t * (3 - 2 * t)
 
 
+def three_class_otsu(values: np.ndarray, nbins: int = 128) -> tuple[float, float]:
+    """The two thresholds of a three-class Otsu (Liao, Chen and Chung 2001; the same result
+    as scikit-image's ``threshold_multiotsu(values, classes=3, nbins=nbins)``): the histogram's
+    bin centres at which the between-class variance is largest, over every pair of cuts."""
+    lo, hi = float(values.min()), float(values.max())
+    hist, edges = np.histogram(values, bins=nbins, range=(lo, hi))
+    centres = (edges[:-1] + edges[1:]) / 2
+    p = hist.astype(np.float64)
+    m = p * centres
+    cp, cm = np.concatenate([[0.0], np.cumsum(p)]), np.concatenate([[0.0], np.cumsum(m)])
+
+    def score(a, b):  # a class of the bins a..b-1: its weight times its mean squared
+        w = cp[b] - cp[a]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(w > 0, (cm[b] - cm[a]) ** 2 / w, 0.0)
+
+    i, j = np.meshgrid(np.arange(nbins), np.arange(nbins), indexing="ij")
+    total = score(0, i + 1) + score(i + 1, j + 1) + score(j + 1, nbins)
+    total[j <= i] = -np.inf
+    a, b = np.unravel_index(int(np.argmax(total)), total.shape)
+    return float(centres[a]), float(centres[b])
+
+
 def _three_levels(values: np.ndarray) -> tuple[float, float]:
     """Two thresholds splitting ``values`` into three classes (multi-Otsu; terciles if degenerate)."""
     if values.size >= 16 and np.ptp(values) > 1e-3:
-        try:
-            t = threshold_multiotsu(values, classes=3, nbins=128)
-            if t[1] > t[0]:
-                return float(t[0]), float(t[1])
-        except ValueError:
-            pass
+        t = three_class_otsu(values)
+        if t[1] > t[0]:
+            return t
     q = np.quantile(values, [1 / 3, 2 / 3]) if values.size else np.array([1 / 3, 2 / 3])
     return float(q[0]), float(q[1]) if q[1] > q[0] else float(q[0]) + 1e-3
 
