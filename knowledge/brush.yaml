@@ -97,7 +97,22 @@ parameters:
     default: 2
     range: [0, 7]
     unit: layers
-    doc: The first layers are painted with a flat brush, the rest with a round one.
+    doc: The first layers are painted with a flat brush (square-ended marks, the big planes laid in), the next with a filbert, the rest with a round one.
+  brush.filbert_layers:
+    default: 4
+    range: [0, 7]
+    unit: layers
+    doc: Layers from brush.flat_layers up to this one are painted with a filbert (an oval end, the planes turned); after it a round brush.
+  brush.flat_end:
+    default: 0.5
+    range: [0, 1]
+    unit: half-widths
+    doc: How far a flat brush's square end reaches past the stroke's last and first node.
+  brush.filbert_end:
+    default: 0.7
+    range: [0, 1]
+    unit: half-widths
+    doc: How far a filbert's oval end reaches past the stroke's end nodes (1 is as round as a round brush's cap).
   brush.band_overlap:
     default: 0.25
     range: [0, 2]

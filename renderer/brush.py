@@ -21,6 +21,7 @@ PARAMETERS = {
     "cut_in_melt": "layers.cut_in_melt",
     "segments": "brush.segments", "stop_delta_e": "brush.stop_delta_e", "curvature_memory": "brush.curvature_memory",
     "opposing_jitter": "brush.opposing_jitter", "dab": "brush.dab", "flat_layers": "brush.flat_layers",
+    "filbert_layers": "brush.filbert_layers", "flat_end": "brush.flat_end", "filbert_end": "brush.filbert_end",
     "width_floor": "brush.width_floor", "start_floor": "brush.start_floor", "end_pressure": "brush.end_pressure",
     "lift_depth": "brush.lift_depth", "sees": "brush.sees", "stops_at": "brush.stops_at",
     "jitter": "layers.jitter", "highlight_taper": "highlights.taper", "highlight_pressure": "highlights.pressure",
@@ -48,7 +49,7 @@ GROUND = ("canvas.ground_red", "canvas.ground_green", "canvas.ground_blue")
 #: What the rasteriser needs of these, carried by the stroke list (its ``paint`` record).
 MARKS = ("bristles", "bristle_spread", "bristle_shade", "bristle_opacity", "bristle_width", "dry_from",
          "impasto", "light_angle", "canvas", "weave", "bristle_thinnest", "ridge", "relief_gain", "weave_depth",
-         "relief_light", "relief_shadow", "ridge_round")
+         "relief_light", "relief_shadow", "ridge_round", "flat_end", "filbert_end")
 
 
 @dataclass(frozen=True)
@@ -72,6 +73,9 @@ class Brush:
     opposing_jitter: float
     dab: float
     flat_layers: int
+    filbert_layers: int
+    flat_end: float
+    filbert_end: float
     width_floor: float
     start_floor: float
     end_pressure: float
@@ -153,6 +157,10 @@ class Brush:
         if self.layers <= 2:
             return self.first_detail
         return self.first_detail + (self.last_detail - self.first_detail) * (layer - 1) / (self.layers - 2)
+
+    def shape(self, layer: int) -> str:
+        """The brush of ``layer``: flat, then filbert, then round."""
+        return "flat" if layer < self.flat_layers else "filbert" if layer < self.filbert_layers else "round"
 
     def marks(self) -> dict[str, float]:
         return {k: float(getattr(self, k)) for k in MARKS}

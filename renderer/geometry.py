@@ -53,19 +53,27 @@ def smooth(pts: np.ndarray) -> list[tuple]:
     return out
 
 
-def outline(pts: np.ndarray, widths: np.ndarray, tangents=None) -> list[tuple]:
-    """The body's outline: along one side, a round cap past the last node, back along the
-    other side, a round cap before the first node (``tangents``: :func:`directions` of ``pts``)."""
+def outline(pts: np.ndarray, widths: np.ndarray, tangents=None, brush: str = "round", end: float = 1.0) -> list[tuple]:
+    """The body's outline: along one side, an end cap past the last node, back along the
+    other side, a cap before the first node (``tangents``: :func:`directions` of ``pts``).
+    The caps are the ``brush``'s: round (quarter circles), ``flat`` (square, reaching ``end``
+    half-widths past the node) or ``filbert`` (an oval reaching ``end`` half-widths)."""
     d, unit = tangents or directions(pts)
     nrm = unit * (widths[:, None] / 2)
     left, right = pts + nrm, pts - nrm
-    end, r_end = pts[-1], widths[-1] / 2
-    start, r0 = pts[0], widths[0] / 2
-    tip, tail = end + d[-1] * r_end, start - d[0] * r0
-    return ([("M", left[0])] + smooth(left)
-            + [("A", tip + nrm[-1], tip, r_end), ("A", tip - nrm[-1], right[-1], r_end)]
-            + smooth(right[::-1])
-            + [("A", tail - nrm[0], tail, r0), ("A", tail + nrm[0], left[0], r0)])
+    return ([("M", left[0])] + smooth(left) + _cap(pts[-1], d[-1], nrm[-1], widths[-1] / 2, brush, end)
+            + smooth(right[::-1]) + _cap(pts[0], -d[0], -nrm[0], widths[0] / 2, brush, end))
+
+
+def _cap(node, d, nrm, r, brush, end) -> list[tuple]:
+    """From the side at ``node + nrm`` round to the side at ``node - nrm``, reaching along ``d``."""
+    reach = d * (end * r)
+    if brush == "flat":  # straight across, the corners kept
+        return [("L", node + nrm + reach), ("L", node - nrm + reach), ("L", node - nrm)]
+    if brush == "filbert":
+        return [("Q", node + nrm + reach, node + reach), ("Q", node - nrm + reach, node - nrm)]
+    tip = node + d * r
+    return [("A", tip + nrm, tip, r), ("A", tip - nrm, node - nrm, r)]
 
 
 @dataclass(frozen=True)
@@ -104,4 +112,5 @@ def marks(s, scale: float, paint: dict, *, texture: bool = True) -> Marks:
             colour = tuple(min(1.0, max(0.0, float(c) * (1 + shade))) for c in s.colour)
             streaks.append(([("M", line[0])] + smooth(line), float(max(MIN_PX, widths.mean() * thickness)), colour,
                             paint["bristle_opacity"] * s.texture * s.opacity))
-    return Marks(outline(pts, widths, tangents), s.colour, s.opacity, sigma if sigma >= MIN_BLUR_PX else 0.0, fade, streaks)
+    end = paint.get(f"{s.brush}_end", 1.0)  # how far a flat or filbert brush's end reaches
+    return Marks(outline(pts, widths, tangents, s.brush, end), s.colour, s.opacity, sigma if sigma >= MIN_BLUR_PX else 0.0, fade, streaks)

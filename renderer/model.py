@@ -12,7 +12,7 @@ import numpy as np
 
 from kbpaint.engine.errors import KbpaintError
 
-FORMAT, VERSION = "kbpaint-strokes", 3
+FORMAT, VERSION = "kbpaint-strokes", 4
 
 
 @dataclass
@@ -20,7 +20,7 @@ class Stroke:
     id: int
     layer: int                    # 0 = the largest brush
     order: int                    # painting time: strokes are laid in this order
-    brush: str                    # 'flat', 'round' or 'highlight'
+    brush: str                    # 'flat', 'filbert', 'round' or 'highlight'
     nodes: np.ndarray             # (n, 2) x, y, fractions of the long side
     widths: np.ndarray            # (n,) full width at each node, fraction of the long side
     pressure: np.ndarray          # (n,) 0..1

@@ -238,7 +238,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             # the bristle marks show where detail is asked for; a receding background is calm
             texture = ((b.texture_floor + (1 - b.texture_floor) * float(np.clip(detail[sy, sx], 0, 1)))
                        * (1 - b.texture_loss * float(ann["background_treatment"][sy, sx])))
-            strokes.append(Stroke(len(strokes), layer, len(strokes), "flat" if layer < b.flat_layers else "round",
+            strokes.append(Stroke(len(strokes), layer, len(strokes), b.shape(layer),
                                   pts / long, widths, press, colour, idx, opacity, rules,
                                   softness=(b.melt * soft + b.background_melt * float(ann["background_treatment"][sy, sx])
                                             + b.cut_in_melt * laying[k]),

@@ -16,7 +16,7 @@ def _hex(rgb) -> str:
     return "#" + "".join(f"{int(round(float(np.clip(c, 0, 1)) * 255)):02x}" for c in rgb)
 
 
-def _d(commands) -> str:
+def _d(commands, closed: bool = False) -> str:
     f = lambda p: f"{p[0]:.2f},{p[1]:.2f}"  # noqa: E731
     out = []
     for op, *args in commands:
@@ -27,7 +27,7 @@ def _d(commands) -> str:
         else:  # a quarter circle: the caps turn against SVG's positive angle direction (sweep flag 0)
             r = args[2]
             out.append(f"A{r:.2f},{r:.2f} 0 0 0 {f(args[1])}")
-    return "".join(out) + "Z" if commands and commands[-1][0] == "A" else "".join(out)
+    return "".join(out) + ("Z" if closed else "")
 
 
 def to_svg(strokes: StrokeList, long_side: int = 1024) -> str:
@@ -56,7 +56,7 @@ def to_svg(strokes: StrokeList, long_side: int = 1024) -> str:
                         f'stop-opacity="{end:.3f}"/></linearGradient>')
             attrs = f'fill="url(#g{s.id})"'
         if m.blur:  # the filter region: the outline's box and four sigmas around it
-            pts = np.array([c[-2] if c[0] == "A" else c[-1] for c in m.body], float)
+            pts = np.array([c[-2] if c[0] == "A" else c[-1] for c in m.body] + [c[1] for c in m.body if c[0] == "Q"], float)
             (x0, y0), (x1, y1) = pts.min(axis=0) - 4 * m.blur, pts.max(axis=0) + 4 * m.blur
             defs.append(f'<filter id="b{s.id}" filterUnits="userSpaceOnUse" x="{x0:.1f}" y="{y0:.1f}" '
                         f'width="{x1 - x0:.1f}" height="{y1 - y0:.1f}"><feGaussianBlur stdDeviation="{m.blur:.2f}"/>'
@@ -64,7 +64,7 @@ def to_svg(strokes: StrokeList, long_side: int = 1024) -> str:
             attrs += f' filter="url(#b{s.id})"'
         streaks = "".join(f'<path d="{_d(c)}" fill="none" stroke="{_hex(col)}" stroke-opacity="{a:.3f}" '
                           f'stroke-width="{w:.2f}" stroke-linecap="round"/>' for c, w, col, a in m.streaks)
-        body.append(f'<g id="s{s.id}" data-rules={quoteattr(" ".join(s.rules))}><path d="{_d(m.body)}" {attrs}/>'
+        body.append(f'<g id="s{s.id}" data-rules={quoteattr(" ".join(s.rules))}><path d="{_d(m.body, closed=True)}" {attrs}/>'
                     f'{streaks}</g>')
     if layer is not None:
         body.append("</g>")

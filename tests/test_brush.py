@@ -364,3 +364,33 @@ def test_features_are_drawn_where_the_feature_percept_and_detail_ask(astronaut):
     assert np.abs(on - off)[far].max() == 0
     last = max(s.layer for s in drawn.strokes.strokes)
     assert sum(s.layer == last and s.brush == "round" for s in drawn.strokes.strokes) > 50
+
+
+def _one_mark(brush, **paint):
+    """A single black horizontal stroke (radius 20 px on a 200 px canvas, its end node at x 120),
+    as rendered without texture: the ink's darkness, 0..1."""
+    from kbpaint.renderer.model import Stroke
+
+    marks = {**Brush.from_parameters(shipped_parameters()).marks(), **paint}
+    s = Stroke(0, 0, 0, brush, np.array([[0.3, 0.5], [0.6, 0.5]]), np.array([0.2, 0.2]), np.array([1.0, 1.0]),
+               (0.0, 0.0, 0.0), -1, 1.0)
+    img = render(StrokeList(200, 200, (1.0, 1.0, 1.0), [s], paint=marks), 200, texture=False)
+    return 1 - img[..., 0].astype(np.float32) / 255
+
+
+def test_flat_filbert_and_round_brushes_leave_their_own_ends():
+    corner, tip = (int(100 - 0.85 * 20), int(120 + 0.85 * 20)), (100, int(120 + 0.62 * 20))  # (y, x)
+    flat, filbert, round_ = (_one_mark(b) for b in ("flat", "filbert", "round"))
+    assert flat[tip] < 0.1 and filbert[tip] > 0.9 and round_[tip] > 0.9   # a flat brush ends square and short
+    long_flat = _one_mark("flat", flat_end=0.95)
+    assert long_flat[corner] > 0.9 and round_[corner] < 0.1              # its corners are kept, a round cap's are not
+    assert _one_mark("filbert", filbert_end=0.3)[tip] < 0.1              # brush.filbert_end sets how far the oval reaches
+    for mark in (flat, filbert, round_):
+        assert mark[100, 110] > 0.9 and mark[100, 60] > 0.9                # the body between the nodes is the same
+
+
+def test_the_layers_use_flat_then_filbert_then_round_brushes(astronaut):
+    kinds = {}
+    for s in kbpaint.paint(astronaut).strokes.strokes:
+        kinds.setdefault(s.layer, set()).add(s.brush)
+    assert kinds[0] == {"flat"} and kinds[2] == {"filbert"} and "round" in kinds[4]
