@@ -206,6 +206,11 @@ parameters:
     range: [0, 1]
     unit: share of the chroma
     doc: How much core_emphasis 1 raises the chroma in the core (§3).
+  colour.most_chroma:
+    default: 1.3
+    range: [1, 4]
+    unit: times the photo's chroma
+    doc: However chroma_scale and the core's emphasis combine, a stroke is never more saturated than this many times the photo's colour seen at its size (the lips and the core are intensified, not made garish; §2, §3).
   colour.borrowing:
     default: 0.5
     range: [0, 1]

@@ -33,7 +33,7 @@ PARAMETERS = {
     "found_overlap": "edges.found_overlap",
     "lost_reach": "edges.lost_reach", "melt": "edges.melt",
     "temperature_shift": "colour.temperature_shift", "core_chroma": "colour.core_chroma",
-    "borrowing": "colour.borrowing", "palette_pull": "colour.palette_pull", "palette_window": "colour.palette_window",
+    "borrowing": "colour.borrowing", "most_chroma": "colour.most_chroma", "palette_pull": "colour.palette_pull", "palette_window": "colour.palette_window",
     "palette_reach": "colour.palette_reach",
     "merge": "background.merge", "merge_sees": "background.merge_sees", "broad_chroma": "background.broad_chroma", "texture_loss": "background.texture_loss",
     "background_melt": "background.melt",
@@ -105,6 +105,7 @@ class Brush:
     temperature_shift: float
     core_chroma: float
     borrowing: float
+    most_chroma: float
     palette_pull: float
     palette_window: float
     palette_reach: float

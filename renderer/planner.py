@@ -67,7 +67,8 @@ def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float,
     """The colours to paint at one brush size: the photo seen at that size, adjusted by the annotations.
 
     Value: ``painted_value`` seen at that size. Chroma: times ``chroma_scale``, raised
-    in the core by ``core_emphasis`` (``colour.core_chroma``); hue pushed along the
+    in the core by ``core_emphasis`` (``colour.core_chroma``), at most ``colour.most_chroma``
+    times the photo's; hue pushed along the
     warm-cool axis by ``temperature`` (``colour.temperature_shift``). ``borrowed_colour``
     moves a* and b* towards ``borrow`` (the clothing's colour, else the background's) by
     ``colour.borrowing``: shadows on planes turning down. ``background_treatment`` then
@@ -77,7 +78,8 @@ def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float,
     s = max(0.5, sigma)
     lab = _lab(cv2.GaussianBlur(rgb, (0, 0), s))
     lab[..., 0] = cv2.GaussianBlur(np.ascontiguousarray(ann["painted_value"], np.float32), (0, 0), s) * 100
-    chroma = np.asarray(ann["chroma_scale"]) * (1 + b.core_chroma * np.asarray(ann["core_emphasis"]))
+    chroma = np.minimum(np.asarray(ann["chroma_scale"]) * (1 + b.core_chroma * np.asarray(ann["core_emphasis"])),
+                        b.most_chroma)
     ab = lab[..., 1:] * chroma[..., None]
     ab += b.temperature_shift * np.asarray(ann["temperature"])[..., None] * WARM_AXIS
     if borrow is not None:

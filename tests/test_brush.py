@@ -86,6 +86,15 @@ def test_each_colour_annotation_moves_the_painting(name, low, high, measure, lea
     assert hi - lo >= least, (name, lo, hi)
 
 
+def test_no_stroke_is_more_saturated_than_most_chroma_times_the_photo():
+    rgb, _ = scene()
+    chroma = lambda img: float(np.median(np.hypot(*_lab(img)[..., 1:].transpose(2, 0, 1))))  # noqa: E731
+    vivid = {"chroma_scale": 2.0, "core_emphasis": 1.0}
+    capped = chroma(paint(vivid)[0])
+    free = chroma(paint(vivid, parameters={"colour.most_chroma": 4})[0])
+    assert capped <= 1.3 * chroma(rgb) + 1.5 < free  # the core and a vivid push intensify, not garishly
+
+
 def test_borrowed_colour_moves_shadows_towards_the_clothing():
     borrow = (40.0, -30.0)
     own = _lab(paint({"borrowed_colour": 0.0}, borrow=borrow)[0])[..., 1:].mean(axis=(0, 1))
