@@ -104,7 +104,7 @@ parameters:
     unit: layers
     doc: Layers from brush.flat_layers up to this one are painted with a filbert (an oval end, the planes turned); after it a round brush.
   brush.flat_end:
-    default: 0.5
+    default: 0.7
     range: [0, 1]
     unit: half-widths
     doc: How far a flat brush's square end reaches past the stroke's last and first node.

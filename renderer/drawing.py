@@ -48,10 +48,11 @@ class Drawing:
 
 
 def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
-                    first_id: int, rng, drivers) -> list[Stroke]:
+                    first_id: int, rng, drivers, broad) -> list[Stroke]:
     """The drawn strokes (layer ``b.layers``, round brush), given how to look at the painting
-    so far (``look()``: CIELAB, any size); they grow the way the layers' strokes do
-    (:func:`.planner.trace`), along the image structure, never across it."""
+    so far (``look()``: CIELAB, any size) and the background's broad colour (``broad``,
+    :func:`.planner.broad_colours`); they grow the way the layers' strokes do
+    (:func:`.planner.trace`), along the image structure, stopping at found edges."""
     feature = percepts.get("feature")
     if not d.draw or feature is None:
         return []
@@ -62,12 +63,12 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
     r = max(0.5, d.size * long)
     step = max(1.0, d.spacing * r)
     ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]
-    xs = (xs + rng.uniform(-0.5, 0.5, xs.shape) * step).clip(0, w - 1).ravel()
-    ys = (ys + rng.uniform(-0.5, 0.5, ys.shape) * step).clip(0, h - 1).ravel()
+    xs = (xs + rng.uniform(-b.jitter, b.jitter, xs.shape) * step).clip(0, w - 1).ravel()
+    ys = (ys + rng.uniform(-b.jitter, b.jitter, ys.shape) * step).clip(0, h - 1).ravel()
     ix, iy = xs.astype(int), ys.astype(int)
     inside = where[iy, ix]
     xs, ys, ix, iy = xs[inside], ys[inside], ix[inside], iy[inside]
-    lab = target_colours(rgb, ann, r * d.sees, b, None, np.zeros((h, w, 2), np.float32))
+    lab = target_colours(rgb, ann, r * d.sees, b, None, broad)
     painted_so_far = look()
     ph, pw = painted_so_far.shape[:2]
     py, px = np.minimum((iy * ph) // h, ph - 1), np.minimum((ix * pw) // w, pw - 1)
@@ -80,7 +81,7 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
     along = {"stroke_length": np.ones((h, w), np.float32), "opposing_strokes": np.zeros((h, w), np.float32)}
     drawn = replace(b, segments=d.segments)
     paths, counts, _ = trace(xs, ys, r, lab, lab, percepts["orientation"], percepts["edge_strength"],
-                             np.zeros((h, w), np.float32), np.zeros((h, w), np.uint8), along, drawn, rng)
+                             ann["edge_hardness"], np.zeros((h, w), np.uint8), along, drawn, rng)
     out = []
     for k in range(xs.size):
         pts = paths[k, :counts[k]]

@@ -254,7 +254,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         return _lab(view.image()[..., :3].astype(np.float32) / 255)
 
     strokes += feature_strokes(rgb, ann, percepts, look, b, Drawing.from_parameters(annotations.parameters),
-                               long, len(strokes), np.random.default_rng([seed, 1]), drivers)  # its own draws
+                               long, len(strokes), np.random.default_rng([seed, 1]), drivers, broad)  # its own draws
     strokes += _highlights(rgb, ann, b, long, len(strokes), drivers, rng, broad)
     return StrokeList(w, h, b.ground, strokes, {"seed": seed, "layers": b.layers}, paint=b.marks())
 

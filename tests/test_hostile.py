@@ -35,7 +35,7 @@ def _strokes(**change) -> str:
            "paint": {"bristles": 4, "bristle_spread": 0.38, "bristle_shade": 0.08, "bristle_opacity": 0.35,
                      "bristle_width": 0.12, "dry_from": 0.4, "impasto": 0.5, "light_angle": 135, "canvas": 0.3,
                      "weave": 0.004, "bristle_thinnest": 0.4, "ridge": 0.12, "relief_gain": 25, "weave_depth": 0.3,
-                     "relief_light": 0.35, "relief_shadow": 0.45, "ridge_round": 1, "flat_end": 0.5,
+                     "relief_light": 0.35, "relief_shadow": 0.45, "ridge_round": 1, "flat_end": 0.7,
                      "filbert_end": 0.7}, "meta": {}, "strokes": [one]}
     for key, value in change.items():
         if key in one:
