@@ -388,13 +388,13 @@ def _one_mark(brush, **paint):
 
 
 def test_flat_filbert_and_round_brushes_leave_their_own_ends():
-    corner, tip = (int(100 - 0.85 * 20), int(120 + 0.85 * 20)), (100, int(120 + 0.62 * 20))  # (y, x)
-    flat, filbert, round_ = (_one_mark(b) for b in ("flat", "filbert", "round"))
-    assert flat[tip] < 0.1 and filbert[tip] > 0.9 and round_[tip] > 0.9   # a flat brush ends square and short
+    corner, tip = (int(100 - 0.85 * 20), int(120 + 0.85 * 20)), (100, int(120 + 0.55 * 20))  # (y, x)
+    short_flat, filbert, round_ = _one_mark("flat", flat_end=0.3), _one_mark("filbert"), _one_mark("round")
+    assert short_flat[tip] < 0.1 and filbert[tip] > 0.9 and round_[tip] > 0.9  # brush.flat_end: how far it reaches
     long_flat = _one_mark("flat", flat_end=0.95)
-    assert long_flat[corner] > 0.9 and round_[corner] < 0.1              # its corners are kept, a round cap's are not
+    assert long_flat[corner] > 0.9 and round_[corner] < 0.1              # a flat's corners are kept, a round cap's not
     assert _one_mark("filbert", filbert_end=0.3)[tip] < 0.1              # brush.filbert_end sets how far the oval reaches
-    for mark in (flat, filbert, round_):
+    for mark in (short_flat, filbert, round_):
         assert mark[100, 110] > 0.9 and mark[100, 60] > 0.9                # the body between the nodes is the same
 
 
