@@ -1,9 +1,11 @@
 """How a stroke list lays in the masses: per layer, how many strokes, how long and how wide,
-how densely they cover the face's skin, and how many cross a gross tone mass.
+how densely they cover the face's skin (and its planes, the skin away from the features),
+and how many cross a gross tone mass.
 
 A painter lays the big planes of the head with few, large, long strokes inside the masses
 (KNOWLEDGE §1, §7); these are the figures that say whether a stroke list does. Pure
-functions of a stroke list and the percepts of its photo (``gross_tone``, ``object``).
+functions of a stroke list and the percepts of its photo (``gross_tone``, ``object``,
+``feature``).
 """
 from __future__ import annotations
 
@@ -16,6 +18,8 @@ from .model import StrokeList
 
 #: Skin area the density is given per, in working pixels.
 PER_AREA = 10_000
+#: Skin where the feature percept is below this is a plane of the face, not a feature.
+PLANE_BELOW = 0.05
 #: Points sampled along each stroke to see which masses it passes.
 SAMPLES = 16
 
@@ -23,12 +27,16 @@ SAMPLES = 16
 def stroke_stats(strokes: StrokeList, percepts: dict[str, np.ndarray]) -> list[dict]:
     """One row per layer (and a last one, ``layer`` None, for all): ``strokes``, ``length_median``
     and ``length_p90`` and ``width_median`` (working pixels), ``skin_density`` (strokes starting
-    on skin per :data:`PER_AREA` px² of skin) and ``crossing`` (share of strokes whose path
-    passes more than one gross tone mass)."""
+    on skin per :data:`PER_AREA` px² of skin), ``plane_density`` (the same on the skin away from
+    the features, where the percept ``feature`` is below :data:`PLANE_BELOW`; None without it)
+    and ``crossing`` (share of strokes whose path passes more than one gross tone mass)."""
     gross = np.round(np.asarray(percepts["gross_tone"])).astype(int)
     h, w = gross.shape
     skin = np.round(np.asarray(percepts.get("object", np.zeros((h, w))))) == SKIN
     skin_area = max(int(skin.sum()), 1)
+    feature = percepts.get("feature")
+    plane = skin & (np.asarray(feature) < PLANE_BELOW) if feature is not None else None
+    plane_area = max(int(plane.sum()), 1) if plane is not None else 1
     scale = max(h, w)          # the percepts' own size (the stroke list may be another's)
     per = {}
     for s in strokes.strokes:
@@ -37,7 +45,8 @@ def stroke_stats(strokes: StrokeList, percepts: dict[str, np.ndarray]) -> list[d
         masses = np.unique(gross[path[:, 1], path[:, 0]])
         x0, y0 = path[0]
         per.setdefault(s.layer, []).append((float(arc_lengths(pts)[-1]), float(np.median(s.widths)) * scale,
-                                            bool(skin[y0, x0]), len(masses) > 1))
+                                            bool(skin[y0, x0]), len(masses) > 1,
+                                            plane is not None and bool(plane[y0, x0])))
     rows = []
     for layer in [*sorted(per), None]:
         items = [it for k in sorted(per) if layer is None or k == layer for it in per[k]]
@@ -48,15 +57,18 @@ def stroke_stats(strokes: StrokeList, percepts: dict[str, np.ndarray]) -> list[d
                      "length_p90": round(float(np.percentile(lengths, 90)), 1),
                      "width_median": round(float(np.median([i[1] for i in items])), 1),
                      "skin_density": round(PER_AREA * sum(i[2] for i in items) / skin_area, 2),
+                     "plane_density": (round(PER_AREA * sum(i[4] for i in items) / plane_area, 2)
+                                       if plane is not None else None),
                      "crossing": round(float(np.mean([i[3] for i in items])), 3)})
     return rows
 
 
 def table(rows: list[dict]) -> str:
     head = ("layer", "strokes", "length median px", "length p90 px", "width median px",
-            f"on skin per {PER_AREA:,} px²", "crossing a mass")
+            f"on skin per {PER_AREA:,} px²", "on its planes", "crossing a mass")
     body = [(("all" if r["layer"] is None else str(r["layer"] + 1)), f"{r['strokes']:,}", f"{r['length_median']:g}",
-             f"{r['length_p90']:g}", f"{r['width_median']:g}", f"{r['skin_density']:g}", f"{100 * r['crossing']:.1f}%")
+             f"{r['length_p90']:g}", f"{r['width_median']:g}", f"{r['skin_density']:g}",
+             "—" if r["plane_density"] is None else f"{r['plane_density']:g}", f"{100 * r['crossing']:.1f}%")
             for r in rows]
     widths = [max(len(x[i]) for x in (head, *body)) for i in range(len(head))]
     return "\n".join("  ".join(v.rjust(widths[i]) for i, v in enumerate(line)) for line in (head, *body))

@@ -29,7 +29,11 @@ def test_the_figures_of_a_made_stroke_list():
     assert rows[0]["strokes"] == 2 and rows[0]["crossing"] == 0.5 and rows[0]["length_median"] == 35.0
     assert rows[0]["skin_density"] == 2.0 and rows[1]["skin_density"] == 2.0   # 1 stroke per 5,000 px²
     assert rows[None]["strokes"] == 3 and abs(rows[None]["crossing"] - 1 / 3) < 1e-3
-    assert rows[1]["width_median"] == 4.0
+    assert rows[1]["width_median"] == 4.0 and rows[0]["plane_density"] is None
+    feature = np.zeros((100, 100), np.float32)
+    feature[:50, 50:] = 1                               # the right half of the skin is a feature
+    rows = {r["layer"]: r for r in stroke_stats(strokes, {"gross_tone": gross, "object": obj, "feature": feature})}
+    assert rows[0]["plane_density"] == 4.0 and rows[1]["plane_density"] == 0.0  # 1 stroke per 2,500 px² of planes
 
 
 def test_the_command_on_a_painting(tmp_path, capsys):
