@@ -20,7 +20,7 @@ from .files import bundle_bytes, load_bundle
 BUNDLE, BUNDLE_VERSION = "kbpaint-annotations", 1
 #: Percepts the renderer reads besides the annotations (where strokes go and where they stop).
 RENDERER_PERCEPTS = ("orientation", "edge_strength", "plane_orientation", "face_plane", "gross_tone", "background",
-                     "feature")
+                     "feature", "skin", "tone_light")
 #: The plan's palettes: the overall one, then one per gross mass (0 shadow, 1 halftone, 2 light).
 PALETTES = ("overall", "shadow", "halftone", "light")
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Mapping
 
+import cv2
 import numpy as np
 
 from .brush import Brush
@@ -26,7 +27,8 @@ from .planner import in_gamut, rules_at, target_colours, trace
 #: Field -> knowledge parameter.
 PARAMETERS = {"draw": "features.draw", "threshold": "features.threshold", "least_detail": "features.least_detail",
               "size": "features.size", "spacing": "features.spacing", "delta_e": "features.delta_e",
-              "sees": "features.sees", "segments": "features.segments", "opacity": "features.opacity"}
+              "sees": "features.sees", "segments": "features.segments", "opacity": "features.opacity",
+              "restore": "features.restore_light"}
 
 
 @dataclass(frozen=True)
@@ -40,6 +42,7 @@ class Drawing:
     sees: float
     segments: int
     opacity: float
+    restore: float
 
     @classmethod
     def from_parameters(cls, values: Mapping[str, float]) -> "Drawing":
@@ -58,7 +61,9 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
         return []
     h, w = feature.shape
     where = (np.asarray(feature) >= d.threshold) & (np.asarray(ann["detail"]) >= d.least_detail)
-    if not where.any():
+    lit = ((np.asarray(percepts["skin"]) > 0.5) & (np.asarray(percepts["tone_light"]) > 0.5)
+           if "skin" in percepts and "tone_light" in percepts else np.zeros((h, w), bool))
+    if not (where | lit).any():
         return []
     r = max(0.5, d.size * long)
     step = max(1.0, d.spacing * r)
@@ -66,13 +71,18 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
     xs = (xs + rng.uniform(-b.jitter, b.jitter, xs.shape) * step).clip(0, w - 1).ravel()
     ys = (ys + rng.uniform(-b.jitter, b.jitter, ys.shape) * step).clip(0, h - 1).ravel()
     ix, iy = xs.astype(int), ys.astype(int)
-    inside = where[iy, ix]
+    inside = where[iy, ix] | lit[iy, ix]
     xs, ys, ix, iy = xs[inside], ys[inside], ix[inside], iy[inside]
     lab = target_colours(rgb, ann, r * d.sees, b, None, broad)
     painted_so_far = look()
     ph, pw = painted_so_far.shape[:2]
     py, px = np.minimum((iy * ph) // h, ph - 1), np.minimum((ix * pw) // w, pw - 1)
-    misses = np.linalg.norm(lab[iy, ix] - painted_so_far[py, px], axis=1) > d.delta_e
+    # the lit skin where a mark left it darker than the photo's own light: restored to that light
+    photo_l = cv2.GaussianBlur(cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)[..., 0],
+                               (0, 0), max(0.5, r * d.sees))
+    dark = lit[iy, ix] & ~where[iy, ix] & (photo_l[iy, ix] - painted_so_far[py, px, 0] > d.restore)
+    lab[iy[dark], ix[dark], 0] = np.minimum(lab[iy[dark], ix[dark], 0], photo_l[iy[dark], ix[dark]])
+    misses = ((np.linalg.norm(lab[iy, ix] - painted_so_far[py, px], axis=1) > d.delta_e) & where[iy, ix]) | dark
     xs, ys = xs[misses], ys[misses]
     if xs.size == 0:
         return []

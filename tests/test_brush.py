@@ -331,6 +331,22 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
     assert followed["skin tone kept"].ok and not ignored["skin tone kept"].ok
 
 
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
+    """On the busy-background sitter the layers leave 2.1% of the lit skin > 15 L* darker than
+    the photo (at the brush's scale); the drawing brush restores it."""
+    a = kbpaint.analyze(SHARED_PHOTOS / "frontal-flat-daylight-busy-background.jpg")
+
+    def checks(**values):
+        image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
+        return {c.checks: c for c in critique(a.rgb, image, a.percepts, a.plan, likeness=False)}
+
+    restored, left = checks(), checks(**{"features.restore_light": 100})
+    darker = "respect for the sitter"
+    assert restored[darker].painting <= 0.005 < 0.015 <= left[darker].painting
+    assert restored["skin tone kept"].painting <= left["skin tone kept"].painting + 0.1
+
+
 def test_a_rule_that_finds_the_far_edges_shows_in_the_painting(astronaut, tmp_path):
     """The issue's experiment: ``soft-away-from-centre`` made to conclude ``hard``. The painting's
     contrast across the photo's edges far from the centre of interest (L* range in 5 px,
@@ -363,7 +379,7 @@ def test_features_are_drawn_where_the_feature_percept_and_detail_ask(astronaut):
     """Drawn features keep the photo's own modelling: inside the features the painting comes
     nearer the photo (its lids, irises, nostrils, the line of the lips); away from them
     nothing changes."""
-    drawn = kbpaint.paint(astronaut)
+    drawn = kbpaint.paint(astronaut, set={"features.restore_light": 100})  # the features alone, no light restored
     left = kbpaint.paint(astronaut, set={"features.draw": 0})
     f = astronaut.percepts["feature"]
     inside, far = f > 0.5, cv2.dilate((f > 0.01).astype(np.uint8), np.ones((25, 25), np.uint8)) == 0
