@@ -325,7 +325,8 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
         image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
         return {c.checks: c for c in critique(a.rgb, image, a.percepts, a.plan, likeness=False)}
 
-    followed, ignored = checks(), checks(**{"value_plan.key_follow": 0})
+    alone = {"features.restore_light": 100}  # the key alone, no light restored afterwards
+    followed, ignored = checks(**alone), checks(**alone, **{"value_plan.key_follow": 0})
     darker = "respect for the sitter"
     assert followed[darker].painting <= 0.02 < 0.05 <= ignored[darker].painting   # lit skin kept light
     assert followed["skin tone kept"].ok and not ignored["skin tone kept"].ok
