@@ -335,7 +335,7 @@ parameters:
     unit: brush radii
     doc: A drawn stroke's colour is what the annotations give at this blur of the photo and painted value.
   features.restore_light:
-    default: 12
+    default: 15
     range: [0, 100]
     unit: CIELAB L*
     doc: Where the layers left the lit skin this much darker than its light, the drawing brush restores it (respect for the sitter; KNOWLEDGE §1, a portrait does not age or dirty its sitter's face); 100 leaves it.
