@@ -9,8 +9,14 @@ A drawn stroke has the colour the layers would give a brush of its size
 that size), not snapped to its band's step nor pulled to the palette: the lid's dark line,
 the white of the eye, the lip's shadow keep the shapes the photo gives them, in the
 painting's values. A stroke is only drawn where the painting so far still misses that
-colour by ``features.delta_e``. Every choice is a ``features.*`` parameter
-(knowledge/brush.yaml).
+colour by ``features.delta_e``.
+
+The same brush restores the sitter's light: on the lit skin (percepts ``skin`` and
+``tone_light``), wherever the layers left the painting more than ``features.restore_light``
+L* darker than the photo's own value at the brush's size, a stroke no darker than the
+photo there is laid (a portrait does not dirty or age its sitter's face). Every choice is
+a ``features.*`` parameter (knowledge/brush.yaml), the pressure and width curves the
+layers' (``brush.*``).
 """
 from __future__ import annotations
 
@@ -96,8 +102,8 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
     for k in range(xs.size):
         pts = paths[k, :counts[k]]
         sx, sy = int(pts[0, 0]), int(pts[0, 1])
-        n = len(pts)
-        press = np.linspace(1.0, b.end_pressure, n)
+        t = np.linspace(0, 1, len(pts))
+        press = (b.start_floor + (1 - b.start_floor) * float(ann["start_pressure"][sy, sx])) * (1 - t) + b.end_pressure * t
         widths = 2 * r * (b.width_floor + (1 - b.width_floor) * press) / long
         out.append(Stroke(first_id + len(out), b.layers, first_id + len(out), "round", pts / long, widths, press,
                           in_gamut(lab[sy, sx]), -1, d.opacity, rules_at(drivers, sy, sx)))
