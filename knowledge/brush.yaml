@@ -334,6 +334,11 @@ parameters:
     range: [0.3, 5]
     unit: brush radii
     doc: A drawn stroke's colour is what the annotations give at this blur of the photo and painted value.
+  features.lit_from:
+    default: 0.5
+    range: [0, 1]
+    unit: tone_light (0..1)
+    doc: Skin this much in the light tone or more is the lit skin whose light the drawing brush restores.
   features.restore_light:
     default: 15
     range: [0, 100]
@@ -390,11 +395,21 @@ parameters:
     range: [0, 1]
     unit: strength
     doc: How much the paint's relief shows, the strokes' bodies and bristle ridges lit by a raking light; 0 a flat print (§7, paint you can feel).
+  texture.body:
+    default: 0.55
+    range: [0.2, 0.55]
+    unit: height (0..1)
+    doc: How thick one layer of paint stands in the relief (a stroke's body); the canvas weave shows through where the paint is thinner than this.
   texture.ridge:
     default: 0.12
     range: [0, 0.45]
-    unit: height (a stroke body is 0.55)
-    doc: How much higher than a stroke's body its bristle ridges stand in the paint's relief.
+    unit: height (0..1)
+    doc: How much higher than a stroke's body (texture.body) its bristle ridges stand in the paint's relief.
+  texture.streaks_from:
+    default: 3
+    range: [0, 50]
+    unit: output pixels
+    doc: Strokes narrower than this at the size they are rendered at show no bristle streaks (a small brush leaves a smooth mark).
   texture.relief:
     default: 25
     range: [1, 100]

@@ -43,13 +43,14 @@ PARAMETERS = {
     "bristle_opacity": "texture.bristle_opacity", "bristle_width": "texture.bristle_width",
     "texture_floor": "texture.floor", "impasto": "texture.impasto", "light_angle": "texture.light_angle",
     "canvas": "texture.canvas", "weave": "texture.weave", "relief_light": "texture.relief_light",
-    "relief_shadow": "texture.relief_shadow", "ridge_round": "texture.ridge_round",
+    "relief_shadow": "texture.relief_shadow", "ridge_round": "texture.ridge_round", "body": "texture.body",
+    "streaks_from": "texture.streaks_from",
 }
 GROUND = ("canvas.ground_red", "canvas.ground_green", "canvas.ground_blue")
 #: What the rasteriser needs of these, carried by the stroke list (its ``paint`` record).
 MARKS = ("bristles", "bristle_spread", "bristle_shade", "bristle_opacity", "bristle_width", "dry_from",
          "impasto", "light_angle", "canvas", "weave", "bristle_thinnest", "ridge", "relief_gain", "weave_depth",
-         "relief_light", "relief_shadow", "ridge_round", "flat_end", "filbert_end")
+         "relief_light", "relief_shadow", "ridge_round", "flat_end", "filbert_end", "body", "streaks_from")
 
 
 @dataclass(frozen=True)
@@ -93,6 +94,8 @@ class Brush:
     relief_light: float
     relief_shadow: float
     ridge_round: float
+    body: float
+    streaks_from: float
     opacity: float
     background_opacity: float
     dry_end: float

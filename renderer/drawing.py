@@ -5,7 +5,7 @@ lips, its corners) are drawn with small strokes along their contours, where the 
 of interest; elsewhere features stay suggested, KNOWLEDGE §6).
 
 A drawn stroke has the colour the layers would give a brush of its size
-(:func:`.planner.target_colours`: ``painted_value`` and the colour annotations seen at
+(:func:`.colours.target_colours`: ``painted_value`` and the colour annotations seen at
 that size), not snapped to its band's step nor pulled to the palette: the lid's dark line,
 the white of the eye, the lip's shadow keep the shapes the photo gives them, in the
 painting's values. A stroke is only drawn where the painting so far still misses that
@@ -28,13 +28,14 @@ import numpy as np
 
 from .brush import Brush
 from .model import Stroke
-from .planner import in_gamut, rules_at, target_colours, trace
+from .colours import in_gamut, target_colours
+from .tracing import rules_at, trace
 
 #: Field -> knowledge parameter.
 PARAMETERS = {"draw": "features.draw", "threshold": "features.threshold", "least_detail": "features.least_detail",
               "size": "features.size", "spacing": "features.spacing", "delta_e": "features.delta_e",
               "sees": "features.sees", "segments": "features.segments", "opacity": "features.opacity",
-              "restore": "features.restore_light"}
+              "restore": "features.restore_light", "lit_from": "features.lit_from"}
 
 
 @dataclass(frozen=True)
@@ -49,6 +50,7 @@ class Drawing:
     segments: int
     opacity: float
     restore: float
+    lit_from: float
 
     @classmethod
     def from_parameters(cls, values: Mapping[str, float]) -> "Drawing":
@@ -60,14 +62,14 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
                     first_id: int, rng, drivers, broad) -> list[Stroke]:
     """The drawn strokes (layer ``b.layers``, round brush), given how to look at the painting
     so far (``look()``: CIELAB, any size) and the background's broad colour (``broad``,
-    :func:`.planner.broad_colours`); they grow the way the layers' strokes do
-    (:func:`.planner.trace`), along the image structure, stopping at found edges."""
+    :func:`.colours.broad_colours`); they grow the way the layers' strokes do
+    (:func:`.tracing.trace`), along the image structure, stopping at found edges."""
     feature = percepts.get("feature")
     if not d.draw or feature is None:
         return []
     h, w = feature.shape
     where = (np.asarray(feature) >= d.threshold) & (np.asarray(ann["detail"]) >= d.least_detail)
-    lit = ((np.asarray(percepts["skin"]) > 0.5) & (np.asarray(percepts["tone_light"]) > 0.5)
+    lit = ((np.asarray(percepts["skin"]) > 0.5) & (np.asarray(percepts["tone_light"]) > d.lit_from)
            if "skin" in percepts and "tone_light" in percepts else np.zeros((h, w), bool))
     if not (where | lit).any():
         return []

@@ -14,7 +14,6 @@ from dataclasses import dataclass
 import numpy as np
 
 MIN_PX = 0.6       # no mark is drawn thinner than this many output pixels (it would vanish in anti-aliasing)
-TEXTURE_PX = 3.0   # strokes narrower than this at the output size get no bristle streaks
 MIN_BLUR_PX = 0.3  # a melt narrower than this many output pixels is invisible: the outline stays sharp
 
 
@@ -101,7 +100,7 @@ def marks(s, scale: float, paint: dict, *, texture: bool = True) -> Marks:
         fade = (tuple(pts[0]), tuple(pts[-1]), s.opacity * (1 - s.dryness), paint["dry_from"])
     streaks = []
     count = int(paint.get("bristles", 0))
-    if texture and s.brush != "highlight" and widths.max() >= TEXTURE_PX and count and s.texture > 0:
+    if texture and s.brush != "highlight" and widths.max() >= paint["streaks_from"] and count and s.texture > 0:
         spread, tint = paint["bristle_spread"], paint["bristle_shade"]
         rng = random.Random(s.id)  # the same streaks for the same stroke, at any size
         for _ in range(count):

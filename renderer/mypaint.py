@@ -108,7 +108,7 @@ class Presets:
         from kbpaint.engine.files import read_text
 
         try:
-            data = json.loads(read_text(path, "plan file"))
+            data = json.loads(read_text(path, "preset table"))
             brushes = {k: Brush(str(v["preset"]), {n: float(x) for n, x in v.get("settings", {}).items()})
                        for k, v in data["brushes"].items()}
             out = cls(brushes, float(data["speed"]), float(data["radius_scale"]), float(data["spacing"]),

@@ -24,107 +24,21 @@ farther that colour is. Highlights come last, few and small.
 """
 from __future__ import annotations
 
-from typing import Mapping
-
 import cv2
 import numpy as np
 
 from kbpaint.engine.annotations import Annotations
-from kbpaint.engine.colour import WARM_AXIS
 
 from .brush import Brush
+from .colours import broad_colours, in_gamut, palette_colour, palette_lab, target_colours, to_lab
+from .drawing import Drawing, feature_strokes
 from .model import Stroke, StrokeList
 from .raster import Canvas
+from .tracing import along_planes, rules_at, trace
 
 #: The annotations whose dominating rules a stroke records: its value, colour, size and edges.
 DRIVEN = ("value_scale", "temperature", "chroma_scale", "detail", "stroke_length", "edge_hardness")
 MASSES = ("shadow", "halftone", "light")
-
-
-def _lab(rgb):
-    return cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
-
-
-def in_gamut(lab: np.ndarray) -> tuple[float, float, float]:
-    """The sRGB colour of CIELAB ``lab`` with its value and hue kept: a colour outside sRGB
-    (a dark, vivid orange, say) loses chroma until it fits, the way a painter greys a
-    colour to darken it, rather than having its channels clipped, which would change its value."""
-    lab = np.asarray(lab, np.float32).reshape(1, 1, 3)
-    lo, hi = 0.0, 1.0
-    full = cv2.cvtColor(lab, cv2.COLOR_Lab2RGB)
-    if full.min() >= 0 and full.max() <= 1:
-        return tuple(float(c) for c in full.ravel())
-    for _ in range(12):  # bisection on the chroma's share
-        mid = (lo + hi) / 2
-        rgb = cv2.cvtColor(lab * np.array([1, mid, mid], np.float32), cv2.COLOR_Lab2RGB)
-        lo, hi = (mid, hi) if rgb.min() >= -1e-4 and rgb.max() <= 1 + 1e-4 else (lo, mid)
-    rgb = cv2.cvtColor(lab * np.array([1, lo, lo], np.float32), cv2.COLOR_Lab2RGB)
-    return tuple(float(c) for c in np.clip(rgb, 0, 1).ravel())
-
-
-def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float, b: Brush,
-                   borrow: np.ndarray | None, broad: np.ndarray) -> np.ndarray:
-    """The colours to paint at one brush size: the photo seen at that size, adjusted by the annotations.
-
-    Value: ``painted_value`` seen at that size. Chroma: times ``chroma_scale``, raised
-    in the core by ``core_emphasis`` (``colour.core_chroma``), at most ``colour.most_chroma``
-    times the photo's; hue pushed along the
-    warm-cool axis by ``temperature`` (``colour.temperature_shift``). ``borrowed_colour``
-    moves a* and b* towards ``borrow`` (the clothing's colour, else the background's) by
-    ``colour.borrowing``: shadows on planes turning down. ``background_treatment`` then
-    moves the hue and chroma towards ``broad`` (:func:`broad_colours`) by
-    ``background.merge``: the background recedes, in the value the plan gave it.
-    """
-    s = max(0.5, sigma)
-    lab = _lab(cv2.GaussianBlur(rgb, (0, 0), s))
-    lab[..., 0] = cv2.GaussianBlur(np.ascontiguousarray(ann["painted_value"], np.float32), (0, 0), s) * 100
-    chroma = np.minimum(np.asarray(ann["chroma_scale"]) * (1 + b.core_chroma * np.asarray(ann["core_emphasis"])),
-                        b.most_chroma)
-    ab = lab[..., 1:] * chroma[..., None]
-    ab += b.temperature_shift * np.asarray(ann["temperature"])[..., None] * WARM_AXIS
-    if borrow is not None:
-        t = b.borrowing * np.asarray(ann["borrowed_colour"], np.float32)[..., None]
-        ab = (1 - t) * ab + t * borrow
-    lab[..., 1:] = ab
-    t = b.merge * np.asarray(ann["background_treatment"], np.float32)[..., None]
-    lab[..., 1:] = (1 - t) * lab[..., 1:] + t * broad
-    return lab
-
-
-def broad_colours(rgb: np.ndarray, b: Brush) -> np.ndarray:
-    """The hue and chroma (CIELAB a*, b*) of the photo seen at ``background.merge_sees`` radii of
-    the largest brush, the chroma reduced to ``background.broad_chroma``: what a receding background merges into. Its
-    value stays the plan's: the background greys and simplifies, the one dominant value holds."""
-    s = max(0.5, b.radius(0, max(rgb.shape[:2])) * b.merge_sees)
-    return _lab(cv2.GaussianBlur(rgb, (0, 0), s))[..., 1:] * b.broad_chroma
-
-
-def along_planes(orientation: np.ndarray, plane_orientation: np.ndarray, weight: np.ndarray) -> np.ndarray:
-    """Stroke directions: the facial planes' where ``weight`` is 1, the image structure's
-    where it is 0, blended between as axial directions (angles doubled)."""
-    w = np.clip(np.asarray(weight, np.float32), 0, 1)
-    c = (1 - w) * np.cos(2 * orientation) + w * np.cos(2 * plane_orientation)
-    s = (1 - w) * np.sin(2 * orientation) + w * np.sin(2 * plane_orientation)
-    return (0.5 * np.arctan2(s, c)).astype(np.float32)
-
-
-def palette_colour(lab: np.ndarray, choices: np.ndarray, pull: float, window: float,
-                   reach: float) -> tuple[np.ndarray, int]:
-    """A stroke's colour from a palette, value first: among the palette colours within
-    ``window`` L* of the wanted value (else all), the one nearest in hue and chroma; the
-    stroke keeps its value and moves towards that colour's a*, b* by ``pull`` times
-    exp(-(distance / reach)^2), so that a palette colour far from what the photo shows (a
-    purple for a grey) barely pulls. Returns the colour and its index."""
-    if len(choices) == 0:
-        return lab, -1
-    near = np.abs(choices[:, 0] - lab[0]) <= window
-    pool = np.flatnonzero(near) if near.any() else np.arange(len(choices))
-    dist = np.linalg.norm(choices[pool, 1:] - lab[1:], axis=1)
-    k = int(pool[np.argmin(dist)])
-    w = pull * float(np.exp(-(dist.min() / reach) ** 2))
-    out = lab.copy()
-    out[1:] = (1 - w) * lab[1:] + w * choices[k, 1:]
-    return out, k
 
 
 def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None = None,
@@ -157,8 +71,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     value = np.asarray(ann["painted_value"], np.float32) * 100
     plan = annotations.meta.get("value_plan", {})
     cuts, steps = plan.get("cuts"), np.asarray(plan.get("steps", []), np.float32) * 100
-    pal_lab = _palette_lab(annotations.palettes.get("overall"))
-    mass_lab = {m: _palette_lab(annotations.palettes.get(name)) for m, name in enumerate(MASSES)}
+    pal_lab = palette_lab(annotations.palettes.get("overall"))
+    mass_lab = {m: palette_lab(annotations.palettes.get(name)) for m, name in enumerate(MASSES)}
     gross = percepts.get("gross_tone")
     masses = gross if gross is not None else np.zeros(shape, np.float32)
 
@@ -184,7 +98,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         else:
             view.add(strokes[view.count:])
             canvas = view.image()[..., :3].astype(np.float32) / 255
-            painted = _lab(canvas)
+            painted = to_lab(canvas)
             py = np.minimum((iy * painted.shape[0]) // h, painted.shape[0] - 1)
             px = np.minimum((ix * painted.shape[1]) // w, painted.shape[1] - 1)
             differs = np.linalg.norm(target[iy, ix] - painted[py, px], axis=1) > b.repaint_delta_e
@@ -247,11 +161,9 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
                                   dryness=b.dry_end * lift * soft, texture=texture))
         if progress:
             progress(layer, b.layers, xs.size)
-    from .drawing import Drawing, feature_strokes  # drawing builds on this module's colours and tracing
-
     def look():  # the painting so far, CIELAB
         view.add(strokes[view.count:])
-        return _lab(view.image()[..., :3].astype(np.float32) / 255)
+        return to_lab(view.image()[..., :3].astype(np.float32) / 255)
 
     strokes += feature_strokes(rgb, ann, percepts, look, b, Drawing.from_parameters(annotations.parameters),
                                long, len(strokes), np.random.default_rng([seed, 1]), drivers, broad)  # its own draws
@@ -265,71 +177,6 @@ def _masses(value: np.ndarray, cuts, r: float, merge: float) -> np.ndarray:
     bands = np.digitize(value, cuts).astype(np.uint8)
     k = int(r * merge) | 1
     return cv2.medianBlur(bands, min(k, 255)) if k >= 3 else bands
-
-
-def _palette_lab(colours) -> np.ndarray:
-    pal = np.asarray(list(colours or []), np.float32).reshape(-1, 3)
-    return _lab(pal.reshape(-1, 1, 3)).reshape(-1, 3) if len(pal) else np.zeros((0, 3), np.float32)
-
-
-def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush, rng):
-    """Grow all strokes of a layer together, one segment of one radius at a time; a stroke
-    stops where ``guide`` (the photo seen sharper) no longer matches its colour — the more
-    tolerantly the more lost the edge there —, at a found edge, or where the value plan's
-    band (dark, middle, light: ``bands``) changes: light and shadow do not borrow values.
-    Returns the paths, their node counts and which strokes grew at all (the others are dabs)."""
-    h, w = orient.shape
-    n = xs.size
-    ix, iy = xs.astype(int), ys.astype(int)
-    segs = 1 + np.round(ann["stroke_length"][iy, ix] * (b.segments - 1)).astype(int)
-    paths = np.zeros((n, b.segments + 1, 2), np.float32)
-    paths[:, 0, 0], paths[:, 0, 1] = xs, ys
-    start = target[iy, ix]
-    theta = orient[iy, ix].astype(np.float64)
-    across = rng.random(n) < ann["opposing_strokes"][iy, ix]
-    theta = theta + across * (np.pi / 2 + rng.normal(0, b.opposing_jitter, n))
-    sign = np.where(rng.random(n) < 0.5, -1.0, 1.0)
-    d = np.stack([np.cos(theta), np.sin(theta)], axis=1) * sign[:, None]
-    alive = np.ones(n, bool)
-    count = np.ones(n, int)
-    p = paths[:, 0].astype(np.float64)
-    for k in range(1, b.segments + 1):
-        q = p + d * r
-        inside = (q[:, 0] >= 0) & (q[:, 0] <= w - 1) & (q[:, 1] >= 0) & (q[:, 1] <= h - 1)
-        qi = np.clip(q, 0, [w - 1, h - 1]).astype(int)
-        hard = hardness[qi[:, 1], qi[:, 0]]
-        tolerance = b.stop_delta_e + b.lost_reach * (1 - hard)
-        colour_ok = np.linalg.norm(guide[qi[:, 1], qi[:, 0]] - start, axis=1) < tolerance
-        found = (hard > b.found_hardness) & (edge[qi[:, 1], qi[:, 0]] > b.found_strength)
-        same_band = bands[qi[:, 1], qi[:, 0]] == bands[iy, ix]
-        go = alive & inside & colour_ok & same_band & ~found & (k <= segs)
-        paths[go, k] = q[go]
-        count[go] += 1
-        alive = go
-        if not alive.any():
-            break
-        th = orient[qi[:, 1], qi[:, 0]].astype(np.float64) + across * np.pi / 2
-        nd = np.stack([np.cos(th), np.sin(th)], axis=1)
-        flip = (nd * d).sum(axis=1) < 0
-        nd[flip] *= -1
-        m = b.curvature_memory
-        d = np.where(alive[:, None], m * d + (1 - m) * nd, d)  # curves gently: some memory of the direction
-        d /= np.linalg.norm(d, axis=1, keepdims=True)
-        p = np.where(alive[:, None], q, p)
-    grew = count > 1
-    for k in np.flatnonzero(~grew):  # a dab: give it a short second node along its direction
-        paths[k, 1] = paths[k, 0] + (d[k] * r * b.dab).astype(np.float32)
-        count[k] = 2
-    return paths, count, grew
-
-
-def rules_at(drivers, y, x) -> list[str]:
-    out = []
-    for _, (index, ids) in drivers.items():
-        i = int(index[y, x])
-        if i >= 0 and ids[i] not in out:
-            out.append(ids[i])
-    return out
 
 
 def _highlights(rgb, ann, b: Brush, long, first_id, drivers, rng, broad) -> list[Stroke]:

@@ -19,7 +19,7 @@ import skia
 
 from .geometry import marks
 from .model import StrokeList
-from .surface import BODY, relief
+from .surface import relief
 
 CONIC = 0.7071067811865476  # the weight of a conic that is a quarter circle
 
@@ -115,8 +115,9 @@ def _as_height(m, paint: dict):
     is in the ridges, not in a melted outline), its streaks ridges as high as its bristle
     marks show (a calm passage is smooth)."""
     full = max(paint.get("bristle_opacity", 0.0) * m.opacity, 1e-6)
-    return replace(m, colour=(BODY,) * 3, opacity=1.0, blur=0.0, fade=None,
-                   streaks=[(cmd, width, (BODY + paint["ridge"],) * 3, min(1.0, alpha / full) ** 2) for cmd, width, _, alpha in m.streaks])
+    body = paint["body"]
+    return replace(m, colour=(body,) * 3, opacity=1.0, blur=0.0, fade=None,
+                   streaks=[(cmd, width, (body + paint["ridge"],) * 3, min(1.0, alpha / full) ** 2) for cmd, width, _, alpha in m.streaks])
 
 
 def frames(strokes: StrokeList, long_side: int, count: int = 30):

@@ -38,28 +38,27 @@ def stroke_stats(strokes: StrokeList, percepts: dict[str, np.ndarray]) -> list[d
     plane = skin & (np.asarray(feature) < PLANE_BELOW) if feature is not None else None
     plane_area = max(int(plane.sum()), 1) if plane is not None else 1
     scale = max(h, w)          # the percepts' own size (the stroke list may be another's)
-    per = {}
-    for s in strokes.strokes:
+    layer, length, width, on_skin, on_plane, crossing = (np.zeros(len(strokes.strokes), t) for t in
+                                                         (int, float, float, bool, bool, bool))
+    for k, s in enumerate(strokes.strokes):
         pts = s.nodes * scale
         path = np.clip(resample(pts, SAMPLES)[0].astype(int), 0, [w - 1, h - 1])
-        masses = np.unique(gross[path[:, 1], path[:, 0]])
         x0, y0 = path[0]
-        per.setdefault(s.layer, []).append((float(arc_lengths(pts)[-1]), float(np.median(s.widths)) * scale,
-                                            bool(skin[y0, x0]), len(masses) > 1,
-                                            plane is not None and bool(plane[y0, x0])))
+        layer[k], length[k], width[k] = s.layer, arc_lengths(pts)[-1], np.median(s.widths) * scale
+        on_skin[k], on_plane[k] = skin[y0, x0], plane is not None and plane[y0, x0]
+        crossing[k] = len(np.unique(gross[path[:, 1], path[:, 0]])) > 1
     rows = []
-    for layer in [*sorted(per), None]:
-        items = [it for k in sorted(per) if layer is None or k == layer for it in per[k]]
-        if not items:
+    for one in [*np.unique(layer).tolist(), None]:
+        sel = layer == one if one is not None else np.ones(len(layer), bool)
+        if not sel.any():
             continue
-        lengths = np.array([i[0] for i in items])
-        rows.append({"layer": layer, "strokes": len(items), "length_median": round(float(np.median(lengths)), 1),
-                     "length_p90": round(float(np.percentile(lengths, 90)), 1),
-                     "width_median": round(float(np.median([i[1] for i in items])), 1),
-                     "skin_density": round(PER_AREA * sum(i[2] for i in items) / skin_area, 2),
-                     "plane_density": (round(PER_AREA * sum(i[4] for i in items) / plane_area, 2)
+        rows.append({"layer": one, "strokes": int(sel.sum()), "length_median": round(float(np.median(length[sel])), 1),
+                     "length_p90": round(float(np.percentile(length[sel], 90)), 1),
+                     "width_median": round(float(np.median(width[sel])), 1),
+                     "skin_density": round(PER_AREA * int(on_skin[sel].sum()) / skin_area, 2),
+                     "plane_density": (round(PER_AREA * int(on_plane[sel].sum()) / plane_area, 2)
                                        if plane is not None else None),
-                     "crossing": round(float(np.mean([i[3] for i in items])), 3)})
+                     "crossing": round(float(crossing[sel].mean()), 3)})
     return rows
 
 

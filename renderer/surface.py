@@ -14,7 +14,6 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-BODY = 0.55  # a stroke body's grey in the height map: one layer of paint (its ridges stand texture.ridge higher)
 MIN_ROUND_PX = 0.6  # the ridges' rounding is at least this many output pixels (sharper aliases)
 
 
@@ -47,7 +46,7 @@ def relief(colour: np.ndarray, height: np.ndarray, paint: dict, long_side: int) 
         across = np.sin(2 * np.pi * np.arange(w, dtype=np.float32) / period)
         down = np.sin(2 * np.pi * np.arange(h, dtype=np.float32) / period)
         weave = 0.5 * (down[:, None] * across[None, :] + 1)
-        thin = (1 - np.clip(height / BODY, 0, 1)) ** 2
+        thin = (1 - np.clip(height / paint["body"], 0, 1)) ** 2
         shade += canvas * _shade((paint["weave_depth"] * weave).astype(np.float32), long_side, angle,
                                  paint["relief_gain"], rounding) * thin
     rgb = colour[..., :3].astype(np.float32) / 255

@@ -12,7 +12,7 @@ from kbpaint.engine.perception import face_mesh, planes
 from kbpaint.engine.perception.analysis import Options, analyze
 from kbpaint.engine.perception.face import Face
 from kbpaint.engine.perception.photo import Photo, read_photo
-from kbpaint.renderer.planner import along_planes
+from kbpaint.renderer.tracing import along_planes
 
 from conftest import SHARED_PHOTOS
 from face_masks import measure, specs

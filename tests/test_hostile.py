@@ -36,7 +36,7 @@ def _strokes(**change) -> str:
                      "bristle_width": 0.12, "dry_from": 0.4, "impasto": 0.5, "light_angle": 135, "canvas": 0.3,
                      "weave": 0.004, "bristle_thinnest": 0.4, "ridge": 0.12, "relief_gain": 25, "weave_depth": 0.3,
                      "relief_light": 0.35, "relief_shadow": 0.45, "ridge_round": 1, "flat_end": 0.7,
-                     "filbert_end": 0.7}, "meta": {}, "strokes": [one]}
+                     "filbert_end": 0.7, "body": 0.55, "streaks_from": 3}, "meta": {}, "strokes": [one]}
     for key, value in change.items():
         if key in one:
             one[key] = value

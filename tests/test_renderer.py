@@ -129,7 +129,7 @@ def test_timelapse_and_xml(tmp_path):
 
 
 def test_palette_colour_keeps_the_value_and_pulls_the_hue():
-    from kbpaint.renderer.planner import palette_colour
+    from kbpaint.renderer.colours import palette_colour
 
     choices = np.array([[50.0, 40.0, 10.0], [52.0, -20.0, -20.0], [90.0, 0.0, 0.0]])
     lab = np.array([55.0, 30.0, 20.0])

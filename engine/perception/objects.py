@@ -142,24 +142,27 @@ def _skin(rgb8: np.ndarray, face: Face | None, greyscale: bool) -> tuple[np.ndar
         cr, cb = ycc[..., 1], ycc[..., 2]
         return (cr > 135) & (cr < 180) & (cb > 85) & (cb < 135), None
     x, y, fw, fh = face.box
-    core = ycc[y + int(0.45 * fh):y + int(0.7 * fh), x + int(0.3 * fw):x + int(0.7 * fw)].reshape(-1, 3)
+    middle = (slice(y + int(0.45 * fh), y + int(0.7 * fh)), slice(x + int(0.3 * fw), x + int(0.7 * fw)))
+    core = ycc[middle].reshape(-1, 3)
     if greyscale:  # no colour: skin is the face's own range of values, near the face
         lo, hi = np.percentile(core[:, 0], [5, 95])
         return _face_ellipse((h, w), face, 1.6) & (ycc[..., 0] >= lo - 10) & (ycc[..., 0] <= hi + 10), None
     lab = cv2.cvtColor(rgb8, cv2.COLOR_RGB2Lab).astype(np.float32)
     ab = lab[..., 1:] - 128
-    core_ab = ab[y + int(0.45 * fh):y + int(0.7 * fh), x + int(0.3 * fw):x + int(0.7 * fw)].reshape(-1, 2)
+    core_ab = ab[middle].reshape(-1, 2)
     chroma = np.hypot(core_ab[:, 0], core_ab[:, 1])
     # the skin proper of the core: its coloured pixels, not the glasses, shadows and highlights in it
     proper = chroma >= 0.5 * np.median(chroma)
-    feats = core[proper, 1:] if proper.sum() >= 16 else core[:, 1:]
+    if proper.sum() < 16:
+        proper[:] = True
+    feats = core[proper, 1:]
     mean = feats.mean(axis=0)
     cov = np.cov(feats.T) + np.eye(2) * 2.0
     inv = np.linalg.inv(cov)
     d = ycc[..., 1:] - mean
     maha = np.einsum("...i,ij,...j->...", d, inv, d)
     # skin is warm: on the side of the skin's own hue, never a grey (a cool sweater, a hat's felt)
-    hue = np.median(core_ab[proper] if proper.sum() >= 16 else core_ab, axis=0)
+    hue = np.median(core_ab[proper], axis=0)
     strength = float(np.hypot(*hue))
     # seen a little blurred: a dark pixel's hue is noise, its neighbourhood's is not
     warmth = cv2.GaussianBlur(ab, (0, 0), max(1.0, 0.004 * max(h, w))) @ (hue / max(strength, 1e-6))

@@ -1,0 +1,99 @@
+"""A stroke's colour: the photo seen at the brush's size, adjusted by the annotations
+(:func:`target_colours`), what a receding background merges into (:func:`broad_colours`), a
+palette's pull (:func:`palette_colour`) and the greying that keeps a colour inside sRGB
+(:func:`in_gamut`). Pure functions of arrays and the brush's parameters (:mod:`.brush`),
+shared by the layers (:mod:`.planner`) and the drawing (:mod:`.drawing`).
+"""
+from __future__ import annotations
+
+from typing import Mapping
+
+import cv2
+import numpy as np
+
+from kbpaint.engine.colour import WARM_AXIS
+
+from .brush import Brush
+
+
+def to_lab(rgb):
+    """CIELAB of float sRGB."""
+    return cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
+
+
+def in_gamut(lab: np.ndarray) -> tuple[float, float, float]:
+    """The sRGB colour of CIELAB ``lab`` with its value and hue kept: a colour outside sRGB
+    (a dark, vivid orange, say) loses chroma until it fits, the way a painter greys a
+    colour to darken it, rather than having its channels clipped, which would change its value."""
+    lab = np.asarray(lab, np.float32).reshape(1, 1, 3)
+    lo, hi = 0.0, 1.0
+    full = cv2.cvtColor(lab, cv2.COLOR_Lab2RGB)
+    if full.min() >= 0 and full.max() <= 1:
+        return tuple(float(c) for c in full.ravel())
+    for _ in range(12):  # bisection on the chroma's share
+        mid = (lo + hi) / 2
+        rgb = cv2.cvtColor(lab * np.array([1, mid, mid], np.float32), cv2.COLOR_Lab2RGB)
+        lo, hi = (mid, hi) if rgb.min() >= -1e-4 and rgb.max() <= 1 + 1e-4 else (lo, mid)
+    rgb = cv2.cvtColor(lab * np.array([1, lo, lo], np.float32), cv2.COLOR_Lab2RGB)
+    return tuple(float(c) for c in np.clip(rgb, 0, 1).ravel())
+
+
+def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float, b: Brush,
+                   borrow: np.ndarray | None, broad: np.ndarray) -> np.ndarray:
+    """The colours to paint at one brush size: the photo seen at that size, adjusted by the annotations.
+
+    Value: ``painted_value`` seen at that size. Chroma: times ``chroma_scale``, raised
+    in the core by ``core_emphasis`` (``colour.core_chroma``), at most ``colour.most_chroma``
+    times the photo's; hue pushed along the
+    warm-cool axis by ``temperature`` (``colour.temperature_shift``). ``borrowed_colour``
+    moves a* and b* towards ``borrow`` (the clothing's colour, else the background's) by
+    ``colour.borrowing``: shadows on planes turning down. ``background_treatment`` then
+    moves the hue and chroma towards ``broad`` (:func:`broad_colours`) by
+    ``background.merge``: the background recedes, in the value the plan gave it.
+    """
+    s = max(0.5, sigma)
+    lab = to_lab(cv2.GaussianBlur(rgb, (0, 0), s))
+    lab[..., 0] = cv2.GaussianBlur(np.ascontiguousarray(ann["painted_value"], np.float32), (0, 0), s) * 100
+    chroma = np.minimum(np.asarray(ann["chroma_scale"]) * (1 + b.core_chroma * np.asarray(ann["core_emphasis"])),
+                        b.most_chroma)
+    ab = lab[..., 1:] * chroma[..., None]
+    ab += b.temperature_shift * np.asarray(ann["temperature"])[..., None] * WARM_AXIS
+    if borrow is not None:
+        t = b.borrowing * np.asarray(ann["borrowed_colour"], np.float32)[..., None]
+        ab = (1 - t) * ab + t * borrow
+    lab[..., 1:] = ab
+    t = b.merge * np.asarray(ann["background_treatment"], np.float32)[..., None]
+    lab[..., 1:] = (1 - t) * lab[..., 1:] + t * broad
+    return lab
+
+
+def broad_colours(rgb: np.ndarray, b: Brush) -> np.ndarray:
+    """The hue and chroma (CIELAB a*, b*) of the photo seen at ``background.merge_sees`` radii of
+    the largest brush, the chroma reduced to ``background.broad_chroma``: what a receding background merges into. Its
+    value stays the plan's: the background greys and simplifies, the one dominant value holds."""
+    s = max(0.5, b.radius(0, max(rgb.shape[:2])) * b.merge_sees)
+    return to_lab(cv2.GaussianBlur(rgb, (0, 0), s))[..., 1:] * b.broad_chroma
+
+
+def palette_colour(lab: np.ndarray, choices: np.ndarray, pull: float, window: float,
+                   reach: float) -> tuple[np.ndarray, int]:
+    """A stroke's colour from a palette, value first: among the palette colours within
+    ``window`` L* of the wanted value (else all), the one nearest in hue and chroma; the
+    stroke keeps its value and moves towards that colour's a*, b* by ``pull`` times
+    exp(-(distance / reach)^2), so that a palette colour far from what the photo shows (a
+    purple for a grey) barely pulls. Returns the colour and its index."""
+    if len(choices) == 0:
+        return lab, -1
+    near = np.abs(choices[:, 0] - lab[0]) <= window
+    pool = np.flatnonzero(near) if near.any() else np.arange(len(choices))
+    dist = np.linalg.norm(choices[pool, 1:] - lab[1:], axis=1)
+    k = int(pool[np.argmin(dist)])
+    w = pull * float(np.exp(-(dist.min() / reach) ** 2))
+    out = lab.copy()
+    out[1:] = (1 - w) * lab[1:] + w * choices[k, 1:]
+    return out, k
+
+
+def palette_lab(colours) -> np.ndarray:
+    pal = np.asarray(list(colours or []), np.float32).reshape(-1, 3)
+    return to_lab(pal.reshape(-1, 1, 3)).reshape(-1, 3) if len(pal) else np.zeros((0, 3), np.float32)

@@ -1,0 +1,79 @@
+"""How a stroke grows: its direction (the facial planes' or the image structure's,
+:func:`along_planes`), its path segment by segment until its colour, a found edge or its
+value band stops it (:func:`trace`), and the rules that drove it (:func:`rules_at`). Shared
+by the layers (:mod:`.planner`) and the drawing (:mod:`.drawing`).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .brush import Brush
+
+
+def along_planes(orientation: np.ndarray, plane_orientation: np.ndarray, weight: np.ndarray) -> np.ndarray:
+    """Stroke directions: the facial planes' where ``weight`` is 1, the image structure's
+    where it is 0, blended between as axial directions (angles doubled)."""
+    w = np.clip(np.asarray(weight, np.float32), 0, 1)
+    c = (1 - w) * np.cos(2 * orientation) + w * np.cos(2 * plane_orientation)
+    s = (1 - w) * np.sin(2 * orientation) + w * np.sin(2 * plane_orientation)
+    return (0.5 * np.arctan2(s, c)).astype(np.float32)
+
+
+def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush, rng):
+    """Grow all strokes of a layer together, one segment of one radius at a time; a stroke
+    stops where ``guide`` (the photo seen sharper) no longer matches its colour — the more
+    tolerantly the more lost the edge there —, at a found edge, or where the value plan's
+    band (dark, middle, light: ``bands``) changes: light and shadow do not borrow values.
+    Returns the paths, their node counts and which strokes grew at all (the others are dabs)."""
+    h, w = orient.shape
+    n = xs.size
+    ix, iy = xs.astype(int), ys.astype(int)
+    segs = 1 + np.round(ann["stroke_length"][iy, ix] * (b.segments - 1)).astype(int)
+    paths = np.zeros((n, b.segments + 1, 2), np.float32)
+    paths[:, 0, 0], paths[:, 0, 1] = xs, ys
+    start = target[iy, ix]
+    theta = orient[iy, ix].astype(np.float64)
+    across = rng.random(n) < ann["opposing_strokes"][iy, ix]
+    theta = theta + across * (np.pi / 2 + rng.normal(0, b.opposing_jitter, n))
+    sign = np.where(rng.random(n) < 0.5, -1.0, 1.0)
+    d = np.stack([np.cos(theta), np.sin(theta)], axis=1) * sign[:, None]
+    alive = np.ones(n, bool)
+    count = np.ones(n, int)
+    p = paths[:, 0].astype(np.float64)
+    for k in range(1, b.segments + 1):
+        q = p + d * r
+        inside = (q[:, 0] >= 0) & (q[:, 0] <= w - 1) & (q[:, 1] >= 0) & (q[:, 1] <= h - 1)
+        qi = np.clip(q, 0, [w - 1, h - 1]).astype(int)
+        hard = hardness[qi[:, 1], qi[:, 0]]
+        tolerance = b.stop_delta_e + b.lost_reach * (1 - hard)
+        colour_ok = np.linalg.norm(guide[qi[:, 1], qi[:, 0]] - start, axis=1) < tolerance
+        found = (hard > b.found_hardness) & (edge[qi[:, 1], qi[:, 0]] > b.found_strength)
+        same_band = bands[qi[:, 1], qi[:, 0]] == bands[iy, ix]
+        go = alive & inside & colour_ok & same_band & ~found & (k <= segs)
+        paths[go, k] = q[go]
+        count[go] += 1
+        alive = go
+        if not alive.any():
+            break
+        th = orient[qi[:, 1], qi[:, 0]].astype(np.float64) + across * np.pi / 2
+        nd = np.stack([np.cos(th), np.sin(th)], axis=1)
+        flip = (nd * d).sum(axis=1) < 0
+        nd[flip] *= -1
+        m = b.curvature_memory
+        d = np.where(alive[:, None], m * d + (1 - m) * nd, d)  # curves gently: some memory of the direction
+        d /= np.linalg.norm(d, axis=1, keepdims=True)
+        p = np.where(alive[:, None], q, p)
+    grew = count > 1
+    for k in np.flatnonzero(~grew):  # a dab: give it a short second node along its direction
+        paths[k, 1] = paths[k, 0] + (d[k] * r * b.dab).astype(np.float32)
+        count[k] = 2
+    return paths, count, grew
+
+
+def rules_at(drivers, y, x) -> list[str]:
+    out = []
+    for _, (index, ids) in drivers.items():
+        i = int(index[y, x])
+        if i >= 0 and ids[i] not in out:
+            out.append(ids[i])
+    return out
