@@ -7,7 +7,6 @@ import pytest
 from skimage import data
 
 from kbpaint.cli.main import main
-from kbpaint.engine import KbpaintError
 from kbpaint.engine.perception import face_mesh, planes
 from kbpaint.engine.perception.analysis import Options, analyze
 from kbpaint.engine.perception.face import Face

@@ -17,7 +17,7 @@ from .kernel import SampledCentroids
 from .operators import AND, HEDGES, OR
 from .membership import MEMBERSHIP
 from .model import Knowledge, Rule, Variable
-from .rule_text import And, Expr, Is, Not, Or, names_in
+from .rule_text import And, Expr, Is, Not, names_in
 
 
 @dataclass
