@@ -150,6 +150,7 @@ def paint(photo, *, knowledge: Any = None, extend: Sequence = (), style: str | N
     from kbpaint.engine.perception.analysis import Analysis
 
     kb = knowledge_base(knowledge, extend=extend, style=style, set=set)
+    kb.warm_up()  # the inference's compiled code loads while the photo is perceived
     if isinstance(photo, Analysis):
         analysis = photo
     else:

@@ -49,6 +49,7 @@ def annotations_for(args):
     if args.percepts:
         refuse_photo_options(args, SAVED)
     kb = load_kb(args)
+    kb.warm_up()  # the inference's compiled code loads while the photo is perceived
     analysis = (Analysis.load(stage_file(args.percepts, "percepts.npz")) if args.percepts
                 else perceive(args, kb.parameters, workers(args)))
     annotations = annotate(analysis, kb.infer(analysis.percepts, workers=workers(args)), style=args.style)

@@ -10,11 +10,16 @@ The numbers are the numpy path's to rounding (summed in another order; a test ho
 two within 1e-12) and do not depend on the block or chunk a sample falls in. A maximum
 is written ``(c > z) * c + (c <= z) * z``, exact for finite numbers, because that form
 lets the compiler use vector instructions.
+
+Numba and the kernel's cached machine code take about 0.4 s to load, so they are loaded
+on first use (:func:`kernel`), or beforehand in a background thread (:func:`warm_up`)
+while the caller prepares the inputs.
 """
 from __future__ import annotations
 
+import threading
+
 import numpy as np
-from numba import njit
 
 #: Codes of the implication and aggregation operators, as the kernel reads them.
 IMPLICATION = {"min": 0, "product": 1}
@@ -23,8 +28,7 @@ AGGREGATION = {"max": 0, "sum": 1, "probor": 2}
 BLOCK = 64
 
 
-@njit(cache=True, nogil=True, error_model="numpy", fastmath={"nnan", "ninf", "nsz"})
-def sampled_centroids(acts, entry_output, entry_shape, entry_imp, shared, shared_points, shared_start, tables,
+def _sampled_centroids(acts, entry_output, entry_shape, entry_imp, shared, shared_points, shared_start, tables,
                       lo, hi, x, aggregation, defaults, out, fired):  # pragma: no cover - compiled
     """``acts`` (E, n): the activation of each entry (a contribution, or several merged);
     entry ``e`` implies shape ``entry_shape[e]`` (a row of ``tables``, non-zero on
@@ -117,6 +121,38 @@ def sampled_centroids(acts, entry_output, entry_shape, entry_imp, shared, shared
     return out
 
 
+_compiled = None
+_lock = threading.Lock()
+_loading: threading.Thread | None = None
+
+
+def kernel():
+    """The compiled :func:`_sampled_centroids`, its machine code loaded from numba's cache
+    (or compiled) in this process on first call; later calls, and calls from other
+    threads while it loads, wait for it and return the same function."""
+    global _compiled
+    with _lock:
+        if _compiled is None:
+            from numba import njit
+
+            k = njit(cache=True, nogil=True, error_model="numpy", fastmath={"nnan", "ninf", "nsz"})(_sampled_centroids)
+            i1, f1 = np.zeros(1, np.int64), np.zeros(1)
+            k(np.zeros((0, 1)), i1[:0], i1[:0], i1[:0], np.zeros((0, 1), np.bool_), i1[:0], np.zeros(2, np.int64),
+              np.zeros((1, 1)), i1, i1, np.zeros((1, 1)), i1, f1, np.zeros((1, 1)), i1.copy())
+            _compiled = k
+    return _compiled
+
+
+def warm_up() -> None:
+    """Start loading :func:`kernel` in a background thread, once; the caller goes on (with
+    work that mostly runs outside the interpreter, such as OpenCV calls)."""
+    global _loading
+    with _lock:
+        if _compiled is None and _loading is None:
+            _loading = threading.Thread(target=kernel, name="kbpaint-kernel", daemon=True)
+            _loading.start()
+
+
 class SampledCentroids:
     """The tables of every output defuzzified by ``sampled_centroid``, laid out for the kernel."""
 
@@ -143,10 +179,7 @@ class SampledCentroids:
     def load() -> None:
         """Load (or compile) the kernel's machine code in this process, e.g. before forking
         workers, which would otherwise each load it again."""
-        i1, f1 = np.zeros(1, np.int64), np.zeros(1)
-        sampled_centroids(np.zeros((0, 1)), i1[:0], i1[:0], i1[:0], np.zeros((0, 1), np.bool_), i1[:0],
-                          np.zeros(2, np.int64), np.zeros((1, 1)), i1, i1, np.zeros((1, 1)), i1, f1,
-                          np.zeros((1, 1)), i1.copy())
+        kernel()
 
     def __call__(self, entries: list[list[tuple[np.ndarray, int, str]]], n: int):
         """``entries[o]``: the (activation, shape, implication) entries of output ``o``.
@@ -166,7 +199,7 @@ class SampledCentroids:
         shared_points = np.concatenate(points + [np.zeros(0, np.int64)]).astype(np.int64)
         out = np.empty((len(self.plans), n))
         fired = np.zeros(len(self.plans), np.int64)
-        sampled_centroids(acts, entry_output, entry_shape, np.array([IMPLICATION[f[3]] for f in flat], np.int64),
-                          shared, shared_points, shared_start, self.tables, self.lo, self.hi, self.x,
-                          self.aggregation, self.defaults, out, fired)
+        kernel()(acts, entry_output, entry_shape, np.array([IMPLICATION[f[3]] for f in flat], np.int64),
+                 shared, shared_points, shared_start, self.tables, self.lo, self.hi, self.x,
+                 self.aggregation, self.defaults, out, fired)
         return dict(zip(self.names, out)), dict(zip(self.names, fired.tolist()))

@@ -22,6 +22,7 @@ import numpy as np
 from ..errors import KbpaintError, Problem, ProblemLog
 from .compiled import Compiled
 from .defuzzify import defuzzify, reduce_contributions
+from .kernel import warm_up
 from .loader import Reader
 from .model import Knowledge, Rule, Variable
 from .resolve import never_firing, resolve
@@ -171,6 +172,12 @@ class KnowledgeBase:
     def parameters(self) -> dict[str, float]:
         return dict(self.knowledge.values)
 
+    def warm_up(self) -> None:
+        """Start loading the compiled defuzzifier in the background (:func:`.kernel.warm_up`),
+        so that it is ready when :meth:`infer` is first called after other work."""
+        if self.compiled.sampled.plans:
+            warm_up()
+
     def infer(self, percepts: Mapping[str, np.ndarray], *, workers: int | None = None) -> "Inference":
         """Evaluate every output on arrays of percepts (any shape, all the same).
 
@@ -184,6 +191,7 @@ class KnowledgeBase:
         n = int(np.prod(shape)) if shape else 1
         outputs = {name: np.empty(n) for name in self.compiled.outputs}
         unfired = {name: 0 for name in self.compiled.outputs}
+        dominant = {name: np.empty(n, np.int16) for name, plan in self.compiled.outputs.items() if plan.contributions}
         chunk = self.chunk_size()
         starts = list(range(0, n, chunk))
 
@@ -193,39 +201,42 @@ class KnowledgeBase:
 
         workers = workers or min(os.cpu_count() or 1, max(len(starts), 1))
         if workers > 1 and n >= FORK_FROM and _can_fork():
-            self._forked(run, starts, workers, outputs, unfired)
+            self._forked(run, starts, workers, outputs, unfired, dominant)
         elif workers > 1 and len(starts) > 1:
             with ThreadPoolExecutor(workers) as pool:
                 results = pool.map(run, starts)
-                self._collect(results, outputs, unfired)
+                self._collect(results, outputs, unfired, dominant)
         else:
-            self._collect(map(run, starts), outputs, unfired)
-        return Inference(self, {k: v.reshape(shape) for k, v in outputs.items()}, x, shape, reports, unfired)
+            self._collect(map(run, starts), outputs, unfired, dominant)
+        return Inference(self, {k: v.reshape(shape) for k, v in outputs.items()}, x, shape, reports, unfired, dominant)
 
-    def _forked(self, run, starts, workers, outputs, unfired):
+    def _forked(self, run, starts, workers, outputs, unfired, dominant):
         """Chunks shared out among forked processes that write into shared memory.
 
         Numpy's many short operations keep threads waiting on the interpreter; processes
-        do not. The children inherit the inputs (copy-on-write) and write each output
-        into one shared array; a chunk's result does not depend on which process ran it.
+        do not. The children inherit the inputs (copy-on-write) and write each output, and
+        its dominant rules, into shared arrays; a chunk's result does not depend on which
+        process ran it.
         """
         import multiprocessing as mp
         from multiprocessing import shared_memory
 
         if self.compiled.sampled.plans:
             self.compiled.sampled.load()
-        names = list(outputs)
+        names, ruled = list(outputs), list(dominant)
         n = next(iter(outputs.values())).size if outputs else 0
-        shm = shared_memory.SharedMemory(create=True, size=max(8, 8 * n * len(names)))
+        shm = shared_memory.SharedMemory(create=True, size=max(8, 8 * n * len(names) + 2 * n * len(ruled)))
         try:
             shared = np.ndarray((len(names), n), np.float64, buffer=shm.buf)
+            shared_dominant = np.ndarray((len(ruled), n), np.int16, buffer=shm.buf, offset=8 * n * len(names))
             ctx = mp.get_context("fork")
             queue = ctx.Queue()
 
             def work(mine):
                 try:
                     counts = dict.fromkeys(names, 0)
-                    self._collect(map(run, mine), {name: shared[k] for k, name in enumerate(names)}, counts)
+                    self._collect(map(run, mine), {name: shared[k] for k, name in enumerate(names)}, counts,
+                                  {name: shared_dominant[k] for k, name in enumerate(ruled)})
                     queue.put(("ok", counts))
                 except BaseException as exc:  # reported to the parent, which raises it
                     queue.put(("error", f"{type(exc).__name__}: {exc}"))
@@ -249,16 +260,20 @@ class KnowledgeBase:
             for k, name in enumerate(names):
                 outputs[name][:] = shared[k]
                 unfired[name] += sum(counts[name] for _, counts in results)
+            for k, name in enumerate(ruled):
+                dominant[name][:] = shared_dominant[k]
         finally:
             shm.close()
             shm.unlink()
 
     @staticmethod
-    def _collect(results, outputs, unfired):
-        for sl, (vals, fired) in results:
+    def _collect(results, outputs, unfired, dominant):
+        for sl, (vals, fired, ruling) in results:
             for name, v in vals.items():
                 outputs[name][sl] = v
                 unfired[name] += (sl.stop - sl.start) - fired[name]
+            for name, index in ruling.items():
+                dominant[name][sl] = index
 
     def chunk_size(self) -> int:
         """Samples per chunk: the (R, n) aggregated sets of outputs outside the compiled kernel
@@ -299,7 +314,8 @@ class KnowledgeBase:
         return x, shape, reports
 
     def _chunk(self, x: dict[str, np.ndarray], n: int):
-        """Every output's values on one chunk, and how many of its samples some rule fired for."""
+        """Every output's values on one chunk, how many of its samples some rule fired for,
+        and which rule dominated each sample (:func:`dominant_rules`' indices)."""
         memo: dict = {}
         strengths = [self.compiled.strength(i, x, memo) for i in range(len(self.compiled.rules))]
         entries = {name: reduce_contributions(plan, [strengths[r] for r, _, _ in plan.contributions])
@@ -314,7 +330,8 @@ class KnowledgeBase:
             v, f = sampled([entries[name] for name in sampled.names], n)
             values.update(v)
             fired.update(f)
-        return values, fired
+        ruling = {name: d.index for name, d in dominant_rules(self.compiled, strengths.__getitem__).items()}
+        return values, fired, ruling
 
 
 @dataclass(frozen=True)
@@ -330,12 +347,17 @@ class DominantRules:
         return self.ids[i] if i >= 0 else None
 
 
+def _concluding(compiled: Compiled, name: str) -> list[int]:
+    """The rules that conclude output ``name``, by index, in the order their dominance is indexed."""
+    return list(dict.fromkeys(r for r, _, _ in compiled.outputs[name].contributions))
+
+
 def dominant_rules(compiled: Compiled, strength, names=None) -> dict[str, DominantRules]:
     """:class:`DominantRules` of each output in ``names`` (default: all), each rule's
     activation computed once by ``strength(rule_index)``, so the memory held is one
     activation and a best-so-far per output, not every rule's map."""
     names = list(compiled.outputs) if names is None else [n for n in names if n in compiled.outputs]
-    ids = {n: list(dict.fromkeys(r for r, _, _ in compiled.outputs[n].contributions)) for n in names}
+    ids = {n: _concluding(compiled, n) for n in names}
     best: dict[str, np.ndarray] = {}
     index: dict[str, np.ndarray] = {}
     for r in sorted({r for rules in ids.values() for r in rules}):
@@ -381,7 +403,8 @@ class Inference:
     ``outputs[name]`` is each output's crisp value per sample, in the percepts' shape;
     ``firing[rule_id]`` each rule's activation (condition strength times weight);
     ``inputs`` the clipped, flattened inputs; ``clipped`` what was clipped, per input;
-    ``unfired[name]`` how many samples took the output's default because no rule fired.
+    ``unfired[name]`` how many samples took the output's default because no rule fired;
+    ``dominant[name]`` which of its rules dominated each sample (:meth:`dominant_rules`).
     """
 
     knowledge_base: KnowledgeBase
@@ -390,6 +413,7 @@ class Inference:
     shape: tuple
     clipped: list[InputReport]
     unfired: dict[str, int]
+    dominant: dict[str, np.ndarray]
     firing: Firing = field(init=False)
 
     def __post_init__(self):
@@ -403,6 +427,7 @@ class Inference:
         """Per output (default: every output), which rule dominated it at each sample,
         as :class:`DominantRules` in the percepts' shape."""
         comp = self.knowledge_base.compiled
-        out = dominant_rules(comp, lambda r: comp.strength(r, self.inputs), names)
-        return {n: DominantRules(d.index.reshape(self.shape), d.ids) for n, d in out.items()}
+        names = list(comp.outputs) if names is None else names
+        return {n: DominantRules(self.dominant[n].reshape(self.shape), [comp.rules[r].id for r in _concluding(comp, n)])
+                for n in names if n in self.dominant}
 
