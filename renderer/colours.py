@@ -1,5 +1,5 @@
 """A stroke's colour: the photo seen at the brush's size, adjusted by the annotations
-(:func:`target_colours`), what a receding background merges into (:func:`broad_colours`), a
+(:class:`Targets`), what a receding background merges into (:func:`broad_colours`), a
 palette's pull (:func:`palette_colour`) and the greying that keeps a colour inside sRGB
 (:func:`in_gamut`). Pure functions of arrays and the brush's parameters (:mod:`.brush`),
 shared by the layers (:mod:`.planner`) and the drawing (:mod:`.drawing`).
@@ -38,9 +38,10 @@ def in_gamut(lab: np.ndarray) -> tuple[float, float, float]:
     return tuple(float(c) for c in np.clip(rgb, 0, 1).ravel())
 
 
-def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float, b: Brush,
-                   borrow: np.ndarray | None, broad: np.ndarray) -> np.ndarray:
-    """The colours to paint at one brush size: the photo seen at that size, adjusted by the annotations.
+class Targets:
+    """The colours to paint at any brush size (:meth:`at`): the photo seen at that size,
+    adjusted by the annotations, whose share of the work that does not depend on the size is
+    done once.
 
     Value: ``painted_value`` seen at that size. Chroma: times ``chroma_scale``, raised
     in the core by ``core_emphasis`` (``colour.core_chroma``), at most ``colour.most_chroma``
@@ -51,20 +52,32 @@ def target_colours(rgb: np.ndarray, ann: Mapping[str, np.ndarray], sigma: float,
     moves the hue and chroma towards ``broad`` (:func:`broad_colours`) by
     ``background.merge``: the background recedes, in the value the plan gave it.
     """
-    s = max(0.5, sigma)
-    lab = to_lab(cv2.GaussianBlur(rgb, (0, 0), s))
-    lab[..., 0] = cv2.GaussianBlur(np.ascontiguousarray(ann["painted_value"], np.float32), (0, 0), s) * 100
-    chroma = np.minimum(np.asarray(ann["chroma_scale"]) * (1 + b.core_chroma * np.asarray(ann["core_emphasis"])),
-                        b.most_chroma)
-    ab = lab[..., 1:] * chroma[..., None]
-    ab += b.temperature_shift * np.asarray(ann["temperature"])[..., None] * WARM_AXIS
-    if borrow is not None:
-        t = b.borrowing * np.asarray(ann["borrowed_colour"], np.float32)[..., None]
-        ab = (1 - t) * ab + t * borrow
-    lab[..., 1:] = ab
-    t = b.merge * np.asarray(ann["background_treatment"], np.float32)[..., None]
-    lab[..., 1:] = (1 - t) * lab[..., 1:] + t * broad
-    return lab
+
+    def __init__(self, rgb: np.ndarray, ann: Mapping[str, np.ndarray], b: Brush, borrow: np.ndarray | None,
+                 broad: np.ndarray):
+        self.rgb = rgb
+        self.value = np.ascontiguousarray(ann["painted_value"], np.float32)
+        self.chroma = np.minimum(np.asarray(ann["chroma_scale"]) * (1 + b.core_chroma * np.asarray(ann["core_emphasis"])),
+                                 b.most_chroma)[..., None]
+        self.shift = b.temperature_shift * np.asarray(ann["temperature"])[..., None] * WARM_AXIS
+        self.borrow = None
+        if borrow is not None:
+            t = b.borrowing * np.asarray(ann["borrowed_colour"], np.float32)[..., None]
+            self.borrow = (1 - t, t * borrow)
+        t = b.merge * np.asarray(ann["background_treatment"], np.float32)[..., None]
+        self.merge = (1 - t, t * broad)
+
+    def at(self, sigma: float) -> np.ndarray:
+        """CIELAB of the colours to paint with a brush that sees the photo blurred by ``sigma`` pixels."""
+        s = max(0.5, sigma)
+        lab = to_lab(cv2.GaussianBlur(self.rgb, (0, 0), s))
+        lab[..., 0] = cv2.GaussianBlur(self.value, (0, 0), s) * 100
+        ab = lab[..., 1:] * self.chroma
+        ab += self.shift
+        if self.borrow is not None:
+            ab = self.borrow[0] * ab + self.borrow[1]
+        lab[..., 1:] = self.merge[0] * ab + self.merge[1]
+        return lab
 
 
 def broad_colours(rgb: np.ndarray, b: Brush) -> np.ndarray:

@@ -5,7 +5,7 @@ lips, its corners) are drawn with small strokes along their contours, where the 
 of interest; elsewhere features stay suggested, KNOWLEDGE §6).
 
 A drawn stroke has the colour the layers would give a brush of its size
-(:func:`.colours.target_colours`: ``painted_value`` and the colour annotations seen at
+(:class:`.colours.Targets`: ``painted_value`` and the colour annotations seen at
 that size), not snapped to its band's step nor pulled to the palette: the lid's dark line,
 the white of the eye, the lip's shadow keep the shapes the photo gives them, in the
 painting's values. A stroke is only drawn where the painting so far still misses that
@@ -28,7 +28,7 @@ import numpy as np
 
 from .brush import Brush
 from .model import Stroke
-from .colours import in_gamut, target_colours
+from .colours import Targets, in_gamut
 from .tracing import rules_at, trace
 
 #: Field -> knowledge parameter.
@@ -81,7 +81,7 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
     ix, iy = xs.astype(int), ys.astype(int)
     inside = where[iy, ix] | lit[iy, ix]
     xs, ys, ix, iy = xs[inside], ys[inside], ix[inside], iy[inside]
-    lab = target_colours(rgb, ann, r * d.sees, b, None, broad)
+    lab = Targets(rgb, ann, b, None, broad).at(r * d.sees)
     painted_so_far = look()
     ph, pw = painted_so_far.shape[:2]
     py, px = np.minimum((iy * ph) // h, ph - 1), np.minimum((ix * pw) // w, pw - 1)

@@ -18,7 +18,7 @@ lifting off, it runs dry; on a found edge it stops, crisp, pressed. It starts wi
 at that brush size with the value of ``painted_value``, the chroma scaled by
 ``chroma_scale`` and raised in the core by ``core_emphasis``, the hue pushed along the
 warm-cool axis by ``temperature``, the background subdued by ``background_treatment``
-(see :func:`target_colours`); then, value first, its hue and chroma move towards the
+(see :class:`.colours.Targets`); then, value first, its hue and chroma move towards the
 nearest colour of its mass's palette (the plan's, decided before painting), the less the
 farther that colour is. Highlights come last, few and small.
 """
@@ -30,7 +30,7 @@ import numpy as np
 from kbpaint.engine.annotations import Annotations
 
 from .brush import Brush
-from .colours import broad_colours, in_gamut, palette_colour, palette_lab, target_colours, to_lab
+from .colours import Targets, broad_colours, in_gamut, palette_colour, palette_lab, to_lab
 from .drawing import Drawing, feature_strokes
 from .model import Stroke, StrokeList
 from .raster import Canvas
@@ -63,6 +63,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     orient = percepts["orientation"]
     borrow = None if annotations.borrow is None else np.asarray(annotations.borrow, np.float32)
     broad = broad_colours(rgb, b)
+    targets = Targets(rgb, ann, b, borrow, broad)
     if b.follow_planes and "plane_orientation" in percepts and "face_plane" in percepts:
         orient = along_planes(orient, percepts["plane_orientation"], percepts["face_plane"])
     edge = percepts["edge_strength"]
@@ -80,7 +81,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     view = Canvas(StrokeList(w, h, b.ground, [], paint=b.marks()), max(16, long // 2), texture=False)  # so far
     for layer in range(b.layers):
         r = b.radius(layer, long)
-        target = target_colours(rgb, ann, r * b.sees, b, borrow, broad)
+        target = targets.at(r * b.sees)
         # the value plan's masses, islands smaller than this brush merged: strokes stay in them and fit them
         bands = _masses(ann["painted_value"], cuts, r, b.mass_merge) if cuts else np.zeros(shape, np.uint8)
         reach = [np.minimum(cv2.distanceTransform((bands == k).astype(np.uint8), cv2.DIST_L2, 3), long) for k in range(3)]
@@ -118,7 +119,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             order = order[np.argsort(key, kind="stable")]
         xs, ys, laying = xs[order], ys[order], laying[order]
         # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
-        guide = target_colours(rgb, ann, r * b.stops_at, b, borrow, broad)
+        guide = targets.at(r * b.stops_at)
         paths, alive_len, grew = trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b, rng)
         for k in range(xs.size):
             if layer and not grew[k] and detail[int(ys[k]), int(xs[k])] < b.admits(b.layers - 1):
@@ -189,7 +190,7 @@ def _highlights(rgb, ann, b: Brush, long, first_id, drivers, rng, broad) -> list
     if len(xs) > b.highlight_count:  # sparse: the strongest few
         top = np.argsort(-hl[ys, xs], kind="stable")[:b.highlight_count]
         ys, xs = ys[top], xs[top]
-    target = target_colours(rgb, ann, b.highlight_sees, b, None, broad)
+    target = Targets(rgb, ann, b, None, broad).at(b.highlight_sees)
     out = []
     for y, x in zip(ys, xs):
         lab = target[y, x].copy()

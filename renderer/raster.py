@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+import cv2
 import numpy as np
 import skia
 
@@ -155,6 +156,13 @@ def _draw(c: skia.Canvas, m, paths=None) -> None:
         c.drawPath(path, streak)
 
 
+#: zlib level of the PNGs written: 3 takes a third of the time of Skia's default for about a tenth more bytes.
+PNG_COMPRESSION = 3
+
+
 def encode_png(rgba: np.ndarray) -> bytes:
-    img = skia.Image.fromarray(np.ascontiguousarray(rgba), colorType=skia.kRGBA_8888_ColorType)
-    return bytes(img.encodeToData(skia.kPNG, 100))
+    ok, data = cv2.imencode(".png", cv2.cvtColor(np.ascontiguousarray(rgba), cv2.COLOR_RGBA2BGRA),
+                            [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION])
+    if not ok:
+        raise ValueError("the painting could not be encoded as PNG")
+    return data.tobytes()
