@@ -57,6 +57,11 @@ parameters:
     range: [0, 4]
     unit: brush radii
     doc: Each layer sees the value plan's masses (dark, middle, light) with islands smaller than this many of its brush radii merged into their surroundings; its strokes stay inside those masses (§1, squint at the brush's size).
+  layers.cover:
+    default: 0.5
+    range: [0, 1]
+    unit: share of the ground covered
+    doc: A finer layer paints wherever the layers before covered less than this share of the ground (and the painting there differs from the photo), whatever the detail asks; the holes a broad brush leaves between masses are filled, the ground does not show through a face; 0 leaves them bare.
   layers.cut_in:
     default: 2
     range: [0, 7]
@@ -386,7 +391,7 @@ parameters:
     unit: share of the opacity
     doc: Opacity of a bristle streak, relative to its stroke's.
   texture.floor:
-    default: 0.25
+    default: 0.1
     range: [0, 1]
     unit: share of the bristle marks
     doc: A stroke's bristle marks show fully where detail is 1 and this share where detail is 0, so the shadows and the far passages stay quiet (§3, no texture in shadows; §6).

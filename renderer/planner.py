@@ -6,7 +6,8 @@ Layers go from a large brush to a small one. The first layer covers the canvas:
 background strokes first, then the figure's gross masses one by one, shadow to light;
 each finer layer adds strokes only where the ``detail`` annotation admits that brush
 size *and* the canvas painted so far (rendered at half size) differs from the photo seen
-at that brush size (Hertzmann's criterion). A stroke starts at a jittered grid point,
+at that brush size (Hertzmann's criterion), and wherever the layers before left the ground
+bare (``layers.cover``). A stroke starts at a jittered grid point,
 follows the facial planes on the face (``plane_orientation``, weighted by ``face_plane``)
 and the ``orientation`` of the image structure elsewhere (turned across it for a share
 of ``opposing_strokes``), grows up to a length set by ``stroke_length``, and stops where
@@ -78,7 +79,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     masses = gross if gross is not None else np.zeros(shape, np.float32)
 
     strokes: list[Stroke] = []
-    view = Canvas(StrokeList(w, h, b.ground, [], paint=b.marks()), max(16, long // 2), texture=False)  # so far
+    # the painting so far, on a transparent canvas: its alpha says how much of the ground is covered
+    view = Canvas(StrokeList(w, h, b.ground, [], paint=b.marks()), max(16, long // 2), texture=False, ground=False)
     for layer in range(b.layers):
         r = b.radius(layer, long)
         target = targets.at(r * b.sees)
@@ -94,21 +96,22 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         ys = (ys + rng.uniform(-b.jitter, b.jitter, ys.shape) * step).clip(0, h - 1).ravel()
         ix, iy = xs.astype(int), ys.astype(int)
         laying = np.zeros(xs.size, bool)  # strokes that lay in a mass rather than add detail
+        bare = np.zeros(xs.size, bool)    # strokes that cover ground the layers before left bare
         if layer == 0:
             keep = np.ones(xs.size, bool)
         else:
             view.add(strokes[view.count:])
-            canvas = view.image()[..., :3].astype(np.float32) / 255
-            painted = to_lab(canvas)
+            painted, cover = _looked(view, b.ground)
             py = np.minimum((iy * painted.shape[0]) // h, painted.shape[0] - 1)
             px = np.minimum((ix * painted.shape[1]) // w, painted.shape[1] - 1)
             differs = np.linalg.norm(target[iy, ix] - painted[py, px], axis=1) > b.repaint_delta_e
-            keep = (detail[iy, ix] >= b.admits(layer)) & differs
+            bare = (cover[py, px] < b.cover) & differs
+            keep = ((detail[iy, ix] >= b.admits(layer)) & differs) | bare
             if cuts and layer <= b.cut_in:  # a mass this brush can hold, still in another mass's value: lay it in
                 laying = ((np.digitize(painted[py, px, 0] / 100, cuts) != bands[iy, ix])
                           & (np.abs(painted[py, px, 0] - value[iy, ix]) > b.repaint_delta_e) & ~keep)
                 keep |= laying
-        xs, ys, laying = xs[keep], ys[keep], laying[keep]
+        xs, ys, laying, bare = xs[keep], ys[keep], laying[keep], bare[keep]
         if xs.size == 0:
             continue
         order = rng.permutation(xs.size)
@@ -117,12 +120,12 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             mass = masses[iy0, ix0].astype(int)
             key = (background[iy0, ix0] < 0.5).astype(int) * 3 + (mass if b.shadow_first else 2 - mass)
             order = order[np.argsort(key, kind="stable")]
-        xs, ys, laying = xs[order], ys[order], laying[order]
+        xs, ys, laying, bare = xs[order], ys[order], laying[order], bare[order]
         # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
         guide = targets.at(r * b.stops_at)
         paths, alive_len, grew = trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b, rng)
         for k in range(xs.size):
-            if layer and not grew[k] and detail[int(ys[k]), int(xs[k])] < b.admits(b.layers - 1):
+            if layer and not grew[k] and not bare[k] and detail[int(ys[k]), int(xs[k])] < b.admits(b.layers - 1):
                 continue  # a dab is a drawn accent (a catchlight, a nostril) or nothing: no confetti on the planes
             n = alive_len[k]
             pts = paths[k, :n]
@@ -164,12 +167,20 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             progress(layer, b.layers, xs.size)
     def look():  # the painting so far, CIELAB
         view.add(strokes[view.count:])
-        return to_lab(view.image()[..., :3].astype(np.float32) / 255)
+        return _looked(view, b.ground)[0]
 
     strokes += feature_strokes(rgb, ann, percepts, look, b, Drawing.from_parameters(annotations.parameters),
                                long, len(strokes), np.random.default_rng([seed, 1]), drivers, broad)  # its own draws
     strokes += _highlights(rgb, ann, b, long, len(strokes), drivers, rng, broad)
     return StrokeList(w, h, b.ground, strokes, {"seed": seed, "layers": b.layers}, paint=b.marks())
+
+
+def _looked(view: Canvas, ground) -> tuple[np.ndarray, np.ndarray]:
+    """The painting so far on ``view`` (a transparent canvas): CIELAB over the ``ground``,
+    and how much of the ground its paint covers (0..1)."""
+    rgba = view.image().astype(np.float32) / 255
+    cover = rgba[..., 3:]
+    return to_lab(rgba[..., :3] * cover + np.asarray(ground, np.float32) * (1 - cover)), cover[..., 0]
 
 
 def _masses(value: np.ndarray, cuts, r: float, merge: float) -> np.ndarray:

@@ -334,8 +334,8 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
-    """On the busy-background sitter the layers leave 2.1% of the lit skin > 15 L* darker than
-    the photo (at the brush's scale); the drawing brush restores it."""
+    """On the busy-background sitter the layers leave about 1% of the lit skin > 15 L* darker
+    than the photo (at the brush's scale); the drawing brush restores it."""
     a = kbpaint.analyze(SHARED_PHOTOS / "frontal-flat-daylight-busy-background.jpg")
 
     def checks(**values):
@@ -344,7 +344,7 @@ def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
 
     restored, left = checks(), checks(**{"features.restore_light": 100})
     darker = "respect for the sitter"
-    assert restored[darker].painting <= 0.005 < 0.015 <= left[darker].painting
+    assert restored[darker].painting <= 0.002 < 0.0075 <= left[darker].painting
     assert restored["skin tone kept"].painting <= left["skin tone kept"].painting + 0.1
 
 
@@ -420,3 +420,15 @@ def test_the_layers_use_flat_then_filbert_then_round_brushes(astronaut):
     for s in kbpaint.paint(astronaut).strokes.strokes:
         kinds.setdefault(s.layer, set()).add(s.brush)
     assert kinds[0] == {"flat"} and kinds[2] == {"filbert"} and "round" in kinds[4]
+
+
+def test_the_ground_does_not_show_through_holes_in_the_paint(astronaut):
+    """A broad brush narrowed to a small mass (an eye, a highlight) leaves holes; the finer
+    layers fill them (layers.cover). Measured on a pure green ground: the share of pixels
+    still more than half ground."""
+    def bare(**values):
+        green = {"canvas.ground_red": 0, "canvas.ground_green": 1, "canvas.ground_blue": 0}
+        rgb = kbpaint.paint(astronaut, set={**green, **values}).image[..., :3].astype(int)
+        return float(np.mean(rgb[..., 1] - np.maximum(rgb[..., 0], rgb[..., 2]) > 128))
+
+    assert bare() <= 0.0003 < 0.002 <= bare(**{"layers.cover": 0})
