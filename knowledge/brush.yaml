@@ -62,6 +62,11 @@ parameters:
     range: [0, 1]
     unit: share of the ground covered
     doc: A finer layer paints wherever the layers before covered less than this share of the ground (and the painting there differs from the photo), whatever the detail asks; the holes a broad brush leaves between masses are filled, the ground does not show through a face; 0 leaves them bare.
+  layers.economy:
+    default: 8
+    range: [0, 40]
+    unit: CIELAB ΔE
+    doc: On a finer layer a stroke is left out where a stroke of the same layer already lies at its start in a colour within this of its own; a plane is laid with a few strokes, not the same stroke over and over (§1, §7); 0 keeps every stroke.
   layers.cut_in:
     default: 2
     range: [0, 7]

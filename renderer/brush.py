@@ -17,7 +17,7 @@ PARAMETERS = {
     "smallest": "layers.smallest", "spacing": "layers.spacing", "first_detail": "layers.first_detail",
     "last_detail": "layers.last_detail", "repaint_delta_e": "layers.repaint_delta_e",
     "shadow_first": "layers.shadow_first", "band_overlap": "brush.band_overlap",
-    "mass_merge": "layers.mass_merge", "cover": "layers.cover", "cut_in": "layers.cut_in",
+    "mass_merge": "layers.mass_merge", "economy": "layers.economy", "cover": "layers.cover", "cut_in": "layers.cut_in",
     "cut_in_melt": "layers.cut_in_melt",
     "segments": "brush.segments", "stop_delta_e": "brush.stop_delta_e", "curvature_memory": "brush.curvature_memory",
     "opposing_jitter": "brush.opposing_jitter", "dab": "brush.dab", "flat_layers": "brush.flat_layers",
@@ -66,6 +66,7 @@ class Brush:
     shadow_first: bool
     band_overlap: float
     mass_merge: float
+    economy: float
     cover: float
     cut_in: int
     cut_in_melt: float

@@ -7,7 +7,8 @@ background strokes first, then the figure's gross masses one by one, shadow to l
 each finer layer adds strokes only where the ``detail`` annotation admits that brush
 size *and* the canvas painted so far (rendered at half size) differs from the photo seen
 at that brush size (Hertzmann's criterion), and wherever the layers before left the ground
-bare (``layers.cover``). A stroke starts at a jittered grid point,
+bare (``layers.cover``), but not where a stroke of its own layer already lies in its colour
+(``layers.economy``). A stroke starts at a jittered grid point,
 follows the facial planes on the face (``plane_orientation``, weighted by ``face_plane``)
 and the ``orientation`` of the image structure elsewhere (turned across it for a share
 of ``opposing_strokes``), grows up to a length set by ``stroke_length``, and stops where
@@ -124,6 +125,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
         guide = targets.at(r * b.stops_at)
         paths, alive_len, grew = trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b, rng)
+        laid = np.full((int(h // step) + 1, int(w // step) + 1, 3), np.nan, np.float32)  # this layer's colours
         for k in range(xs.size):
             if layer and not grew[k] and not bare[k] and detail[int(ys[k]), int(xs[k])] < b.admits(b.layers - 1):
                 continue  # a dab is a drawn accent (a catchlight, a nostril) or nothing: no confetti on the planes
@@ -150,6 +152,11 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             if gross is not None:
                 lab, _ = palette_colour(lab, mass_lab.get(int(gross[sy, sx]), pal_lab), b.palette_pull,
                                         b.palette_window, b.palette_reach)
+            if layer and b.economy and not bare[k]:  # a stroke already laid here in this colour: not laid again
+                here = laid[int(sy // step), int(sx // step)]
+                if not np.isnan(here[0]) and np.linalg.norm(here - lab) < b.economy:
+                    continue
+                _lay(laid, pts, widths * long / 2, lab, step)
             colour = in_gamut(lab)
             idx = int(np.argmin(np.linalg.norm(pal_lab - lab, axis=1))) if len(pal_lab) else -1
             opacity = b.background_opacity if background[sy, sx] > 0.5 else b.opacity
@@ -173,6 +180,16 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
                                long, len(strokes), np.random.default_rng([seed, 1]), drivers, broad)  # its own draws
     strokes += _highlights(rgb, ann, b, long, len(strokes), drivers, rng, broad)
     return StrokeList(w, h, b.ground, strokes, {"seed": seed, "layers": b.layers}, paint=b.marks())
+
+
+def _lay(laid: np.ndarray, pts: np.ndarray, half: np.ndarray, lab: np.ndarray, step: float) -> None:
+    """Mark on ``laid`` (a grid of cells ``step`` pixels wide) the cells a stroke through ``pts``,
+    ``half`` its half-widths, covers, with its colour ``lab``."""
+    h, w = laid.shape[0] * step, laid.shape[1] * step
+    for (x, y), r in zip(pts, half):
+        x0, x1 = int(max(0.0, x - r) // step), int(min(w - 1, x + r) // step)
+        y0, y1 = int(max(0.0, y - r) // step), int(min(h - 1, y + r) // step)
+        laid[y0:y1 + 1, x0:x1 + 1] = lab
 
 
 def _looked(view: Canvas, ground) -> tuple[np.ndarray, np.ndarray]:
