@@ -433,3 +433,13 @@ def test_the_ground_does_not_show_through_holes_in_the_paint(astronaut):
         return float(np.mean(rgb[..., 1] - np.maximum(rgb[..., 0], rgb[..., 2]) > 128))
 
     assert bare() <= 0.0003 < 0.002 <= bare(**{"layers.cover": 0})
+
+
+def test_a_finer_layer_does_not_lay_the_same_stroke_twice(astronaut):
+    """layers.economy: fewer strokes on the face's planes (measured 499 -> 395 per 10,000 px²)."""
+    from kbpaint.renderer.stats import stroke_stats
+
+    every, economic = (stroke_stats(kbpaint.paint(astronaut, set={"layers.economy": e}).strokes, astronaut.percepts)[-1]
+                       for e in (0, 8))
+    assert economic["plane_density"] < 0.9 * every["plane_density"]
+    assert economic["strokes"] < 0.9 * every["strokes"]
