@@ -40,8 +40,7 @@ def in_gamut(lab: np.ndarray) -> tuple[float, float, float]:
 
 class Targets:
     """The colours to paint at any brush size (:meth:`at`): the photo seen at that size,
-    adjusted by the annotations, whose share of the work that does not depend on the size is
-    done once.
+    adjusted by the annotations (the part that does not depend on the size computed once).
 
     Value: ``painted_value`` seen at that size. Chroma: times ``chroma_scale``, raised
     in the core by ``core_emphasis`` (``colour.core_chroma``), at most ``colour.most_chroma``
