@@ -215,3 +215,25 @@ def test_parameters_doc_is_current(capsys):
     assert table in (ROOT / "docs" / "parameters.md").read_text()
     for name in ("perception.key_high", "perception.importance_falloff", "value_plan.skin_cost"):
         assert f"`{name}`" in table
+
+
+def test_dominant_rules_found_in_the_chunks_are_those_of_every_rule_evaluated_again():
+    """The inference keeps which rule dominated each output at each sample, found in its own
+    chunks and forked workers; they are the rules a second evaluation of every rule finds."""
+    from kbpaint.engine.fuzzy.knowledge_base import dominant_rules
+
+    kb = load_knowledge([shipped_knowledge()])
+    rng = np.random.default_rng(1)
+    n = 270_000  # forked, in several chunks
+    inf = kb.infer({v.name: rng.uniform(*v.range, n) for v in kb.inputs}, workers=2)
+    comp = kb.compiled
+    again = dominant_rules(comp, lambda r: comp.strength(r, inf.inputs))
+    kept = inf.dominant_rules()
+    assert set(kept) == set(again) and len(kept) > 10
+    for name, d in again.items():
+        assert kept[name].ids == d.ids and np.array_equal(kept[name].index, d.index), name
+
+
+def test_the_compiled_defuzzifier_loads_only_when_needed():
+    assert "numba" not in _modules_after("import kbpaint.engine.fuzzy.knowledge_base")
+    assert "numba" in _modules_after("from kbpaint.engine.fuzzy.kernel import kernel; kernel()")
