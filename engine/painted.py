@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 GROUPS = ("dark", "middle", "light")
@@ -36,7 +37,8 @@ def shares(values: np.ndarray, thresholds: tuple[float, float]) -> dict[str, flo
 
 def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share: float,
                       weight: np.ndarray | None = None, key_bias: float = 0.0,
-                      reach: float | np.ndarray = 1.0) -> tuple[np.ndarray, Dominance]:
+                      reach: float | np.ndarray = 1.0,
+                      regions: np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
     """Move values into the dominant group until it covers ``share`` of them.
 
     The dominant group is the one with the largest share plus ``key_bias`` for light and
@@ -48,7 +50,9 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     at most ``reach`` from it, costs its distance to the band times ``weight`` (e.g. higher
     on the face), and the cheapest
     move first. A moved value lands in the band's outer third next to where it came from,
-    nearer ones deeper in, so the order among moved values is kept.
+    nearer ones deeper in, so the order among moved values is kept. Whether a value lies
+    within ``reach`` is judged on ``regions`` where given (the values seen around each one),
+    so that a region is moved or kept whole.
     """
     if not 0.5 < share < 1:  # the other two together must cover less than half of the dominant one's
         raise ValueError("share must lie in (0.5, 1)")
@@ -64,7 +68,9 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     dist = below + above
     cost = dist * (1.0 if weight is None else weight)
     reach = np.broadcast_to(np.asarray(reach, np.float32), values.shape).ravel()
-    outside = np.flatnonzero((dist.ravel() > 0) & (dist.ravel() <= reach))  # a dark shirt is not painted light
+    judged = dist if regions is None else (np.clip(lo - regions, 0, None)
+                                           + (np.clip(regions - hi, 0, None) if dom != "light" else 0))
+    outside = np.flatnonzero((dist.ravel() > 0) & (judged.ravel() <= reach))  # a dark shirt is not painted light
     order = outside[np.argsort(cost.ravel()[outside], kind="stable")[:need]]
     moved = np.zeros(values.size, bool)
     moved[order] = True
@@ -103,17 +109,30 @@ def nine_steps(values: np.ndarray, thresholds: tuple[float, float], dark_range: 
 def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[float, float], *,
                   dominance: float, weight: np.ndarray | None = None, key_bias: float = 0.0,
                   contrast: float = 0.0, reach: float | np.ndarray = 1.0, dark_range: float = 1.0,
+                  coherence: float = 0.0, background: np.ndarray | None = None,
                   painted_range: tuple[float, float] = (0.0, 1.0)) -> tuple[np.ndarray, Dominance]:
     """The value to paint (0..1): the percept ``value`` times ``value_scale``, spread
     away from the middle of the halftone band by ``contrast`` (0 as seen, 0.3 a third
-    wider, negative narrower), with one dominant group (:func:`unequal_dominance`), in
-    nine steps, on the plan's painted range."""
+    wider, negative narrower), with one dominant group (:func:`unequal_dominance`, its reach
+    judged on the ``background`` (a mask) seen at ``coherence``, a fraction of the long side),
+    in nine steps, on the plan's painted range."""
     v = np.asarray(value, np.float32) * np.asarray(value_scale, np.float32)
     middle = (thresholds[0] + thresholds[1]) / 2
     v = np.clip(middle + (v - middle) * (1 + contrast), 0, 1).astype(np.float32)
-    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach)
+    regions = None
+    if coherence > 0 and background is not None and np.any(background):  # the background is massed whole
+        regions = _background_seen(v, background, coherence * max(v.shape))
+    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions)
     lo, hi = painted_range
     return (lo + (hi - lo) * nine_steps(v, thresholds, dark_range)).astype(np.float32), report
+
+
+def _background_seen(v: np.ndarray, background: np.ndarray, sigma: float) -> np.ndarray:
+    """``v``, with the ``background`` (a mask) seen at ``sigma`` pixels (a Gaussian of the
+    background's own values, the figure left out)."""
+    inside = background.astype(np.float32)
+    seen = cv2.GaussianBlur(v * inside, (0, 0), sigma) / np.maximum(cv2.GaussianBlur(inside, (0, 0), sigma), 1e-6)
+    return np.where(background, seen, v).astype(np.float32)
 
 
 #: The photo's key as a direction on ``value_plan.key_bias``'s scale.
@@ -137,7 +156,10 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     group costs ``1 + value_plan.importance_cost x importance + value_plan.skin_cost x skin``
     times its distance: the centre of interest and the skin keep their modelling longest; a
     value moves at most ``value_plan.massing_reach`` (on the skin and where ``importance``
-    exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``): the sitter's face and hair are not repainted in another key."""
+    exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``): the sitter's face and hair are not repainted in another key.
+    On the background that reach is judged on the background's values seen at
+    ``value_plan.massing_coherence``: it is massed whole, not with its lightest (or darkest)
+    patches left behind as blobs; the figure's accents (a white collar) are judged alone."""
     vp = plan["value_plan"]
     kept = ((np.asarray(percepts.get("skin", 0.0)) > 0.5)
             | (np.asarray(percepts.get("importance", 0.0)) > parameters["value_plan.kept_importance"]))
@@ -148,5 +170,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          dominance=parameters["value_plan.dominance"], weight=weight,
                          key_bias=key_bias(vp.get("key", "middle"), parameters) * parameters["value_plan.key_reach"],
                          contrast=parameters["value_plan.contrast"], reach=reach,
+                         background=np.asarray(percepts["background"]) > 0.5 if "background" in percepts else None,
+                         coherence=parameters["value_plan.massing_coherence"],
                          dark_range=parameters["value_plan.dark_range"],
                          painted_range=tuple(vp.get("painted_range", (0.0, 1.0))))

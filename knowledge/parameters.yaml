@@ -25,6 +25,11 @@ parameters:
     range: [0.05, 1]
     unit: value (0..1)
     doc: Massing moves a value into the dominant group only from this close to it; a value farther off keeps its group (a dark coat is not painted light to make the light dominate).
+  value_plan.massing_coherence:
+    default: 0.05
+    range: [0, 0.3]
+    unit: fraction of the long side
+    doc: On the background, whether massing may move a value into the dominant group is judged on the background's values around it seen at this scale (a Gaussian's sigma), so that the background is massed whole rather than with its lightest (or darkest) patches left behind as blobs; the figure's pixels are judged alone, its accents kept (§1, §8); 0 judges every pixel alone.
   value_plan.skin_reach:
     default: 0.1
     range: [0, 1]

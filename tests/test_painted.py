@@ -70,3 +70,21 @@ def test_painted_value_applies_the_scale_and_the_painted_range():
 def test_share_outside_its_range_is_refused():
     with pytest.raises(ValueError, match="share"):
         unequal_dominance(np.zeros(4, np.float32), T, 0.4)
+
+
+def test_the_background_is_massed_whole_not_with_its_lightest_patches_left_as_blobs():
+    """A light background beside a dark figure, a lighter patch in it beyond massing's reach
+    of the dark group: judged alone the patch stays light (a blob in a dark background);
+    judged with the background around it (coherence), it is massed with it."""
+    v = np.full((100, 100), 0.2, np.float32)  # the figure, dark: the dark group leads
+    v[:, :45] = 0.62                           # the background ...
+    v[40:50, 10:20] = 0.9                      # ... and a light patch in it, 0.6 from the dark group
+    v[:, 95:] = 0.99                           # a white collar on the figure: the share asked is out of reach
+    background = np.zeros_like(v, bool)
+    background[:, :45] = True
+    args = dict(thresholds=(0.3, 0.6), dominance=0.99, reach=0.45, background=background)
+    alone, _ = painted_value(v, np.ones_like(v), coherence=0, **args)
+    whole, _ = painted_value(v, np.ones_like(v), coherence=0.1, **args)
+    assert alone[45, 15] > 0.6 and alone[10, 10] < 0.3   # the patch left light, the rest massed dark
+    assert whole[45, 15] < 0.3 and whole[10, 10] < 0.3   # the background dark, patch and all
+    assert alone[0, 97] > 0.6 and whole[0, 97] > 0.6     # the figure's accent judged alone either way
