@@ -18,6 +18,8 @@ from .errors import KbpaintError
 from .files import bundle_bytes, load_bundle
 
 BUNDLE, BUNDLE_VERSION = "kbpaint-annotations", 1
+#: A soft mask percept (``skin``, ``background``: 0..1) holds a pixel from this value on.
+IN_MASK = 0.5
 #: Percepts the renderer reads besides the annotations (where strokes go and where they stop).
 RENDERER_PERCEPTS = ("orientation", "edge_strength", "plane_orientation", "face_plane", "gross_tone", "background",
                      "feature", "skin", "tone_light")

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from .annotations import IN_MASK
+
 GROUPS = ("dark", "middle", "light")
 
 
@@ -161,7 +163,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     ``value_plan.massing_coherence``: it is massed whole, not with its lightest (or darkest)
     patches left behind as blobs; the figure's accents (a white collar) are judged alone."""
     vp = plan["value_plan"]
-    kept = ((np.asarray(percepts.get("skin", 0.0)) > 0.5)
+    kept = ((np.asarray(percepts.get("skin", 0.0)) > IN_MASK)
             | (np.asarray(percepts.get("importance", 0.0)) > parameters["value_plan.kept_importance"]))
     reach = np.where(kept, parameters["value_plan.skin_reach"], parameters["value_plan.massing_reach"])
     weight = (1 + parameters["value_plan.importance_cost"] * np.asarray(percepts.get("importance", 0.0))
@@ -170,7 +172,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          dominance=parameters["value_plan.dominance"], weight=weight,
                          key_bias=key_bias(vp.get("key", "middle"), parameters) * parameters["value_plan.key_reach"],
                          contrast=parameters["value_plan.contrast"], reach=reach,
-                         background=np.asarray(percepts["background"]) > 0.5 if "background" in percepts else None,
+                         background=np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None,
                          coherence=parameters["value_plan.massing_coherence"],
                          dark_range=parameters["value_plan.dark_range"],
                          painted_range=tuple(vp.get("painted_range", (0.0, 1.0))))

@@ -66,14 +66,15 @@ class Targets:
         t = b.merge * np.asarray(ann["background_treatment"], np.float32)[..., None]
         self.merge = (1 - t, t * broad)
 
-    def at(self, sigma: float) -> np.ndarray:
-        """CIELAB of the colours to paint with a brush that sees the photo blurred by ``sigma`` pixels."""
+    def at(self, sigma: float, *, borrowing: bool = True) -> np.ndarray:
+        """CIELAB of the colours to paint with a brush that sees the photo blurred by ``sigma``
+        pixels; ``borrowing`` False leaves out the colour borrowed from below (drawn features, highlights)."""
         s = max(0.5, sigma)
         lab = to_lab(cv2.GaussianBlur(self.rgb, (0, 0), s))
         lab[..., 0] = cv2.GaussianBlur(self.value, (0, 0), s) * 100
         ab = lab[..., 1:] * self.chroma
         ab += self.shift
-        if self.borrow is not None:
+        if borrowing and self.borrow is not None:
             ab = self.borrow[0] * ab + self.borrow[1]
         lab[..., 1:] = self.merge[0] * ab + self.merge[1]
         return lab

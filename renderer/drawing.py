@@ -26,6 +26,8 @@ from typing import Mapping
 import cv2
 import numpy as np
 
+from kbpaint.engine.annotations import IN_MASK
+
 from .brush import Brush
 from .model import Stroke
 from .colours import Targets, in_gamut
@@ -59,17 +61,17 @@ class Drawing:
 
 
 def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
-                    first_id: int, rng, drivers, broad) -> list[Stroke]:
+                    first_id: int, rng, drivers, targets: Targets) -> list[Stroke]:
     """The drawn strokes (layer ``b.layers``, round brush), given how to look at the painting
-    so far (``look()``: CIELAB, any size) and the background's broad colour (``broad``,
-    :func:`.colours.broad_colours`); they grow the way the layers' strokes do
+    so far (``look()``: CIELAB, any size) and the colours to paint (``targets``, the layers'
+    :class:`.colours.Targets`, without borrowing); they grow the way the layers' strokes do
     (:func:`.tracing.trace`), along the image structure, stopping at found edges."""
     feature = percepts.get("feature")
     if not d.draw or feature is None:
         return []
     h, w = feature.shape
     where = (np.asarray(feature) >= d.threshold) & (np.asarray(ann["detail"]) >= d.least_detail)
-    lit = ((np.asarray(percepts["skin"]) > 0.5) & (np.asarray(percepts["tone_light"]) > d.lit_from)
+    lit = ((np.asarray(percepts["skin"]) > IN_MASK) & (np.asarray(percepts["tone_light"]) > d.lit_from)
            if "skin" in percepts and "tone_light" in percepts else np.zeros((h, w), bool))
     if not (where | lit).any():
         return []
@@ -81,7 +83,7 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
     ix, iy = xs.astype(int), ys.astype(int)
     inside = where[iy, ix] | lit[iy, ix]
     xs, ys, ix, iy = xs[inside], ys[inside], ix[inside], iy[inside]
-    lab = Targets(rgb, ann, b, None, broad).at(r * d.sees)
+    lab = targets.at(r * d.sees, borrowing=False)
     painted_so_far = look()
     ph, pw = painted_so_far.shape[:2]
     py, px = np.minimum((iy * ph) // h, ph - 1), np.minimum((ix * pw) // w, pw - 1)

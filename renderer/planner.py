@@ -29,7 +29,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from kbpaint.engine.annotations import Annotations
+from kbpaint.engine.annotations import IN_MASK, Annotations
 
 from .brush import Brush
 from .colours import Targets, broad_colours, in_gamut, palette_colour, palette_lab, to_lab
@@ -119,7 +119,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         if layer == 0:  # the background first, then the figure mass by mass
             iy0, ix0 = ys[order].astype(int), xs[order].astype(int)
             mass = masses[iy0, ix0].astype(int)
-            key = (background[iy0, ix0] < 0.5).astype(int) * 3 + (mass if b.shadow_first else 2 - mass)
+            key = (background[iy0, ix0] < IN_MASK).astype(int) * 3 + (mass if b.shadow_first else 2 - mass)
             order = order[np.argsort(key, kind="stable")]
         xs, ys, laying, bare = xs[order], ys[order], laying[order], bare[order]
         # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
@@ -159,7 +159,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
                 _lay(laid, pts, widths * long / 2, lab, step)
             colour = in_gamut(lab)
             idx = int(np.argmin(np.linalg.norm(pal_lab - lab, axis=1))) if len(pal_lab) else -1
-            opacity = b.background_opacity if background[sy, sx] > 0.5 else b.opacity
+            opacity = b.background_opacity if background[sy, sx] > IN_MASK else b.opacity
             soft = 1 - float(hardness[pi[:, 1], pi[:, 0]].min())  # its edges melt as much as its softest node asks
             rules = rules_at(drivers, sy, sx)
             # the bristle marks show where detail is asked for; a receding background is calm
@@ -177,8 +177,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         return _looked(view, b.ground)[0]
 
     strokes += feature_strokes(rgb, ann, percepts, look, b, Drawing.from_parameters(annotations.parameters),
-                               long, len(strokes), np.random.default_rng([seed, 1]), drivers, broad)  # its own draws
-    strokes += _highlights(rgb, ann, b, long, len(strokes), drivers, rng, broad)
+                               long, len(strokes), np.random.default_rng([seed, 1]), drivers, targets)  # its own draws
+    strokes += _highlights(ann, b, long, len(strokes), drivers, rng, targets)
     return StrokeList(w, h, b.ground, strokes, {"seed": seed, "layers": b.layers}, paint=b.marks())
 
 
@@ -208,7 +208,7 @@ def _masses(value: np.ndarray, cuts, r: float, merge: float) -> np.ndarray:
     return cv2.medianBlur(bands, min(k, 255)) if k >= 3 else bands
 
 
-def _highlights(rgb, ann, b: Brush, long, first_id, drivers, rng, broad) -> list[Stroke]:
+def _highlights(ann, b: Brush, long, first_id, drivers, rng, targets: Targets) -> list[Stroke]:
     hl = ann["highlight"]
     h, w = hl.shape
     r = b.highlight_size * long  # its width
@@ -218,7 +218,7 @@ def _highlights(rgb, ann, b: Brush, long, first_id, drivers, rng, broad) -> list
     if len(xs) > b.highlight_count:  # sparse: the strongest few
         top = np.argsort(-hl[ys, xs], kind="stable")[:b.highlight_count]
         ys, xs = ys[top], xs[top]
-    target = Targets(rgb, ann, b, None, broad).at(b.highlight_sees)
+    target = targets.at(b.highlight_sees, borrowing=False)
     out = []
     for y, x in zip(ys, xs):
         lab = target[y, x].copy()
