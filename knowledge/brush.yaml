@@ -205,6 +205,11 @@ parameters:
     range: [0, 1]
     unit: brush half-widths
     doc: How far a stroke's edge is blurred where edge_hardness is 0 (a melted edge); found edges stay crisp (§4).
+  edges.shadow_melt:
+    default: 0
+    range: [0, 2]
+    unit: brush half-widths
+    doc: A stroke laid in the figure's shadow (the percept tone_shadow 1 where it starts) has its outline melted this much more where its edges are soft, so the shadow's strokes merge into one quiet shape (§3, shadows have softer edges and no detail); found edges stay crisp. Off by default; looseness raises it (the face mesh finds the features of a half-shadowed face less well when its shadow melts).
   # -- colour ---------------------------------------------------------------
   colour.temperature_shift:
     default: 9
@@ -400,6 +405,11 @@ parameters:
     range: [0, 1]
     unit: share of the bristle marks
     doc: A stroke's bristle marks show fully where detail is 1 and this share where detail is 0, so the shadows and the far passages stay quiet (§3, no texture in shadows; §6).
+  texture.shadow_loss:
+    default: 1.0
+    range: [0, 1]
+    unit: share of the bristle marks
+    doc: A stroke laid in the shadow (the percept tone_shadow 1 where it starts) loses this share of its bristle marks (§3, no texture in shadows).
   texture.impasto:
     default: 0.3
     range: [0, 1]

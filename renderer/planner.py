@@ -70,6 +70,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         orient = along_planes(orient, percepts["plane_orientation"], percepts["face_plane"])
     edge = percepts["edge_strength"]
     background = percepts.get("background", np.zeros(shape, np.float32))
+    # the figure's shadows (the background recedes by its own rules)
+    shadow = np.clip(percepts.get("tone_shadow", np.zeros(shape, np.float32)), 0, 1) * (background <= IN_MASK)
     detail, hardness, lift_off = ann["detail"], ann["edge_hardness"], ann["lift_off"]
     value = np.asarray(ann["painted_value"], np.float32) * 100
     plan = annotations.meta.get("value_plan", {})
@@ -162,13 +164,14 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             opacity = b.background_opacity if background[sy, sx] > IN_MASK else b.opacity
             soft = 1 - float(hardness[pi[:, 1], pi[:, 0]].min())  # its edges melt as much as its softest node asks
             rules = rules_at(drivers, sy, sx)
-            # the bristle marks show where detail is asked for; a receding background is calm
+            # the bristle marks show where detail is asked for; a receding background and the shadows are calm
+            in_shadow = float(shadow[sy, sx])
             texture = ((b.texture_floor + (1 - b.texture_floor) * float(np.clip(detail[sy, sx], 0, 1)))
-                       * (1 - b.texture_loss * float(ann["background_treatment"][sy, sx])))
+                       * (1 - b.texture_loss * float(ann["background_treatment"][sy, sx])) * (1 - b.shadow_loss * in_shadow))
             strokes.append(Stroke(len(strokes), layer, len(strokes), b.shape(layer),
                                   pts / long, widths, press, colour, idx, opacity, rules,
                                   softness=(b.melt * soft + b.background_melt * float(ann["background_treatment"][sy, sx])
-                                            + b.cut_in_melt * laying[k]),
+                                            + b.cut_in_melt * laying[k] + b.shadow_melt * in_shadow * soft),
                                   dryness=b.dry_end * lift * soft, texture=texture))
         if progress:
             progress(layer, b.layers, xs.size)

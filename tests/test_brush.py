@@ -118,6 +118,21 @@ def test_detail_asks_for_finer_marks_in_the_painting():
     assert finer(few) == 0 and finer(many) > 50
 
 
+def test_the_figures_shadows_are_painted_quiet():
+    """The same textured photo, detail asked for everywhere: laid as a shadow (percept
+    tone_shadow 1) its strokes lose their bristle marks (texture.shadow_loss) and, with
+    edges.shadow_melt, melt; the painting's fine detail falls each time, and with both at 0
+    it is as in the light."""
+    rgb, percepts = _noise()
+    d = lambda img, **p: detail(_lab(paint({"detail": 1.0}, rgb, img, parameters=p)[0])[..., 0]).mean()  # noqa: E731
+    lit = d({**percepts, "tone_shadow": np.zeros((H, W), np.float32)})
+    shadow = {**percepts, "tone_shadow": np.ones((H, W), np.float32)}
+    plain, calm, melted = d(shadow, **{"texture.shadow_loss": 0}), d(shadow), d(shadow, **{"edges.shadow_melt": 1})
+    assert melted < 0.7 * calm and calm < 0.95 * plain and plain == pytest.approx(lit)
+    background = {**shadow, "background": np.ones((H, W), np.float32)}  # a dark background recedes by its own rules
+    assert d(background, **{"edges.shadow_melt": 1}) == pytest.approx(d({**background, "tone_shadow": np.zeros((H, W), np.float32)}))
+
+
 def _lengths(strokes):
     return np.array([np.linalg.norm(np.diff(s.nodes, axis=0), axis=1).sum() for s in strokes.strokes
                      if s.brush != "highlight" and s.layer == 0])
@@ -335,18 +350,21 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
-    """On the busy-background sitter the layers leave about 0.7% of the lit skin > 15 L* darker
-    than the photo (at the brush's scale); the drawing brush restores it."""
+    """On the busy-background sitter, with the shadows' strokes crisp (edges.shadow_melt 0),
+    the layers leave about 0.7% of the lit skin > 15 L* darker than the photo (at the brush's
+    scale); the drawing brush restores it. By default it is restored too."""
     a = kbpaint.analyze(SHARED_PHOTOS / "frontal-flat-daylight-busy-background.jpg")
 
     def checks(**values):
         image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
         return {c.checks: c for c in critique(a.rgb, image, a.percepts, a.plan, likeness=False)}
 
-    restored, left = checks(), checks(**{"features.restore_light": 100})
+    crisp = {"edges.shadow_melt": 0}
+    restored, left = checks(**crisp), checks(**crisp, **{"features.restore_light": 100})
     darker = "respect for the sitter"
     assert restored[darker].painting <= 0.002 < 0.005 <= left[darker].painting
     assert restored["skin tone kept"].painting <= left["skin tone kept"].painting + 0.1
+    assert checks()[darker].painting <= 0.002
 
 
 def test_a_rule_that_finds_the_far_edges_shows_in_the_painting(astronaut, tmp_path):
