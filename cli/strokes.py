@@ -22,7 +22,18 @@ def stats(args) -> int:
 
     strokes = StrokeList.from_json(read_text(args.strokes_file, "stroke list"), str(args.strokes_file))
     analysis = Analysis.load(stage_file(args.percepts, "percepts.npz"))
-    rows = stroke_stats(strokes, analysis.percepts)
+    levels = None
+    if args.annotations:
+        from kbpaint.engine.annotations import Annotations
+        from kbpaint.engine.errors import KbpaintError
+        from kbpaint.renderer.planner import level_masses
+
+        annotations = Annotations.load(stage_file(args.annotations, "annotations.npz"))
+        if annotations.shape != analysis.rgb.shape[:2]:
+            raise KbpaintError(f"{args.annotations}: the annotations are {annotations.shape[1]}x{annotations.shape[0]}, "
+                             f"the percepts {analysis.rgb.shape[1]}x{analysis.rgb.shape[0]}: not of the same photo")
+        levels = level_masses(annotations)
+    rows = stroke_stats(strokes, analysis.percepts, levels)
     print(json.dumps(rows, indent=2) if args.json else table(rows))
     return 0
 
@@ -40,5 +51,8 @@ def register(sub) -> None:
     t.add_argument("strokes_file", type=Path, metavar="STROKES.json")
     t.add_argument("--percepts", type=Path, required=True, metavar="DIR|FILE.npz",
                    help="the percepts bundle of the photo it paints ('kbpaint analyze -o DIR')")
+    t.add_argument("--annotations", type=Path, metavar="DIR|FILE.npz",
+                   help="the annotations bundle it was painted from ('kbpaint infer -o FILE.npz'): the crossings are then "
+                        "counted against each level's own masses, the tone maps the level painted from")
     t.add_argument("--json", action="store_true")
     t.set_defaults(func=stats)

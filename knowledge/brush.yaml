@@ -56,7 +56,7 @@ parameters:
     default: 0.5
     range: [0, 4]
     unit: brush radii
-    doc: Each layer sees the value plan's masses (dark, middle, light) with islands smaller than this many of its brush radii merged into their surroundings; its strokes stay inside those masses (§1, squint at the brush's size).
+    doc: Each layer squints at the painted value (perception's squint) over this many of its brush radii, never finer than perception.fine_size, and sees its masses (dark, middle, light) with smaller islands merged into their surroundings; its strokes stay inside those masses (§1, the tone maps recomputed at each level's squint).
   layers.cover:
     default: 0.5
     range: [0, 1]

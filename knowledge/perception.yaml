@@ -10,7 +10,7 @@ parameters:
     default: 0.008
     range: [0.002, 0.05]
     unit: fraction of the long side
-    doc: The scale at which the nine fine values are seen inside the masses (§1).
+    doc: The scale at which the nine fine values are seen inside the masses (§1); the brush's finer levels squint no finer than this.
   perception.clumping:
     default: 0.3
     range: [0, 1]

@@ -18,7 +18,7 @@ PARAMETERS = {
     "last_detail": "layers.last_detail", "repaint_delta_e": "layers.repaint_delta_e",
     "shadow_first": "layers.shadow_first", "band_overlap": "brush.band_overlap",
     "mass_merge": "layers.mass_merge", "economy": "layers.economy", "cover": "layers.cover", "cut_in": "layers.cut_in",
-    "cut_in_melt": "layers.cut_in_melt", "shadow_melt": "edges.shadow_melt", "shadow_loss": "texture.shadow_loss",
+    "cut_in_melt": "layers.cut_in_melt", "finest_squint": "perception.fine_size", "shadow_melt": "edges.shadow_melt", "shadow_loss": "texture.shadow_loss",
     "segments": "brush.segments", "stop_delta_e": "brush.stop_delta_e", "curvature_memory": "brush.curvature_memory",
     "opposing_jitter": "brush.opposing_jitter", "dab": "brush.dab", "flat_layers": "brush.flat_layers",
     "filbert_layers": "brush.filbert_layers", "flat_end": "brush.flat_end", "filbert_end": "brush.filbert_end",
@@ -66,6 +66,7 @@ class Brush:
     shadow_first: bool
     band_overlap: float
     mass_merge: float
+    finest_squint: float
     economy: float
     cover: float
     cut_in: int

@@ -2,7 +2,10 @@
 (:class:`~kbpaint.engine.annotations.Annotations`) and a seed; every painterly choice is
 a knowledge parameter (:mod:`.brush`, knowledge/brush.yaml).
 
-Layers go from a large brush to a small one. The first layer covers the canvas:
+Layers go from a large brush to a small one, each painting inside the gross masses seen at
+its own squint (:func:`level_masses_at`): a stroke takes the step of its level mass nearest
+to the value its brush sees, and grows only inside that mass.
+The first layer covers the canvas:
 background strokes first, then the figure's gross masses one by one, shadow to light;
 each finer layer adds strokes only where the ``detail`` annotation admits that brush
 size *and* the canvas painted so far (rendered at half size) differs from the photo seen
@@ -30,6 +33,7 @@ import cv2
 import numpy as np
 
 from kbpaint.engine.annotations import IN_MASK, Annotations
+from kbpaint.engine.perception.tone import gross_masses, squint
 
 from .brush import Brush
 from .colours import Targets, broad_colours, in_gamut, palette_colour, palette_lab, to_lab
@@ -87,8 +91,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     for layer in range(b.layers):
         r = b.radius(layer, long)
         target = targets.at(r * b.sees)
-        # the value plan's masses, islands smaller than this brush merged: strokes stay in them and fit them
-        bands = _masses(ann["painted_value"], cuts, r, b.mass_merge) if cuts else np.zeros(shape, np.uint8)
+        # the tone maps seen at this level's squint: strokes stay in its masses and fit them
+        bands = level_masses_at(ann["painted_value"], cuts, r, long, b) if cuts else np.zeros(shape, np.uint8)
         reach = [np.minimum(cv2.distanceTransform((bands == k).astype(np.uint8), cv2.DIST_L2, 3), long) for k in range(3)]
         # and no wider than its distance to a found edge: it is laid against the edge, not across it
         found = (hardness > b.found_hardness) & (edge > b.found_strength)
@@ -148,7 +152,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
                 room = np.minimum(room, to_found[pi[:, 1], pi[:, 0]] + b.found_overlap * r)
             widths = np.maximum(np.minimum(widths, 2 * room), 2 * b.radius(b.layers - 1, long)) / long
             lab = target[sy, sx].copy()
-            if len(steps):  # a value first: the step of the value plan nearest to what this brush sees, in its band
+            if len(steps):  # a value first: the step of its level mass nearest to what this brush sees
                 own = steps[3 * bands[sy, sx]:3 * bands[sy, sx] + 3]
                 lab[0] = own[np.argmin(np.abs(own - lab[0]))]
             if gross is not None:
@@ -203,12 +207,24 @@ def _looked(view: Canvas, ground) -> tuple[np.ndarray, np.ndarray]:
     return to_lab(rgba[..., :3] * cover + np.asarray(ground, np.float32) * (1 - cover)), cover[..., 0]
 
 
-def _masses(value: np.ndarray, cuts, r: float, merge: float) -> np.ndarray:
-    """Dark, middle and light (0, 1, 2) of ``value`` by the value plan's ``cuts``, with
-    islands smaller than ``merge`` brush radii ``r`` merged into their surroundings (a median)."""
-    bands = np.digitize(value, cuts).astype(np.uint8)
-    k = int(r * merge) | 1
-    return cv2.medianBlur(bands, min(k, 255)) if k >= 3 else bands
+def level_masses_at(value: np.ndarray, cuts, r: float, long: int, b: Brush) -> np.ndarray:
+    """The gross masses a level with brush radius ``r`` (pixels; ``long`` the long side)
+    paints inside: perception's squint (:func:`~kbpaint.engine.perception.tone.squint`) of
+    the painted ``value`` at the level's own mass size, ``layers.mass_merge`` radii (never
+    finer than ``perception.fine_size``, the finest squint), cut into dark, middle and light
+    (0, 1, 2) by the value plan's ``cuts``, smaller islands merged
+    (:func:`~kbpaint.engine.perception.tone.gross_masses`)."""
+    mass = max(b.mass_merge * r / long, b.finest_squint)
+    return gross_masses(squint(value, mass), tuple(cuts), mass_size=mass)
+
+
+def level_masses(annotations: Annotations, brush: Brush | None = None) -> list[np.ndarray]:
+    """Each level's gross masses (:func:`level_masses_at`) for an annotated photo, coarse to fine."""
+    b = brush or Brush.from_parameters(annotations.parameters)
+    cuts = annotations.meta.get("value_plan", {}).get("cuts")
+    value = np.broadcast_to(np.asarray(annotations.values["painted_value"], np.float32), annotations.shape)
+    long = max(annotations.shape)
+    return [level_masses_at(value, cuts, b.radius(layer, long), long, b) for layer in range(b.layers)] if cuts else []
 
 
 def _highlights(ann, b: Brush, long, first_id, drivers, rng, targets: Targets) -> list[Stroke]:

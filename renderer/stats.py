@@ -1,11 +1,11 @@
 """How a stroke list lays in the masses: per layer, how many strokes, how long and how wide,
 how densely they cover the face's skin (and its planes, the skin away from the features),
-and how many cross a gross tone mass.
+and how many cross a gross tone mass (of their own level, or of the photo).
 
 A painter lays the big planes of the head with few, large, long strokes inside the masses
 (KNOWLEDGE §1, §7); these are the figures that say whether a stroke list does. Pure
 functions of a stroke list and the percepts of its photo (``gross_tone``, ``object``,
-``feature``).
+``feature``), and each level's masses where they are given.
 """
 from __future__ import annotations
 
@@ -24,14 +24,20 @@ PLANE_BELOW = 0.05
 SAMPLES = 16
 
 
-def stroke_stats(strokes: StrokeList, percepts: dict[str, np.ndarray]) -> list[dict]:
+def stroke_stats(strokes: StrokeList, percepts: dict[str, np.ndarray],
+                 levels: list[np.ndarray] | None = None) -> list[dict]:
     """One row per layer (and a last one, ``layer`` None, for all): ``strokes``, ``length_median``
     and ``length_p90`` and ``width_median`` (working pixels), ``skin_density`` (strokes starting
     on skin per :data:`PER_AREA` px² of skin), ``plane_density`` (the same on the skin away from
     the features, where the percept ``feature`` is below :data:`PLANE_BELOW`; None without it)
-    and ``crossing`` (share of strokes whose path passes more than one gross tone mass)."""
+    and ``crossing`` (share of strokes whose path passes more than one gross tone mass: of its
+    own level's masses where ``levels`` gives them, one map per layer, coarse to fine (the
+    planner's :func:`~.planner.level_masses`; the drawn features and highlights, after the
+    layers, against the finest), else of the photo's ``gross_tone``)."""
     gross = np.round(np.asarray(percepts["gross_tone"])).astype(int)
     h, w = gross.shape
+    if levels and any(m.shape != (h, w) for m in levels):
+        raise ValueError(f"the level masses are not the percepts' size {w}x{h}")
     skin = np.round(np.asarray(percepts.get("object", np.zeros((h, w))))) == SKIN
     skin_area = max(int(skin.sum()), 1)
     feature = percepts.get("feature")
@@ -46,7 +52,8 @@ def stroke_stats(strokes: StrokeList, percepts: dict[str, np.ndarray]) -> list[d
         x0, y0 = path[0]
         layer[k], length[k], width[k] = s.layer, arc_lengths(pts)[-1], np.median(s.widths) * scale
         on_skin[k], on_plane[k] = skin[y0, x0], plane is not None and plane[y0, x0]
-        crossing[k] = len(np.unique(gross[path[:, 1], path[:, 0]])) > 1
+        masses = levels[min(s.layer, len(levels) - 1)] if levels else gross
+        crossing[k] = len(np.unique(masses[path[:, 1], path[:, 0]])) > 1
     rows = []
     for one in [*np.unique(layer).tolist(), None]:
         sel = layer == one if one is not None else np.ones(len(layer), bool)

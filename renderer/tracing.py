@@ -22,8 +22,9 @@ def along_planes(orientation: np.ndarray, plane_orientation: np.ndarray, weight:
 def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush, rng):
     """Grow all strokes of a layer together, one segment of one radius at a time; a stroke
     stops where ``guide`` (the photo seen sharper) no longer matches its colour — the more
-    tolerantly the more lost the edge there —, at a found edge, or where the value plan's
-    band (dark, middle, light: ``bands``) changes: light and shadow do not borrow values.
+    tolerantly the more lost the edge there —, at a found edge, or where its level's mass
+    (dark, middle, light: ``bands``) changes, at the next node or on the way to it: light and
+    shadow do not borrow values.
     Returns the paths, their node counts and which strokes grew at all (the others are dabs)."""
     h, w = orient.shape
     n = xs.size
@@ -48,7 +49,8 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
         tolerance = b.stop_delta_e + b.lost_reach * (1 - hard)
         colour_ok = np.linalg.norm(guide[qi[:, 1], qi[:, 0]] - start, axis=1) < tolerance
         found = (hard > b.found_hardness) & (edge[qi[:, 1], qi[:, 0]] > b.found_strength)
-        same_band = bands[qi[:, 1], qi[:, 0]] == bands[iy, ix]
+        mid = np.clip(p + d * (r / 2), 0, [w - 1, h - 1]).astype(int)  # nor through an island on the way
+        same_band = (bands[qi[:, 1], qi[:, 0]] == bands[iy, ix]) & (bands[mid[:, 1], mid[:, 0]] == bands[iy, ix])
         go = alive & inside & colour_ok & same_band & ~found & (k <= segs)
         paths[go, k] = q[go]
         count[go] += 1

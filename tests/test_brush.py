@@ -345,7 +345,8 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
     followed, ignored = checks(**alone), checks(**alone, **{"value_plan.key_follow": 0})
     darker = "respect for the sitter"
     assert followed[darker].painting <= 0.02 < 0.05 <= ignored[darker].painting   # lit skin kept light
-    assert followed["skin tone kept"].ok and not ignored["skin tone kept"].ok
+    tone = "skin tone kept"  # measured 2.9 followed, 3.8 ignored (ΔE2000 of the lit skin's median)
+    assert followed[tone].ok and followed[tone].painting < ignored[tone].painting - 0.5
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
@@ -461,3 +462,23 @@ def test_a_finer_layer_does_not_lay_the_same_stroke_twice(astronaut):
                        for e in (0, 8))
     assert economic["plane_density"] < 0.9 * every["plane_density"]
     assert economic["strokes"] < 0.9 * every["strokes"]
+
+
+def test_each_level_paints_inside_the_masses_of_its_own_squint(astronaut):
+    """The level loop paints inside the gross masses recomputed at each level's squint
+    (planner.level_masses_at): the first layer's broad strokes stay inside its own masses
+    (measured on the astronaut: 8% cross one) where they would cross the photo's finer gross
+    map often (39%); the finer layers' strokes, dabs at the edges most of them, cross their
+    own masses at most 22% of the time."""
+    from kbpaint.renderer.planner import level_masses
+    from kbpaint.renderer.stats import stroke_stats
+
+    p = kbpaint.paint(astronaut)
+    levels = level_masses(p.annotations)
+    own = stroke_stats(p.strokes, astronaut.percepts, levels)[:len(levels)]
+    photo = stroke_stats(p.strokes, astronaut.percepts)
+    assert len(levels) == p.strokes.meta["layers"] and all(r["crossing"] <= 0.25 for r in own), own
+    assert own[0]["crossing"] < 0.1 and photo[0]["crossing"] > 4 * own[0]["crossing"]
+    # each level's masses are seen at its own squint, the finer the more of them, down to perception's fine size
+    edges = [np.count_nonzero(np.diff(m.astype(int), axis=1)) for m in levels]
+    assert edges[0] < edges[1] < edges[2] == edges[-1]

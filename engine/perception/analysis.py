@@ -229,7 +229,7 @@ def analyze(photo: Photo, *, options: Options | None = None, settings: Perceptio
     squinted = tone.squint(value, st.mass_size)
     vp = tone.value_plan(squinted, figure, key_bounds=(st.key_low, st.key_high), thresholds=overrides.get("thresholds"),
                          painted_range=overrides.get("painted_range", (0.0, 1.0)))
-    gross = tone.gross_masses(squinted, vp, mass_size=st.mass_size)
+    gross = tone.gross_masses(squinted, vp.thresholds, mass_size=st.mass_size)
     fine_v = tone.squint(value, st.fine_size)
     fine_map = tone.fine_values(fine_v, gross)
     chroma, hue, temperature = features.colour(rgb, saturation=st.chroma_saturation)

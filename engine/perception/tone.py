@@ -129,13 +129,14 @@ def value_plan(squinted: np.ndarray, figure: np.ndarray | None = None,
     return ValuePlan((float(t1), float(t2)), key, dominant, shares, painted_range)
 
 
-def gross_masses(squinted: np.ndarray, plan: ValuePlan, *, mass_size: float) -> np.ndarray:
-    """The three gross masses (0 shadow, 1 halftone, 2 light), islands below the mass size merged.
+def gross_masses(squinted: np.ndarray, thresholds: tuple[float, float], *, mass_size: float) -> np.ndarray:
+    """The three gross masses (0 shadow, 1 halftone, 2 light) of the ``squinted`` values cut at
+    ``thresholds``, islands below the mass size merged.
 
     The merging (a median of the labels over a mass) is done on a copy reduced so that a
     mass spans about 16 pixels, then brought back, keeping the cost linear in pixels.
     """
-    labels = np.digitize(squinted, plan.thresholds).astype(np.uint8)
+    labels = np.digitize(squinted, thresholds).astype(np.uint8)
     h, w = labels.shape
     mass_px = mass_size * max(h, w)
     f = max(1.0, mass_px / 16)
