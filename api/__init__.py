@@ -125,8 +125,7 @@ def render(annotations, *, seed: int = 0, size: int | None = None, follow_planes
     ``size`` (long side, default the working size)."""
     from kbpaint.engine.errors import KbpaintError
     from kbpaint.renderer.brush import Brush
-    from kbpaint.renderer.planner import plan_strokes
-    from kbpaint.renderer.raster import render as rasterise
+    from kbpaint.renderer.pipelined import plan_and_render
 
     if not isinstance(seed, int) or seed < 0:
         raise KbpaintError(f"seed {seed!r}: expected a whole number >= 0")
@@ -134,9 +133,9 @@ def render(annotations, *, seed: int = 0, size: int | None = None, follow_planes
     if not 64 <= size <= 16384:
         raise KbpaintError(f"size {size} must lie in 64..16384 pixels")
     brush = Brush.from_parameters(annotations.parameters, ground=ground, follow_planes=follow_planes)
-    strokes = plan_strokes(annotations, seed=seed, brush=brush)
+    strokes, image = plan_and_render(annotations, size, seed=seed, brush=brush)
     strokes.meta["style"] = annotations.meta.get("style") or "default"
-    return Painting(rasterise(strokes, size), strokes, annotations)
+    return Painting(image, strokes, annotations)
 
 
 def paint(photo, *, knowledge: Any = None, extend: Sequence = (), style: str | None = None,

@@ -1,7 +1,8 @@
 """Painting time: a whole paint at 512 / 1024 / 2048 px working size, and re-rendering the
 1024 px stroke list at 3840 px; ratios to 1024 px next to the pixel-count ratios; peak
-memory; and the planner and rasteriser against a baseline renderer measured in the same
-run (the renderer/ of git revision BASELINE, loaded beside this one, on the same annotations).
+memory; the planner and rasteriser drawing while planning against one after the other; and
+the planner and rasteriser against a baseline renderer measured in the same run (the
+renderer/ of git revision BASELINE, loaded beside this one, on the same annotations).
 
 Run: python benchmarks/paint.py [PHOTO] [--baseline REV]   (default: scikit-image's astronaut,
      and the renderer before the brush knowledge)
@@ -19,6 +20,7 @@ from pathlib import Path
 from kbpaint.engine.annotations import annotate
 from kbpaint.engine.fuzzy.knowledge_base import load_knowledge, shipped_knowledge
 from kbpaint.engine.perception.analysis import Options, analyze
+from kbpaint.renderer.pipelined import plan_and_render
 from kbpaint.renderer.planner import plan_strokes
 from kbpaint.renderer.raster import encode_png, render
 
@@ -77,6 +79,13 @@ def main() -> None:
               f"plan {t['plan']:.2f}, render {t['render']:.2f}; {len(strokes.strokes):,} strokes)")
     for side in (512, 2048):
         print(f"time {side} / 1024 = {times[side] / times[1024]:.2f}   (pixels {(side / 1024) ** 2:.2f})")
+    t = time.perf_counter()
+    _, image = plan_and_render(kept["annotations"], 1024, seed=0)
+    encode_png(image)
+    drawn_while = time.perf_counter() - t
+    serial = kept["plan"] + kept["render"]
+    print(f"1024 px plan + render, drawn while planned (the paint command's way): {drawn_while:.2f} s "
+          f"against {serial:.2f} s one after the other (ratio {drawn_while / serial:.2f})")
     t = time.perf_counter()
     encode_png(render(kept["strokes"], 3840))
     big = time.perf_counter() - t

@@ -65,5 +65,21 @@ def main(argv: list[str] | None = None) -> int:
         signal.signal(signal.SIGTERM, previous)
 
 
+def entry() -> None:
+    """The ``kbpaint`` command: :func:`main`'s exit status, the interpreter's teardown left
+    out. By then every output is written and closed and every worker process joined;
+    freeing a painting's arrays and modules one object at a time would only add a tenth of
+    a second to what the user waits for."""
+    import os
+
+    status = main()
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except BrokenPipeError:
+        pass
+    os._exit(status)
+
+
 if __name__ == "__main__":
-    raise SystemExit(main())
+    entry()

@@ -83,8 +83,8 @@ def paint(args) -> int:
 
 def _paint(args, out) -> int:
     from kbpaint.renderer.brush import Brush
-    from kbpaint.renderer.planner import plan_strokes
-    from kbpaint.renderer.raster import encode_png, render
+    from kbpaint.renderer.pipelined import plan_and_render
+    from kbpaint.renderer.raster import encode_png
     from kbpaint.renderer.svg import to_svg
     from kbpaint.renderer.timelapse import timelapse
     from kbpaint.renderer.xml_export import to_xml
@@ -95,10 +95,10 @@ def _paint(args, out) -> int:
         print(f"  layer {layer + 1}/{layers}: {count:,} strokes", file=sys.stderr)
 
     brush = Brush.from_parameters(annotations.parameters, ground=args.ground, follow_planes=not args.no_planes)
-    strokes = plan_strokes(annotations, seed=args.seed, brush=brush, progress=progress)
-    strokes.meta["style"] = annotations.meta.get("style") or "default"
     size = _size(args, max(annotations.shape))
-    out.add(args.output, encode_png(render(strokes, size)))
+    strokes, image = plan_and_render(annotations, size, seed=args.seed, brush=brush, progress=progress)
+    strokes.meta["style"] = annotations.meta.get("style") or "default"
+    out.add(args.output, encode_png(image))
     if args.strokes:
         out.add(args.strokes, strokes.to_json().encode())
     if args.svg:

@@ -33,7 +33,7 @@ import cv2
 import numpy as np
 
 from kbpaint.engine.annotations import IN_MASK, Annotations
-from kbpaint.engine.perception.tone import gross_masses, squint
+from kbpaint.engine.masses import gross_masses, squint
 
 from .brush import Brush
 from .colours import Targets, broad_colours, in_gamut, palette_colour, palette_lab, to_lab
@@ -48,11 +48,13 @@ MASSES = ("shadow", "halftone", "light")
 
 
 def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None = None,
-                 progress=None) -> StrokeList:
+                 progress=None, sink=None) -> StrokeList:
     """The stroke list for an annotated photo (:class:`~kbpaint.engine.annotations.Annotations`:
     the working-size photo, the percepts the renderer reads, every annotation, the plan's
     palettes, which rules dominated each annotation and the knowledge's parameters, from
-    which :class:`.brush.Brush` is read unless ``brush`` is given).
+    which :class:`.brush.Brush` is read unless ``brush`` is given). ``sink``, if given, is
+    handed each layer's strokes as soon as they are planned, and then the drawn ones, in
+    painting order (a :class:`.pipelined.PipelinedRaster` draws them meanwhile).
 
     Each stroke records the index of its colour in the overall palette and the rules
     that dominated its :data:`DRIVEN` annotations where it starts; its hue and chroma
@@ -86,6 +88,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     masses = gross if gross is not None else np.zeros(shape, np.float32)
 
     strokes: list[Stroke] = []
+    sent = 0  # strokes handed to the sink
     # the painting so far, on a transparent canvas: its alpha says how much of the ground is covered
     view = Canvas(StrokeList(w, h, b.ground, [], paint=b.marks()), max(16, long // 2), texture=False, ground=False)
     for layer in range(b.layers):
@@ -179,6 +182,9 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
                                   dryness=b.dry_end * lift * soft, texture=texture))
         if progress:
             progress(layer, b.layers, xs.size)
+        if sink:
+            sink(strokes[sent:])
+            sent = len(strokes)
     def look():  # the painting so far, CIELAB
         view.add(strokes[view.count:])
         return _looked(view, b.ground)[0]
@@ -186,6 +192,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     strokes += feature_strokes(rgb, ann, percepts, look, b, Drawing.from_parameters(annotations.parameters),
                                long, len(strokes), np.random.default_rng([seed, 1]), drivers, targets)  # its own draws
     strokes += _highlights(ann, b, long, len(strokes), drivers, rng, targets)
+    if sink:
+        sink(strokes[sent:])
     return StrokeList(w, h, b.ground, strokes, {"seed": seed, "layers": b.layers}, paint=b.marks())
 
 
@@ -209,11 +217,11 @@ def _looked(view: Canvas, ground) -> tuple[np.ndarray, np.ndarray]:
 
 def level_masses_at(value: np.ndarray, cuts, r: float, long: int, b: Brush) -> np.ndarray:
     """The gross masses a level with brush radius ``r`` (pixels; ``long`` the long side)
-    paints inside: perception's squint (:func:`~kbpaint.engine.perception.tone.squint`) of
+    paints inside: perception's squint (:func:`~kbpaint.engine.masses.squint`) of
     the painted ``value`` at the level's own mass size, ``layers.mass_merge`` radii (never
     finer than ``perception.fine_size``, the finest squint), cut into dark, middle and light
     (0, 1, 2) by the value plan's ``cuts``, smaller islands merged
-    (:func:`~kbpaint.engine.perception.tone.gross_masses`)."""
+    (:func:`~kbpaint.engine.masses.gross_masses`)."""
     mass = max(b.mass_merge * r / long, b.finest_squint)
     return gross_masses(squint(value, mass), tuple(cuts), mass_size=mass)
 

@@ -56,21 +56,38 @@ def render(strokes: StrokeList, long_side: int, *, upto: int | None = None, text
     """RGBA uint8 image of the strokes (the first ``upto`` of them), long side ``long_side`` pixels,
     with the paint's relief and the canvas (:mod:`.surface`); without ``texture`` the bristle
     streaks and the relief are left out (a quick look at the colours)."""
-    surface = _surface(strokes, long_side)
-    c = surface.getCanvas()
-    relief_on = texture and (strokes.paint.get("impasto", 0) > 0 or strokes.paint.get("canvas", 0) > 0)
-    height = _height_surface(strokes, long_side) if relief_on else None
-    for s in strokes.strokes[:upto]:
-        m = marks(s, long_side, strokes.paint, texture=texture)
-        paths = _paths(m)
-        _draw(c, m, paths)
-        if height is not None:
-            _draw(height.getCanvas(), _as_height(m, strokes.paint), paths)
-    image = surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
-    if height is None:
-        return image
-    z = height.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)[..., 0].astype(np.float32) / 255
-    return relief(image, z, strokes.paint, long_side)
+    raster = Raster(strokes, long_side, texture=texture)
+    raster.add(strokes.strokes[:upto])
+    return raster.image()
+
+
+class Raster:
+    """The finished painting of a stroke list's canvas (its shape, ground and ``paint``
+    record), its strokes added in order, a batch at a time (:func:`render` adds them all)."""
+
+    def __init__(self, strokes: StrokeList, long_side: int, *, texture: bool = True):
+        self.paint, self.long_side, self.texture = strokes.paint, long_side, texture
+        self.surface = _surface(strokes, long_side)
+        relief_on = texture and (strokes.paint.get("impasto", 0) > 0 or strokes.paint.get("canvas", 0) > 0)
+        self.height = _height_surface(strokes, long_side) if relief_on else None
+
+    def add(self, strokes) -> None:
+        c = self.surface.getCanvas()
+        h = self.height.getCanvas() if self.height is not None else None
+        for s in strokes:
+            m = marks(s, self.long_side, self.paint, texture=self.texture)
+            paths = _paths(m)
+            _draw(c, m, paths)
+            if h is not None:
+                _draw(h, _as_height(m, self.paint), paths)
+
+    def image(self) -> np.ndarray:
+        """RGBA uint8, with the relief and the canvas when there is a height field."""
+        image = self.surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
+        if self.height is None:
+            return image
+        z = self.height.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)[..., 0].astype(np.float32) / 255
+        return relief(image, z, self.paint, self.long_side)
 
 
 class Canvas:

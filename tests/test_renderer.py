@@ -71,6 +71,28 @@ def test_json_round_trip_renders_the_same_pixels():
     assert big.shape == (300, 400, 4)  # 240x320 canvas at 400 px long side
 
 
+def test_strokes_drawn_while_they_are_planned_give_the_same_pixels(monkeypatch):
+    from kbpaint.renderer import pipelined
+
+    rgb, p, a = _fields()
+    annotations = Annotations.of(rgb, a, p)
+    strokes, image = pipelined.plan_and_render(annotations, 400, seed=1)
+    assert strokes.to_json() == plan(annotations, seed=1).to_json()
+    assert np.array_equal(image, render(strokes, 400))           # drawn in a forked process
+    monkeypatch.setattr(pipelined, "can_fork", lambda: False)
+    assert np.array_equal(pipelined.plan_and_render(annotations, 400, seed=1)[1], image)  # drawn here
+
+
+def test_a_failing_drawing_process_is_reported():
+    from kbpaint.renderer.pipelined import PipelinedRaster
+
+    rgb, p, a = _fields()
+    raster = PipelinedRaster(plan_strokes(rgb, p, a), 200)
+    raster.add(["not a stroke"])
+    with pytest.raises(RuntimeError, match="drawing process failed: AttributeError"):
+        raster.image()
+
+
 def test_bad_stroke_lists_are_clear_errors():
     with pytest.raises(KbpaintError, match="not valid JSON"):
         StrokeList.from_json("{not json")

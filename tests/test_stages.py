@@ -150,6 +150,8 @@ def test_imports_keep_the_arrows_one_way_and_start_light():
         "from kbpaint.cli.main import parser; parser()")
     assert "kbpaint.engine.fuzzy" not in _modules_after("import kbpaint.engine.errors, kbpaint.engine.files")
     assert "kbpaint.engine.perception.objects" not in _modules_after("import kbpaint.engine.perception.face_mesh")
+    assert not any(m.startswith("kbpaint.engine.perception") for m in _modules_after(
+        "import kbpaint.renderer.planner, kbpaint.renderer.pipelined, kbpaint.renderer.raster"))
     for f in (ROOT / "engine" / "fuzzy").glob("*.py"):  # the fuzzy core knows nothing of photos or painting
         text = f.read_text()
         assert not re.search(r"perception|\bfaces?\b|\bplanes?\b|light_direction", text), f.name

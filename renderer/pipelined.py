@@ -1,0 +1,132 @@
+"""Rasterising while the strokes are planned: the planner hands each layer's strokes to a
+forked process (:class:`PipelinedRaster`), which draws them (:class:`.raster.Raster`) while
+the planner works out the next layer; the finished painting comes back through shared
+memory. The same strokes are drawn in the same order as :func:`.raster.render` draws
+them, so the pixels are the same. Where no process can be forked (a platform without
+``fork``, or inside a daemonic worker such as a ``multiprocessing.Pool``'s) the strokes
+are drawn here, as they come.
+"""
+from __future__ import annotations
+
+import multiprocessing as mp
+from multiprocessing import shared_memory
+
+import numpy as np
+
+from .brush import Brush
+from .model import StrokeList
+from .planner import plan_strokes
+from .raster import Raster
+
+#: Seconds between looks at whether the drawing process is still alive while waiting for it.
+POLL = 0.5
+
+
+def plan_and_render(annotations, long_side: int, *, seed: int = 0, brush: Brush | None = None,
+                    progress=None) -> tuple[StrokeList, np.ndarray]:
+    """:func:`.planner.plan_strokes` and the painting of its strokes at ``long_side``
+    (:func:`.raster.render`'s pixels), drawn while they are planned."""
+    b = brush or Brush.from_parameters(annotations.parameters)
+    h, w = annotations.shape
+    with PipelinedRaster(StrokeList(w, h, b.ground, [], paint=b.marks()), long_side) as raster:
+        strokes = plan_strokes(annotations, seed=seed, brush=b, progress=progress, sink=raster.add)
+        return strokes, raster.image()
+
+
+def can_fork() -> bool:
+    """A process can be forked: the platform forks, and this process is no daemon."""
+    return "fork" in mp.get_all_start_methods() and not mp.current_process().daemon
+
+
+class PipelinedRaster:
+    """The painting of ``canvas`` (a stroke list giving the shape, ground and ``paint``
+    record; its strokes are ignored) at ``long_side`` pixels: strokes are handed over with
+    :meth:`add`, in painting order, and :meth:`image` returns the finished painting."""
+
+    def __init__(self, canvas: StrokeList, long_side: int):
+        blank = StrokeList(canvas.width, canvas.height, canvas.ground, [], paint=canvas.paint)
+        self._local = None
+        if not can_fork():
+            self._local = Raster(blank, long_side)
+            return
+        aw, ah = blank.aspect
+        self._shape = (max(1, round(ah * long_side)), max(1, round(aw * long_side)), 4)
+        self._shm = shared_memory.SharedMemory(create=True, size=int(np.prod(self._shape)))
+        ctx = mp.get_context("fork")
+        self._conn, child = ctx.Pipe()
+        self._proc = ctx.Process(target=_draw_all, args=(blank, long_side, child, self._shm, self._shape),
+                                 daemon=True)
+        self._proc.start()
+        child.close()
+
+    def add(self, strokes) -> None:
+        strokes = list(strokes)
+        if self._local is not None:
+            self._local.add(strokes)
+        elif strokes:
+            self._send(strokes)
+
+    def image(self) -> np.ndarray:
+        """RGBA uint8, as :func:`.raster.render` draws the strokes added."""
+        if self._local is not None:
+            return self._local.image()
+        try:
+            self._send(None)
+            self._reply()
+            return np.ndarray(self._shape, np.uint8, buffer=self._shm.buf).copy()
+        finally:
+            self.close()
+
+    def _send(self, message) -> None:
+        try:
+            self._conn.send(message)
+        except OSError:  # the drawing process has stopped: say why
+            self._reply()
+            raise RuntimeError("the drawing process stopped") from None
+
+    def _reply(self) -> None:
+        """Wait for the drawing process's word; raise if it failed or died."""
+        while not self._conn.poll(POLL):
+            if not self._proc.is_alive():
+                raise RuntimeError(f"the drawing process died (exit code {self._proc.exitcode})")
+        try:
+            status, message = self._conn.recv()
+        except EOFError:
+            raise RuntimeError(f"the drawing process died (exit code {self._proc.exitcode})") from None
+        if status != "ok":
+            raise RuntimeError(f"the drawing process failed: {message}")
+
+    def close(self) -> None:
+        """Stop the drawing process (if it still runs) and free the shared memory."""
+        if self._local is not None or self._shm is None:
+            return
+        self._conn.close()
+        self._proc.join(timeout=POLL)
+        if self._proc.is_alive():
+            self._proc.kill()
+            self._proc.join()
+        self._shm.close()
+        self._shm.unlink()
+        self._shm = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def _draw_all(blank: StrokeList, long_side: int, conn, shm, shape) -> None:
+    """The forked process: draw each batch received until ``None``, then write the painting."""
+    try:
+        raster = Raster(blank, long_side)
+        while (batch := conn.recv()) is not None:
+            raster.add(batch)
+        np.ndarray(shape, np.uint8, buffer=shm.buf)[:] = raster.image()
+        conn.send(("ok", None))
+    except EOFError:  # the planner gave up: nothing to draw
+        pass
+    except BaseException as exc:  # reported to the parent, which raises it
+        conn.send(("error", f"{type(exc).__name__}: {exc}"))
+    finally:
+        conn.close()
