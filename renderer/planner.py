@@ -94,7 +94,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     for layer in range(b.layers):
         r = b.radius(layer, long)
         target = targets.at(r * b.sees)
-        # the tone maps seen at this level's squint: strokes stay in its masses and fit them
+        # the masses seen at this level's squint: strokes stay in them and fit them
         bands = level_masses_at(ann["painted_value"], cuts, r, long, b) if cuts else np.zeros(shape, np.uint8)
         reach = [np.minimum(cv2.distanceTransform((bands == k).astype(np.uint8), cv2.DIST_L2, 3), long) for k in range(3)]
         # and no wider than its distance to a found edge: it is laid against the edge, not across it
