@@ -13,6 +13,7 @@ import cv2
 import numpy as np
 
 from .annotations import IN_MASK
+from .perception.objects import CLOTHES
 
 GROUPS = ("dark", "middle", "light")
 
@@ -158,7 +159,8 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     group costs ``1 + value_plan.importance_cost x importance + value_plan.skin_cost x skin``
     times its distance: the centre of interest and the skin keep their modelling longest; a
     value moves at most ``value_plan.massing_reach`` (on the skin and where ``importance``
-    exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``): the sitter's face and hair are not repainted in another key.
+    exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``; on the clothes at most
+    ``value_plan.clothes_reach``): the sitter's face, hair and clothes are not repainted in another key.
     On the background that reach is judged on the background's values seen at
     ``value_plan.massing_coherence``: it is massed whole, not with its lightest (or darkest)
     patches left behind as blobs; the figure's accents (a white collar) are judged alone."""
@@ -166,6 +168,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     kept = ((np.asarray(percepts.get("skin", 0.0)) > IN_MASK)
             | (np.asarray(percepts.get("importance", 0.0)) > parameters["value_plan.kept_importance"]))
     reach = np.where(kept, parameters["value_plan.skin_reach"], parameters["value_plan.massing_reach"])
+    if "object" in percepts:  # the clothes keep their value: the figure keeps its shape
+        clothes = np.round(np.asarray(percepts["object"])) == CLOTHES
+        reach = np.where(clothes, np.minimum(reach, parameters["value_plan.clothes_reach"]), reach)
     weight = (1 + parameters["value_plan.importance_cost"] * np.asarray(percepts.get("importance", 0.0))
               + parameters["value_plan.skin_cost"] * np.asarray(percepts.get("skin", 0.0)))
     return painted_value(percepts["value"], value_scale, tuple(vp["thresholds"]),

@@ -35,6 +35,11 @@ parameters:
     range: [0, 1]
     unit: value (0..1)
     doc: On the skin and around the centre of interest (importance above 0.5) massing moves a value only from this close to the dominant group; the face and the hair keep their light and their modelling (respect for the sitter).
+  value_plan.clothes_reach:
+    default: 1.0
+    range: [0, 1]
+    unit: value (0..1)
+    doc: On the clothes (perception's object map) massing moves a value only from this close to the dominant group; a dark coat or a white collar keeps its value and the figure its shape, rather than melting into a light (or dark) background to make one value dominate (§1). At 1 (the default) the clothes are massed like the rest of the figure; kept, they leave the dominant share to be taken from the skin's edges, which costs the face its modelling (the side-lit sitter's likeness 3.4% -> 4.3% at 0.2).
   value_plan.dark_range:
     default: 0.4
     range: [0, 1]

@@ -88,3 +88,25 @@ def test_the_background_is_massed_whole_not_with_its_lightest_patches_left_as_bl
     assert alone[45, 15] > 0.6 and alone[10, 10] < 0.3   # the patch left light, the rest massed dark
     assert whole[45, 15] < 0.3 and whole[10, 10] < 0.3   # the background dark, patch and all
     assert alone[0, 97] > 0.6 and whole[0, 97] > 0.6     # the figure's accent judged alone either way
+
+
+def test_the_clothes_keep_their_value_when_a_light_background_dominates():
+    """A light background, a face and a dark coat: the light group leads, and massing paints
+    part of the coat light to make it dominate (the default); value_plan.clothes_reach 0.2
+    keeps it dark."""
+    from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
+    from kbpaint.engine.painted import painted_value_of
+    from kbpaint.engine.perception.objects import BACKGROUND, CLOTHES, SKIN
+
+    obj = np.full((100, 100), BACKGROUND, np.float32)
+    obj[20:60, 35:65], obj[60:, 20:80] = SKIN, CLOTHES
+    value = np.where(obj == BACKGROUND, 0.85, np.where(obj == SKIN, 0.7, 0.3)).astype(np.float32)
+    percepts = {"value": value, "object": obj, "skin": (obj == SKIN).astype(np.float32),
+                "background": (obj == BACKGROUND).astype(np.float32), "importance": np.zeros_like(value)}
+    plan = {"value_plan": {"thresholds": [0.4, 0.6], "key": "middle"}}
+    params = shipped_parameters()
+    kept, _ = painted_value_of(percepts, np.ones_like(value), plan, {**params, "value_plan.clothes_reach": 0.2})
+    moved, _ = painted_value_of(percepts, np.ones_like(value), plan, params)
+    coat = obj == CLOTHES
+    # the light group needs a sixth of the coat: kept dark, or by default that much of it painted light
+    assert kept[coat].max() < 0.4 and 0.1 < (moved[coat] > 0.6).mean() < 0.3
