@@ -98,6 +98,11 @@ parameters:
     range: [0, 1]
     unit: radians
     doc: Spread of the angle of an opposing stroke around the perpendicular (§7, breaking the direction).
+  brush.pull_back:
+    default: 0.5
+    range: [0, 1]
+    unit: share of the strokes
+    doc: Share of the strokes pulled one way along the structure they follow (from right to left where it is not vertical), the rest the other way; 0.5 a painter who pulls both ways, 0 or 1 one hand's habit (§7).
   brush.dab:
     default: 0.5
     range: [0.1, 2]

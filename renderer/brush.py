@@ -20,7 +20,7 @@ PARAMETERS = {
     "mass_merge": "layers.mass_merge", "economy": "layers.economy", "cover": "layers.cover", "cut_in": "layers.cut_in",
     "cut_in_melt": "layers.cut_in_melt", "finest_squint": "perception.fine_size", "shadow_melt": "edges.shadow_melt", "shadow_loss": "texture.shadow_loss",
     "segments": "brush.segments", "stop_delta_e": "brush.stop_delta_e", "curvature_memory": "brush.curvature_memory",
-    "opposing_jitter": "brush.opposing_jitter", "dab": "brush.dab", "flat_layers": "brush.flat_layers",
+    "opposing_jitter": "brush.opposing_jitter", "pull_back": "brush.pull_back", "dab": "brush.dab", "flat_layers": "brush.flat_layers",
     "filbert_layers": "brush.filbert_layers", "flat_end": "brush.flat_end", "filbert_end": "brush.filbert_end",
     "width_floor": "brush.width_floor", "start_floor": "brush.start_floor", "end_pressure": "brush.end_pressure",
     "lift_depth": "brush.lift_depth", "sees": "brush.sees", "stops_at": "brush.stops_at",
@@ -75,6 +75,7 @@ class Brush:
     stop_delta_e: float
     curvature_memory: float
     opposing_jitter: float
+    pull_back: float
     dab: float
     flat_layers: int
     filbert_layers: int

@@ -13,6 +13,8 @@ from multiprocessing import shared_memory
 
 import numpy as np
 
+from kbpaint.engine.processes import can_fork
+
 from .brush import Brush
 from .model import StrokeList
 from .planner import plan_strokes
@@ -33,28 +35,22 @@ def plan_and_render(annotations, long_side: int, *, seed: int = 0, brush: Brush 
         return strokes, raster.image()
 
 
-def can_fork() -> bool:
-    """A process can be forked: the platform forks, and this process is no daemon."""
-    return "fork" in mp.get_all_start_methods() and not mp.current_process().daemon
-
-
 class PipelinedRaster:
     """The painting of ``canvas`` (a stroke list giving the shape, ground and ``paint``
     record; its strokes are ignored) at ``long_side`` pixels: strokes are handed over with
     :meth:`add`, in painting order, and :meth:`image` returns the finished painting."""
 
     def __init__(self, canvas: StrokeList, long_side: int):
-        blank = StrokeList(canvas.width, canvas.height, canvas.ground, [], paint=canvas.paint)
         self._local = None
         if not can_fork():
-            self._local = Raster(blank, long_side)
+            self._local = Raster(canvas, long_side)
             return
-        aw, ah = blank.aspect
+        aw, ah = canvas.aspect
         self._shape = (max(1, round(ah * long_side)), max(1, round(aw * long_side)), 4)
         self._shm = shared_memory.SharedMemory(create=True, size=int(np.prod(self._shape)))
         ctx = mp.get_context("fork")
         self._conn, child = ctx.Pipe()
-        self._proc = ctx.Process(target=_draw_all, args=(blank, long_side, child, self._shm, self._shape),
+        self._proc = ctx.Process(target=_draw_all, args=(canvas, long_side, child, self._shm, self._shape),
                                  daemon=True)
         self._proc.start()
         child.close()
@@ -116,10 +112,11 @@ class PipelinedRaster:
         self.close()
 
 
-def _draw_all(blank: StrokeList, long_side: int, conn, shm, shape) -> None:
-    """The forked process: draw each batch received until ``None``, then write the painting."""
+def _draw_all(canvas: StrokeList, long_side: int, conn, shm, shape) -> None:
+    """The forked process (it inherits ``canvas``, nothing is copied): draw each batch
+    received until ``None``, then write the painting."""
     try:
-        raster = Raster(blank, long_side)
+        raster = Raster(canvas, long_side)
         while (batch := conn.recv()) is not None:
             raster.add(batch)
         np.ndarray(shape, np.uint8, buffer=shm.buf)[:] = raster.image()

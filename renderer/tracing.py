@@ -36,7 +36,7 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
     theta = orient[iy, ix].astype(np.float64)
     across = rng.random(n) < ann["opposing_strokes"][iy, ix]
     theta = theta + across * (np.pi / 2 + rng.normal(0, b.opposing_jitter, n))
-    sign = np.where(rng.random(n) < 0.5, -1.0, 1.0)
+    sign = np.where(rng.random(n) < b.pull_back, -1.0, 1.0)  # against the structure's direction, or with it
     d = np.stack([np.cos(theta), np.sin(theta)], axis=1) * sign[:, None]
     alive = np.ones(n, bool)
     count = np.ones(n, int)

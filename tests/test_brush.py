@@ -152,6 +152,15 @@ def test_stroke_length_and_opposing_strokes_show_in_the_marks():
     assert vertical_share(s_along) < 0.2 and vertical_share(s_across) > 0.8  # the orientation field is horizontal
 
 
+def test_brush_pull_back_sets_which_way_the_strokes_are_pulled():
+    def rightwards(share):  # the orientation field is horizontal: a stroke runs left or right
+        d = np.array([s.nodes[-1, 0] - s.nodes[0, 0] for s in paint({"stroke_length": 1.0, "opposing_strokes": 0.0},
+                      parameters={"brush.pull_back": share})[1].strokes if s.layer == 0 and len(s.nodes) > 2])
+        return np.mean(d > 0)
+
+    assert rightwards(0.0) == 1.0 and rightwards(1.0) == 0.0 and 0.3 < rightwards(0.5) < 0.7
+
+
 def test_found_edges_are_crisp_and_lost_edges_melt_at_equal_photo_contrast():
     rgb, percepts = scene((0.55, 0.45, 0.4), (0.7, 0.6, 0.55))
     found, _ = paint({"edge_hardness": 1.0, "stroke_length": 1.0}, rgb, percepts)

@@ -20,6 +20,7 @@ from typing import Iterator
 import numpy as np
 
 from ..errors import KbpaintError, Problem, ProblemLog
+from ..processes import can_fork
 from .compiled import Compiled
 from .defuzzify import defuzzify, reduce_contributions
 from .kernel import warm_up
@@ -31,14 +32,6 @@ from .resolve import never_firing, resolve
 CHUNK_BYTES = 16 * 2**20
 #: From this many samples on, work is shared among forked processes rather than threads.
 FORK_FROM = 250_000
-
-
-def _can_fork() -> bool:
-    """Forked workers are possible: the platform forks, and this process is no daemon (a
-    ``multiprocessing.Pool`` worker, say, which may not have children)."""
-    import multiprocessing as mp
-
-    return "fork" in mp.get_all_start_methods() and not mp.current_process().daemon
 
 
 def shipped_knowledge() -> Path:
@@ -200,7 +193,7 @@ class KnowledgeBase:
             return sl, self._chunk({k: v[sl] for k, v in x.items()}, sl.stop - sl.start)
 
         workers = workers or min(os.cpu_count() or 1, max(len(starts), 1))
-        if workers > 1 and n >= FORK_FROM and _can_fork():
+        if workers > 1 and n >= FORK_FROM and can_fork():
             self._forked(run, starts, workers, outputs, unfired, dominant)
         elif workers > 1 and len(starts) > 1:
             with ThreadPoolExecutor(workers) as pool:

@@ -10,6 +10,7 @@ import numpy as np
 from . import coi as coi_mod
 from . import drawn, features, objects, planes, tone
 from ..errors import KbpaintError
+from ..masses import gross_masses, squint
 from .photo import MIN_SIDE, Photo, working_copy
 from .plan import hex_rgb, make_plan
 from .settings import Perception
@@ -226,11 +227,11 @@ def analyze(photo: Photo, *, options: Options | None = None, settings: Perceptio
         value = tone.correct_clumping(value, strength=st.clumping, detail_side=st.detail_side,
                                       detail_scale=st.detail_scale, darks_below=st.detail_darks_below,
                                       lights_above=st.detail_lights_above, mask=figure)
-    squinted = tone.squint(value, st.mass_size)
+    squinted = squint(value, st.mass_size)
     vp = tone.value_plan(squinted, figure, key_bounds=(st.key_low, st.key_high), thresholds=overrides.get("thresholds"),
                          painted_range=overrides.get("painted_range", (0.0, 1.0)))
-    gross = tone.gross_masses(squinted, vp.thresholds, mass_size=st.mass_size)
-    fine_v = tone.squint(value, st.fine_size)
+    gross = gross_masses(squinted, vp.thresholds, mass_size=st.mass_size)
+    fine_v = squint(value, st.fine_size)
     fine_map = tone.fine_values(fine_v, gross)
     chroma, hue, temperature = features.colour(rgb, saturation=st.chroma_saturation)
     tones = tone.tone_types(value, squinted, chroma, vp, st, surface=skin.astype(np.float32) if skin.any() else None)

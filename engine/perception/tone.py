@@ -1,5 +1,6 @@
-"""Tone: lightness, the value-clumping correction, the three gross masses, the nine fine
-values nested in them, the value plan and the six tone types.
+"""Tone: lightness, the value-clumping correction, the nine fine values nested in the three
+gross masses (the squint and the masses themselves: :mod:`kbpaint.engine.masses`), the value
+plan and the six tone types.
 
 All functions are pure functions of arrays; sizes are fractions of the image's long
 side, so the same settings give the same maps at any resolution.
@@ -11,7 +12,6 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from ..masses import gross_masses, squint  # noqa: F401  (perception's, shared with the renderer)
 from .filters import blur
 from .settings import Perception
 

@@ -1,0 +1,11 @@
+"""Whether work may be shared out to forked processes (the inference's chunks, the
+rasteriser drawing while the planner plans)."""
+from __future__ import annotations
+
+import multiprocessing as mp
+
+
+def can_fork() -> bool:
+    """Forked processes are possible: the platform forks, and this process is no daemon (a
+    ``multiprocessing.Pool`` worker, say, which may not have children)."""
+    return "fork" in mp.get_all_start_methods() and not mp.current_process().daemon
