@@ -81,14 +81,16 @@ def critique(photo_rgb: np.ndarray, painting_rgb: np.ndarray, percepts: dict[str
     photo, paint = _lab(photo_rgb), _lab(painting_rgb)
     d_photo, d_paint = detail(photo[..., 0]), detail(paint[..., 0])
     skin = np.round(percepts["object"]) == SKIN  # skin proper: the eyes and lips are features, not planes
+    # its planes: the features drawn on them (percept feature) are drawing, not the planes' detail
+    planes = skin & (np.asarray(percepts.get("feature", np.zeros((h, w), np.float32))) < 0.5)
     background = percepts["background"] > 0.5
     figure = ~background
     near = (percepts["importance"] > 0.5) & figure
     far = (percepts["importance"] < 0.2) & figure
     # inside the masses: the light-shadow boundary itself is an edge, not texture
     inner = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * INSET * max(h, w) // 1000 + 1,) * 2)
-    light = cv2.erode((skin & (percepts["tone_light"] > 0.5)).astype(np.uint8), inner).astype(bool)
-    shadow = cv2.erode((skin & (percepts["tone_shadow"] > 0.5)).astype(np.uint8), inner).astype(bool)
+    light, shadow = (cv2.erode((skin & (percepts[t] > 0.5)).astype(np.uint8), inner).astype(bool)
+                     for t in ("tone_light", "tone_shadow"))
     out: list[Check] = []
 
     def relative(name, checks, a, b, target, test):
@@ -99,7 +101,7 @@ def critique(photo_rgb: np.ndarray, painting_rgb: np.ndarray, percepts: dict[str
 
     relative("detail at the centre of interest / elsewhere on the figure", "detail-at-centre (§6)", near, far,
              "painting's ratio >= 1.5 x the photo's", lambda rel, _: rel >= 1.5)
-    relative("detail in the face's shadow / its light", "no-detail-in-shadow (§3)", shadow, light,
+    relative("detail in the face's shadow / its light", "no-detail-in-shadow (§3)", shadow & planes, light & planes,
              "painting's ratio <= 0.7 x the photo's", lambda rel, _: rel <= 0.7)
     relative("detail of the background / the figure", "background-recedes (§8)", background, figure,
              "painting's ratio < 1 and below the photo's", lambda rel, r: r < 1 and rel < 1)

@@ -62,6 +62,11 @@ parameters:
     range: [0, 1]
     unit: share of the ground covered
     doc: A finer layer paints wherever the layers before covered less than this share of the ground (and the painting there differs from the photo), whatever the detail asks; the holes a broad brush leaves between masses are filled, the ground does not show through a face; 0 leaves them bare.
+  layers.shadow_cover:
+    default: 1
+    range: [0, 1]
+    unit: share of the ground covered
+    doc: In the figure's shadow, away from the detail and the features to be drawn, a finer layer paints wherever the layers before covered less than this share of the ground (layers.cover elsewhere); the light ground glinting through a shadow is texture, and a shadow has none (§3).
   layers.economy:
     default: 8
     range: [0, 40]
@@ -184,6 +189,11 @@ parameters:
     range: [0, 0.95]
     unit: share of the stroke's length
     doc: A stroke that runs dry starts losing its paint this far along.
+  brush.shadow_dry:
+    default: 0.5
+    range: [0, 1]
+    unit: share of brush.dry_end
+    doc: A stroke laid in the figure's shadow (the percept tone_shadow 1 where it starts) runs this share as dry as one in the light, fewer broken dry-brush marks (§3, no texture in shadows); 0 it stays loaded to its end (the shadow's colour then shows fuller). The features to be drawn (the percept feature) run dry as in the light.
   # -- lost and found edges -------------------------------------------------
   edges.found_hardness:
     default: 0.6
@@ -211,10 +221,10 @@ parameters:
     unit: brush half-widths
     doc: How far a stroke's edge is blurred where edge_hardness is 0 (a melted edge); found edges stay crisp (§4).
   edges.shadow_melt:
-    default: 0
+    default: 1
     range: [0, 2]
     unit: brush half-widths
-    doc: A stroke laid in the figure's shadow (the percept tone_shadow 1 where it starts) has its outline melted this much more where its edges are soft, so the shadow's strokes merge into one quiet shape (§3, shadows have softer edges and no detail); found edges stay crisp. Off by default; looseness raises it (the face mesh finds the features of a half-shadowed face less well when its shadow melts).
+    doc: A stroke laid in the figure's shadow (the percept tone_shadow 1 where it starts) has its outline melted this much more where its edges are soft, so the shadow's strokes merge into one quiet shape (§3, shadows have softer edges and no detail); found edges stay crisp, and so do the features to be drawn (the percept feature).
   # -- colour ---------------------------------------------------------------
   colour.temperature_shift:
     default: 9
@@ -415,6 +425,11 @@ parameters:
     range: [0, 1]
     unit: share of the bristle marks
     doc: A stroke laid in the shadow (the percept tone_shadow 1 where it starts) loses this share of its bristle marks (§3, no texture in shadows).
+  texture.light_gain:
+    default: 1
+    range: [0, 4]
+    unit: share of the detail added
+    doc: On the lit skin (the percepts skin and tone_light) a stroke's bristle marks show as if the detail there were this much higher (1 twice as high, up to texture's full strength); the paint's texture goes in the light, not the shadow (§3).
   texture.impasto:
     default: 0.3
     range: [0, 1]

@@ -17,8 +17,8 @@ PARAMETERS = {
     "smallest": "layers.smallest", "spacing": "layers.spacing", "first_detail": "layers.first_detail",
     "last_detail": "layers.last_detail", "repaint_delta_e": "layers.repaint_delta_e",
     "shadow_first": "layers.shadow_first", "band_overlap": "brush.band_overlap",
-    "mass_merge": "layers.mass_merge", "economy": "layers.economy", "cover": "layers.cover", "cut_in": "layers.cut_in",
-    "cut_in_melt": "layers.cut_in_melt", "finest_squint": "perception.fine_size", "shadow_melt": "edges.shadow_melt", "shadow_loss": "texture.shadow_loss",
+    "mass_merge": "layers.mass_merge", "economy": "layers.economy", "cover": "layers.cover", "shadow_cover": "layers.shadow_cover", "cut_in": "layers.cut_in",
+    "cut_in_melt": "layers.cut_in_melt", "finest_squint": "perception.fine_size", "shadow_melt": "edges.shadow_melt", "shadow_loss": "texture.shadow_loss", "light_gain": "texture.light_gain",
     "segments": "brush.segments", "stop_delta_e": "brush.stop_delta_e", "curvature_memory": "brush.curvature_memory",
     "opposing_jitter": "brush.opposing_jitter", "pull_back": "brush.pull_back", "dab": "brush.dab", "flat_layers": "brush.flat_layers",
     "filbert_layers": "brush.filbert_layers", "flat_end": "brush.flat_end", "filbert_end": "brush.filbert_end",
@@ -28,7 +28,7 @@ PARAMETERS = {
     "highlight_end_pressure": "highlights.end_pressure",
     "bristle_thinnest": "texture.bristle_thinnest", "ridge": "texture.ridge", "relief_gain": "texture.relief",
     "weave_depth": "texture.weave_depth", "opacity": "brush.opacity", "background_opacity": "brush.background_opacity",
-    "dry_end": "brush.dry_end", "dry_from": "brush.dry_from",
+    "dry_end": "brush.dry_end", "dry_from": "brush.dry_from", "shadow_dry": "brush.shadow_dry",
     "found_hardness": "edges.found_hardness", "found_strength": "edges.found_strength",
     "found_overlap": "edges.found_overlap",
     "lost_reach": "edges.lost_reach", "melt": "edges.melt",
@@ -69,6 +69,7 @@ class Brush:
     finest_squint: float
     economy: float
     cover: float
+    shadow_cover: float
     cut_in: int
     cut_in_melt: float
     segments: int
@@ -104,6 +105,7 @@ class Brush:
     background_opacity: float
     dry_end: float
     dry_from: float
+    shadow_dry: float
     found_hardness: float
     found_overlap: float
     found_strength: float
@@ -122,6 +124,7 @@ class Brush:
     broad_chroma: float
     texture_loss: float
     shadow_loss: float
+    light_gain: float
     background_melt: float
     highlight_threshold: float
     highlight_count: int

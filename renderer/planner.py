@@ -10,7 +10,7 @@ background strokes first, then the figure's gross masses one by one, shadow to l
 each finer layer adds strokes only where the ``detail`` annotation admits that brush
 size *and* the canvas painted so far (rendered at half size) differs from the photo seen
 at that brush size (Hertzmann's criterion), and wherever the layers before left the ground
-bare (``layers.cover``), but not where a stroke of its own layer already lies in its colour
+bare (``layers.cover``; in the shadow's quiet planes ``layers.shadow_cover``), but not where a stroke of its own layer already lies in its colour
 (``layers.economy``). A stroke starts at a jittered grid point,
 follows the facial planes on the face (``plane_orientation``, weighted by ``face_plane``)
 and the ``orientation`` of the image structure elsewhere (turned across it for a share
@@ -23,7 +23,10 @@ lifting off, it runs dry; on a found edge it stops, crisp, pressed. It starts wi
 at that brush size with the value of ``painted_value``, the chroma scaled by
 ``chroma_scale`` and raised in the core by ``core_emphasis``, the hue pushed along the
 warm-cool axis by ``temperature``, the background subdued by ``background_treatment``
-(see :class:`.colours.Targets`); then, value first, its hue and chroma move towards the
+(see :class:`.colours.Targets`). In the figure's shadow, away from the features to be
+drawn, strokes are quiet: no bristle marks, melted outlines, fewer dry ends
+(``texture.shadow_loss``, ``edges.shadow_melt``, ``brush.shadow_dry``); on the lit skin
+their marks show more (``texture.light_gain``); then, value first, its hue and chroma move towards the
 nearest colour of its mass's palette (the plan's, decided before painting), the less the
 farther that colour is. Highlights come last, few and small.
 """
@@ -78,6 +81,11 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     background = percepts.get("background", np.zeros(shape, np.float32))
     # the figure's shadows (the background recedes by its own rules)
     shadow = np.clip(percepts.get("tone_shadow", np.zeros(shape, np.float32)), 0, 1) * (background <= IN_MASK)
+    # the features to be drawn, which keep their shape in a shadow
+    drawn = np.clip(percepts.get("feature", np.zeros(shape, np.float32)), 0, 1)
+    # the lit skin, where the paint's texture goes
+    lit = (np.clip(percepts.get("tone_light", np.zeros(shape, np.float32)), 0, 1)
+           * (np.asarray(percepts.get("skin", np.zeros(shape, np.float32))) > IN_MASK))
     detail, hardness, lift_off = ann["detail"], ann["edge_hardness"], ann["lift_off"]
     value = np.asarray(ann["painted_value"], np.float32) * 100
     plan = annotations.meta.get("value_plan", {})
@@ -115,7 +123,9 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             py = np.minimum((iy * painted.shape[0]) // h, painted.shape[0] - 1)
             px = np.minimum((ix * painted.shape[1]) // w, painted.shape[1] - 1)
             differs = np.linalg.norm(target[iy, ix] - painted[py, px], axis=1) > b.repaint_delta_e
-            bare = (cover[py, px] < b.cover) & differs
+            # no ground left glinting through the shadow's quiet passages
+            quiet = shadow[iy, ix] * (1 - drawn[iy, ix]) * (1 - np.clip(detail[iy, ix], 0, 1))
+            bare = (cover[py, px] < b.cover + (b.shadow_cover - b.cover) * quiet) & differs
             keep = ((detail[iy, ix] >= b.admits(layer)) & differs) | bare
             if cuts and layer <= b.cut_in:  # a mass this brush can hold, still in another mass's value: lay it in
                 laying = ((np.digitize(painted[py, px, 0] / 100, cuts) != bands[iy, ix])
@@ -173,13 +183,15 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             rules = rules_at(drivers, sy, sx)
             # the bristle marks show where detail is asked for; a receding background and the shadows are calm
             in_shadow = float(shadow[sy, sx])
-            texture = ((b.texture_floor + (1 - b.texture_floor) * float(np.clip(detail[sy, sx], 0, 1)))
+            quiet = in_shadow * (1 - float(drawn[sy, sx]))  # the shadow's planes; its features are drawn
+            marks = float(np.clip(detail[sy, sx] * (1 + b.light_gain * lit[sy, sx]), 0, 1))
+            texture = ((b.texture_floor + (1 - b.texture_floor) * marks)
                        * (1 - b.texture_loss * float(ann["background_treatment"][sy, sx])) * (1 - b.shadow_loss * in_shadow))
             strokes.append(Stroke(len(strokes), layer, len(strokes), b.shape(layer),
                                   pts / long, widths, press, colour, idx, opacity, rules,
                                   softness=(b.melt * soft + b.background_melt * float(ann["background_treatment"][sy, sx])
-                                            + b.cut_in_melt * laying[k] + b.shadow_melt * in_shadow * soft),
-                                  dryness=b.dry_end * lift * soft, texture=texture))
+                                            + b.cut_in_melt * laying[k] + b.shadow_melt * quiet * soft),
+                                  dryness=b.dry_end * lift * soft * (1 - (1 - b.shadow_dry) * quiet), texture=texture))
         if progress:
             progress(layer, b.layers, xs.size)
         if sink:

@@ -118,19 +118,61 @@ def test_detail_asks_for_finer_marks_in_the_painting():
     assert finer(few) == 0 and finer(many) > 50
 
 
+#: The shadow's own treatments, all off: its strokes painted as in the light.
+LOUD_SHADOW = {"texture.shadow_loss": 0, "edges.shadow_melt": 0, "brush.shadow_dry": 1, "layers.shadow_cover": 0.5}
+
+
 def test_the_figures_shadows_are_painted_quiet():
     """The same textured photo, detail asked for everywhere: laid as a shadow (percept
-    tone_shadow 1) its strokes lose their bristle marks (texture.shadow_loss) and, with
-    edges.shadow_melt, melt; the painting's fine detail falls each time, and with both at 0
-    it is as in the light."""
+    tone_shadow 1) its strokes lose their bristle marks (texture.shadow_loss) and melt
+    (edges.shadow_melt); the painting's fine detail falls with each, and with the shadow's
+    treatments off it is as in the light. On the features to be drawn (percept feature) only
+    the bristle marks go."""
     rgb, percepts = _noise()
     d = lambda img, **p: detail(_lab(paint({"detail": 1.0}, rgb, img, parameters=p)[0])[..., 0]).mean()  # noqa: E731
     lit = d({**percepts, "tone_shadow": np.zeros((H, W), np.float32)})
     shadow = {**percepts, "tone_shadow": np.ones((H, W), np.float32)}
-    plain, calm, melted = d(shadow, **{"texture.shadow_loss": 0}), d(shadow), d(shadow, **{"edges.shadow_melt": 1})
-    assert melted < 0.7 * calm and calm < 0.95 * plain and plain == pytest.approx(lit)
+    plain = d(shadow, **LOUD_SHADOW)
+    assert plain == pytest.approx(lit)
+    for name, value in (("texture.shadow_loss", 1), ("edges.shadow_melt", 1)):
+        assert d(shadow, **{**LOUD_SHADOW, name: value}) < 0.9 * plain, name
+    calm = d(shadow)
+    assert calm < 0.75 * plain
+    drawn = d({**shadow, "feature": np.ones((H, W), np.float32)})  # the features keep their edges
+    assert drawn > 1.05 * calm and drawn == pytest.approx(d(shadow, **{**LOUD_SHADOW, "texture.shadow_loss": 1}))
     background = {**shadow, "background": np.ones((H, W), np.float32)}  # a dark background recedes by its own rules
-    assert d(background, **{"edges.shadow_melt": 1}) == pytest.approx(d({**background, "tone_shadow": np.zeros((H, W), np.float32)}))
+    assert d(background) == pytest.approx(d({**background, "tone_shadow": np.zeros((H, W), np.float32)}))
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_each_of_the_shadows_treatments_quiets_the_painted_shadow():
+    """On the elderly sitter's face (much of it in shadow), the painting's detail in the
+    shadow's planes against their light, the critique's no-detail-in-shadow figure, rises
+    when any one of the shadow's treatments (or the texture in the light) is turned off,
+    and is under half of what it is with all of them off."""
+    a = kbpaint.analyze(SHARED_PHOTOS / "elderly-overcast-soft.jpg")
+
+    def ratio(**p):
+        checks = critique(a.rgb, kbpaint.paint(a, set=p).image[..., :3].astype(np.float32) / 255,
+                          a.percepts, a.plan, likeness=False)
+        return next(c.painting for c in checks if c.checks.startswith("no-detail-in-shadow"))
+
+    quiet = ratio()
+    for name, off in {**LOUD_SHADOW, "texture.light_gain": 0}.items():
+        assert ratio(**{name: off}) > 1.05 * quiet, name
+    assert quiet < 0.5 * ratio(**LOUD_SHADOW, **{"texture.light_gain": 0})
+
+
+def test_the_paints_texture_goes_in_the_light():
+    """On lit skin (percepts skin and tone_light) a stroke's bristle marks show as if the
+    detail were higher by texture.light_gain: the painting's fine detail rises with it."""
+    rgb, percepts = _noise()
+    lit = {**percepts, "skin": np.ones((H, W), np.float32), "tone_light": np.ones((H, W), np.float32)}
+    d = lambda p: detail(_lab(paint({"detail": 0.3}, rgb, lit, parameters=p)[0])[..., 0]).mean()  # noqa: E731
+    flat, textured = d({"texture.light_gain": 0}), d({"texture.light_gain": 2})
+    assert textured > 1.1 * flat, (flat, textured)
+    assert d({"texture.light_gain": 0}) == pytest.approx(
+        detail(_lab(paint({"detail": 0.3}, rgb, percepts)[0])[..., 0]).mean())  # not on skin: as without
 
 
 def _lengths(strokes):
@@ -258,8 +300,8 @@ def _obeys(analysis, image):
                                                           analysis.percepts, analysis.plan)}
     rel = lambda k: checks[k].painting / checks[k].photo  # noqa: E731
     assert rel("detail-at-centre") >= 1.5 * MARGIN, checks["detail-at-centre"]
-    if "no-detail-in-shadow" in checks:  # at most 0.7 of the photo's ratio, or less detail than in the light
-        assert rel("no-detail-in-shadow") <= 0.7 / MARGIN or checks["no-detail-in-shadow"].painting < 1 / MARGIN
+    if "no-detail-in-shadow" in checks:  # at most 0.7 of the photo's ratio
+        assert rel("no-detail-in-shadow") <= 0.7 / MARGIN, checks["no-detail-in-shadow"]
     if "grey-the-shadows" in checks:
         assert checks["grey-the-shadows"].painting < -1
     assert checks["unequal-dominant-value"].painting >= 2 / 3
@@ -360,16 +402,16 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
-    """On the busy-background sitter, with the shadows' strokes crisp (edges.shadow_melt 0),
-    the layers leave about 0.7% of the lit skin > 15 L* darker than the photo (at the brush's
-    scale); the drawing brush restores it. By default it is restored too."""
+    """On the busy-background sitter, with the shadows painted as the light is (their strokes
+    crisp, LOUD_SHADOW), the layers leave about 0.7% of the lit skin > 15 L* darker than the
+    photo (at the brush's scale); the drawing brush restores it. By default it is restored too."""
     a = kbpaint.analyze(SHARED_PHOTOS / "frontal-flat-daylight-busy-background.jpg")
 
     def checks(**values):
         image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
         return {c.checks: c for c in critique(a.rgb, image, a.percepts, a.plan, likeness=False)}
 
-    crisp = {"edges.shadow_melt": 0}
+    crisp = {**LOUD_SHADOW, "texture.shadow_loss": 1}
     restored, left = checks(**crisp), checks(**crisp, **{"features.restore_light": 100})
     darker = "respect for the sitter"
     assert restored[darker].painting <= 0.002 < 0.005 <= left[darker].painting
@@ -460,7 +502,7 @@ def test_the_ground_does_not_show_through_holes_in_the_paint(astronaut):
         rgb = kbpaint.paint(astronaut, set={**green, **values}).image[..., :3].astype(int)
         return float(np.mean(rgb[..., 1] - np.maximum(rgb[..., 0], rgb[..., 2]) > 128))
 
-    assert bare() <= 0.0003 < 0.002 <= bare(**{"layers.cover": 0})
+    assert bare() <= 0.0003 < 0.001 <= bare(**{"layers.cover": 0, "layers.shadow_cover": 0})
 
 
 def test_a_finer_layer_does_not_lay_the_same_stroke_twice(astronaut):
