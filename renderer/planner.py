@@ -10,10 +10,10 @@ background strokes first, then the figure's gross masses one by one, shadow to l
 each finer layer adds strokes only where the ``detail`` annotation admits that brush
 size *and* the canvas painted so far (rendered at half size) differs from the photo seen
 at that brush size (Hertzmann's criterion), and wherever the layers before left the ground
-bare (``layers.cover``; in the shadow's quiet planes ``layers.shadow_cover``), but not where a stroke of its own layer already lies in its colour
-(``layers.economy``). A stroke starts at a jittered grid point,
-follows the facial planes on the face (``plane_orientation``, weighted by ``face_plane``)
-and the ``orientation`` of the image structure elsewhere (turned across it for a share
+bare (``layers.cover``; in the shadow's quiet planes ``layers.shadow_cover``), but not
+where a stroke of its own layer already lies in its colour (``layers.economy``). A stroke
+starts at a jittered grid point, follows the facial planes on the face (``plane_orientation``,
+weighted by ``face_plane``) and the ``orientation`` of the image structure elsewhere (turned across it for a share
 of ``opposing_strokes``), grows up to a length set by ``stroke_length``, and stops where
 its colour no longer matches or where it meets a found edge (high ``edge_hardness`` on a
 strong edge). Lost and found edges show in the marks: on a lost edge a stroke tolerates
@@ -26,9 +26,9 @@ warm-cool axis by ``temperature``, the background subdued by ``background_treatm
 (see :class:`.colours.Targets`). In the figure's shadow, away from the features to be
 drawn, strokes are quiet: no bristle marks, melted outlines, fewer dry ends
 (``texture.shadow_loss``, ``edges.shadow_melt``, ``brush.shadow_dry``); on the lit skin
-their marks show more (``texture.light_gain``); then, value first, its hue and chroma move towards the
-nearest colour of its mass's palette (the plan's, decided before painting), the less the
-farther that colour is. Highlights come last, few and small.
+their marks show more (``texture.light_gain``). Then, value first, a stroke's hue and
+chroma move towards the nearest colour of its mass's palette (the plan's, decided before
+painting), the less the farther that colour is. Highlights come last, few and small.
 """
 from __future__ import annotations
 
