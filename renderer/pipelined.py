@@ -1,5 +1,5 @@
 """Rasterising while the strokes are planned: the planner hands each layer's strokes to a
-forked process (:class:`PipelinedRaster`), which draws them (:class:`.raster.Raster`) while
+forked process (:class:`PipelinedRaster`), which draws them (:class:`.raster.Canvas`) while
 the planner works out the next layer; the finished painting comes back through shared
 memory. The same strokes are drawn in the same order as :func:`.raster.render` draws
 them, so the pixels are the same. Where no process can be forked (a platform without
@@ -18,7 +18,7 @@ from kbpaint.engine.processes import can_fork
 from .brush import Brush
 from .model import StrokeList
 from .planner import plan_strokes
-from .raster import Raster
+from .raster import Canvas
 
 #: Seconds between looks at whether the drawing process is still alive while waiting for it.
 POLL = 0.5
@@ -43,7 +43,7 @@ class PipelinedRaster:
     def __init__(self, canvas: StrokeList, long_side: int):
         self._local = None
         if not can_fork():
-            self._local = Raster(canvas, long_side)
+            self._local = Canvas(canvas, long_side, relief=True)
             return
         aw, ah = canvas.aspect
         self._shape = (max(1, round(ah * long_side)), max(1, round(aw * long_side)), 4)
@@ -116,7 +116,7 @@ def _draw_all(canvas: StrokeList, long_side: int, conn, shm, shape) -> None:
     """The forked process (it inherits ``canvas``, nothing is copied): draw each batch
     received until ``None``, then write the painting."""
     try:
-        raster = Raster(canvas, long_side)
+        raster = Canvas(canvas, long_side, relief=True)
         while (batch := conn.recv()) is not None:
             raster.add(batch)
         np.ndarray(shape, np.uint8, buffer=shm.buf)[:] = raster.image()

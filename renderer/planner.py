@@ -12,9 +12,9 @@ size *and* the canvas painted so far (rendered at half size) differs from the ph
 at that brush size (Hertzmann's criterion), and wherever the layers before left the ground
 bare (``layers.cover``; in the shadow's quiet planes ``layers.shadow_cover``), but not
 where a stroke of its own layer already lies in its colour (``layers.economy``). A stroke
-starts at a jittered grid point, follows the facial planes on the face (``plane_orientation``,
-weighted by ``face_plane``) and the ``orientation`` of the image structure elsewhere (turned across it for a share
-of ``opposing_strokes``), grows up to a length set by ``stroke_length``, and stops where
+starts at a jittered grid point, follows the facial planes on the face
+(``plane_orientation``, weighted by ``face_plane``) and the ``orientation`` of the image
+structure elsewhere (turned across it for a share of ``opposing_strokes``), grows up to a length set by ``stroke_length``, and stops where
 its colour no longer matches or where it meets a found edge (high ``edge_hardness`` on a
 strong edge). Lost and found edges show in the marks: on a lost edge a stroke tolerates
 more colour difference (it crosses the edge), its outline is melted (``softness``) and,
@@ -81,8 +81,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     background = percepts.get("background", np.zeros(shape, np.float32))
     # the figure's shadows (the background recedes by its own rules)
     shadow = np.clip(percepts.get("tone_shadow", np.zeros(shape, np.float32)), 0, 1) * (background <= IN_MASK)
-    # the features to be drawn, which keep their shape in a shadow
-    drawn = np.clip(percepts.get("feature", np.zeros(shape, np.float32)), 0, 1)
+    # its quiet planes: the shadow away from the features to be drawn, which keep their shape
+    quiet = shadow * (1 - np.clip(percepts.get("feature", np.zeros(shape, np.float32)), 0, 1))
     # the lit skin, where the paint's texture goes
     lit = (np.clip(percepts.get("tone_light", np.zeros(shape, np.float32)), 0, 1)
            * (np.asarray(percepts.get("skin", np.zeros(shape, np.float32))) > IN_MASK))
@@ -124,8 +124,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             px = np.minimum((ix * painted.shape[1]) // w, painted.shape[1] - 1)
             differs = np.linalg.norm(target[iy, ix] - painted[py, px], axis=1) > b.repaint_delta_e
             # no ground left glinting through the shadow's quiet passages
-            quiet = shadow[iy, ix] * (1 - drawn[iy, ix]) * (1 - np.clip(detail[iy, ix], 0, 1))
-            bare = (cover[py, px] < b.cover + (b.shadow_cover - b.cover) * quiet) & differs
+            calm = quiet[iy, ix] * (1 - np.clip(detail[iy, ix], 0, 1))
+            bare = (cover[py, px] < b.cover + (b.shadow_cover - b.cover) * calm) & differs
             keep = ((detail[iy, ix] >= b.admits(layer)) & differs) | bare
             if cuts and layer <= b.cut_in:  # a mass this brush can hold, still in another mass's value: lay it in
                 laying = ((np.digitize(painted[py, px, 0] / 100, cuts) != bands[iy, ix])
@@ -183,15 +183,14 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             rules = rules_at(drivers, sy, sx)
             # the bristle marks show where detail is asked for; a receding background and the shadows are calm
             in_shadow = float(shadow[sy, sx])
-            quiet = in_shadow * (1 - float(drawn[sy, sx]))  # the shadow's planes; its features are drawn
             marks = float(np.clip(detail[sy, sx] * (1 + b.light_gain * lit[sy, sx]), 0, 1))
             texture = ((b.texture_floor + (1 - b.texture_floor) * marks)
                        * (1 - b.texture_loss * float(ann["background_treatment"][sy, sx])) * (1 - b.shadow_loss * in_shadow))
             strokes.append(Stroke(len(strokes), layer, len(strokes), b.shape(layer),
                                   pts / long, widths, press, colour, idx, opacity, rules,
                                   softness=(b.melt * soft + b.background_melt * float(ann["background_treatment"][sy, sx])
-                                            + b.cut_in_melt * laying[k] + b.shadow_melt * quiet * soft),
-                                  dryness=b.dry_end * lift * soft * (1 - (1 - b.shadow_dry) * quiet), texture=texture))
+                                            + b.cut_in_melt * laying[k] + b.shadow_melt * float(quiet[sy, sx]) * soft),
+                                  dryness=b.dry_end * lift * soft * (1 - (1 - b.shadow_dry) * float(quiet[sy, sx])), texture=texture))
         if progress:
             progress(layer, b.layers, xs.size)
         if sink:

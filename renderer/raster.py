@@ -56,19 +56,23 @@ def render(strokes: StrokeList, long_side: int, *, upto: int | None = None, text
     """RGBA uint8 image of the strokes (the first ``upto`` of them), long side ``long_side`` pixels,
     with the paint's relief and the canvas (:mod:`.surface`); without ``texture`` the bristle
     streaks and the relief are left out (a quick look at the colours)."""
-    raster = Raster(strokes, long_side, texture=texture)
-    raster.add(strokes.strokes[:upto])
-    return raster.image()
+    canvas = Canvas(strokes, long_side, texture=texture, relief=True)
+    canvas.add(strokes.strokes[:upto])
+    return canvas.image()
 
 
-class Raster:
-    """The finished painting of a stroke list's canvas (its shape, ground and ``paint``
-    record), its strokes added in order, a batch at a time (:func:`render` adds them all)."""
+class Canvas:
+    """A canvas that strokes are added to in order, a batch at a time, and that can be looked
+    at between additions, each stroke drawn once: the finished painting (``relief=True``: the
+    paint's relief and the canvas weave, :func:`render`, the pipelined rasteriser), the
+    planner's view of its painting after every layer (``texture=False``), the time-lapse's
+    frames, the report's layers (``ground=False``: on a transparent canvas)."""
 
-    def __init__(self, strokes: StrokeList, long_side: int, *, texture: bool = True):
-        self.paint, self.long_side, self.texture = strokes.paint, long_side, texture
-        self.surface = _surface(strokes, long_side)
-        relief_on = texture and (strokes.paint.get("impasto", 0) > 0 or strokes.paint.get("canvas", 0) > 0)
+    def __init__(self, strokes: StrokeList, long_side: int, *, texture: bool = True, ground: bool = True,
+                 relief: bool = False):
+        self.paint, self.long_side, self.texture, self.count = strokes.paint, long_side, texture, 0
+        self.surface = _surface(strokes, long_side, ground=ground)
+        relief_on = relief and texture and (strokes.paint.get("impasto", 0) > 0 or strokes.paint.get("canvas", 0) > 0)
         self.height = _height_surface(strokes, long_side) if relief_on else None
 
     def add(self, strokes) -> None:
@@ -80,6 +84,7 @@ class Raster:
             _draw(c, m, paths)
             if h is not None:
                 _draw(h, _as_height(m, self.paint), paths)
+            self.count += 1
 
     def image(self) -> np.ndarray:
         """RGBA uint8, with the relief and the canvas when there is a height field."""
@@ -88,26 +93,6 @@ class Raster:
             return image
         z = self.height.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)[..., 0].astype(np.float32) / 255
         return relief(image, z, self.paint, self.long_side)
-
-
-class Canvas:
-    """A canvas that strokes are added to in order and that can be looked at between
-    additions, each stroke drawn once, without the relief: the planner's view of its painting
-    after every layer (``texture=False``), the time-lapse's frames, the report's layers
-    (``ground=False``: on a transparent canvas)."""
-
-    def __init__(self, strokes: StrokeList, long_side: int, *, texture: bool = True, ground: bool = True):
-        self.paint, self.long_side, self.texture, self.count = strokes.paint, long_side, texture, 0
-        self.surface = _surface(strokes, long_side, ground=ground)
-
-    def add(self, strokes) -> None:
-        c = self.surface.getCanvas()
-        for s in strokes:
-            _draw(c, marks(s, self.long_side, self.paint, texture=self.texture))
-            self.count += 1
-
-    def image(self) -> np.ndarray:
-        return self.surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType)
 
 
 def layer_images(strokes: StrokeList, long_side: int) -> list[np.ndarray]:
