@@ -98,27 +98,37 @@ def step_values(thresholds: tuple[float, float], dark_range: float = 1.0) -> lis
     return out
 
 
-def nine_steps(values: np.ndarray, thresholds: tuple[float, float], dark_range: float = 1.0) -> np.ndarray:
+def nine_steps(values: np.ndarray, thresholds: tuple[float, float], dark_range: float = 1.0,
+               gradation: np.ndarray | float = 0.0) -> np.ndarray:
     """Snap values to nine steps, three in each of the dark, middle and light bands (each
-    band cut in equal thirds, a value snapped to its third's step, :func:`step_values`)."""
+    band cut in equal thirds, a value snapped to its third's step, :func:`step_values`).
+    Where ``gradation`` (0..1, a map or one share) is above 0 a value moves that share of
+    the way back from its step to itself: the finer gradations inside a mass, which stay
+    in their band (the dark accents, a pupil or a nostril, keep their depth rather than
+    being drawn together with the shadows' steps)."""
     t1, t2 = thresholds
     edges = np.array([0.0, t1, t2, 1.0])
     g = np.clip(np.digitize(values, [t1, t2]), 0, 2)
     lo, width = edges[g], (edges[g + 1] - edges[g])
     third = np.clip(np.floor((values - lo) / np.maximum(width, 1e-9) * 3), 0, 2).astype(int)
-    return np.asarray(step_values(thresholds, dark_range), np.float64)[3 * g + third].astype(values.dtype)
+    stepped = np.asarray(step_values(thresholds, dark_range), np.float64)[3 * g + third]
+    if np.any(np.asarray(gradation) > 0):
+        stepped = stepped + np.asarray(gradation) * (values - stepped)
+    return stepped.astype(values.dtype)
 
 
 def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[float, float], *,
                   dominance: float, weight: np.ndarray | None = None, key_bias: float = 0.0,
                   contrast: float = 0.0, reach: float | np.ndarray = 1.0, dark_range: float = 1.0,
                   coherence: float = 0.0, background: np.ndarray | None = None,
-                  painted_range: tuple[float, float] = (0.0, 1.0)) -> tuple[np.ndarray, Dominance]:
+                  painted_range: tuple[float, float] = (0.0, 1.0),
+                  gradation: np.ndarray | float = 0.0) -> tuple[np.ndarray, Dominance]:
     """The value to paint (0..1): the percept ``value`` times ``value_scale``, spread
     away from the middle of the halftone band by ``contrast`` (0 as seen, 0.3 a third
     wider, negative narrower), with one dominant group (:func:`unequal_dominance`, its reach
     judged on the ``background`` (a mask) seen at ``coherence``, a fraction of the long side),
-    in nine steps, on the plan's painted range."""
+    in nine steps keeping ``gradation`` of the values within them (:func:`nine_steps`), on
+    the plan's painted range."""
     v = np.asarray(value, np.float32) * np.asarray(value_scale, np.float32)
     middle = (thresholds[0] + thresholds[1]) / 2
     v = np.clip(middle + (v - middle) * (1 + contrast), 0, 1).astype(np.float32)
@@ -127,7 +137,7 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
         regions = _background_seen(v, background, coherence * max(v.shape))
     v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions)
     lo, hi = painted_range
-    return (lo + (hi - lo) * nine_steps(v, thresholds, dark_range)).astype(np.float32), report
+    return (lo + (hi - lo) * nine_steps(v, thresholds, dark_range, gradation)).astype(np.float32), report
 
 
 def _background_seen(v: np.ndarray, background: np.ndarray, sigma: float) -> np.ndarray:
@@ -161,6 +171,8 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     value moves at most ``value_plan.massing_reach`` (on the skin and where ``importance``
     exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``; on the clothes at most
     ``value_plan.clothes_reach``): the sitter's face, hair and clothes are not repainted in another key.
+    On the features to be drawn (the percept ``feature``) the values keep
+    ``value_plan.drawn_gradation`` of their gradations within the nine steps.
     On the background that reach is judged on the background's values seen at
     ``value_plan.massing_coherence``: it is massed whole, not with its lightest (or darkest)
     patches left behind as blobs; the figure's accents (a white collar) are judged alone."""
@@ -180,4 +192,6 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          background=np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None,
                          coherence=parameters["value_plan.massing_coherence"],
                          dark_range=parameters["value_plan.dark_range"],
-                         painted_range=tuple(vp.get("painted_range", (0.0, 1.0))))
+                         painted_range=tuple(vp.get("painted_range", (0.0, 1.0))),
+                         gradation=parameters["value_plan.drawn_gradation"]
+                         * np.asarray(percepts.get("feature", 0.0), np.float32))

@@ -45,6 +45,11 @@ parameters:
     range: [0, 1]
     unit: share of the dark steps' spread
     doc: The dark group, where the shadows lie, is painted in this share of its three steps' spread, drawn together around its middle step; the shadows' narrower range of values (§3).
+  value_plan.drawn_gradation:
+    default: 1
+    range: [0, 1]
+    unit: share of the gradation within a step
+    doc: On the features to be drawn (the percept feature, the eyes and lids, brows, nose and mouth) the painted value keeps this share of the photo's gradations within its step instead of snapping to one of the nine values, so the lid, the nostril and the line between the lips keep their modelling; the value stays in its mass (§1, finer gradations sit inside the masses and know which mass they belong to; §6). 0 snaps them like the rest.
   value_plan.kept_importance:
     default: 0.5
     range: [0, 1]

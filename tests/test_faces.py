@@ -217,3 +217,20 @@ def test_drawn_features_bring_the_paintings_landmarks_nearer_the_photos(name):
         kbpaint.paint(a, set={**shadow, "features.draw": draw}, seed=seed).image[..., :3]))["median_error"]
         for seed in range(5)])) for draw in (0, 1)}
     assert error[1] < 0.92 * error[0] and error[1] < 0.04, error
+
+
+@needs_mesh
+@needs_photos
+def test_features_keeping_their_gradations_bring_the_landmarks_nearer():
+    """value_plan.drawn_gradation: the features painted with the photo's modelling inside the
+    nine steps rather than one flat value per step. On the high-key portrait the mesh finds
+    the painting's landmarks within 2% of the inter-ocular distance of the photo's (median
+    of five seeds; measured 2.9% -> 1.8%)."""
+    import kbpaint
+
+    a = analyze(read_photo(SHARED_PHOTOS / "high-key-fair-skin.jpg"), options=Options(faces="mesh"))
+    photo8 = np.round(np.clip(a.rgb, 0, 1) * 255).astype(np.uint8)
+    error = {g: float(np.median([face_mesh.likeness(photo8, np.ascontiguousarray(
+        kbpaint.paint(a, set={"value_plan.drawn_gradation": g}, seed=seed).image[..., :3]))["median_error"]
+        for seed in range(5)])) for g in (0, 1)}
+    assert error[1] < 0.8 * error[0] and error[1] < 0.02, error

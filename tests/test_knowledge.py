@@ -150,7 +150,8 @@ def test_on_the_astronaut_detail_is_highest_at_the_face(kb, astronaut):
 
 def test_painted_values_have_one_unequal_dominant_on_the_astronaut(kb, astronaut):
     """One of dark / middle / light covers at least 70% (value_plan.dominance) of the painted
-    values, so the other two together cover less than half of it; values fall on nine steps."""
+    values, so the other two together cover less than half of it; values fall on nine steps
+    except on the features to be drawn, whose gradations stay inside their band."""
     from kbpaint.engine.annotations import annotate
     from kbpaint.engine.painted import shares
 
@@ -160,7 +161,16 @@ def test_painted_values_have_one_unequal_dominant_on_the_astronaut(kb, astronaut
     top = max(got.values())
     assert top >= 0.7 and sum(got.values()) - top < 0.5 * top
     assert got == pytest.approx(report["shares_after"], abs=1e-6) and report["dominant"] == max(got, key=got.get)
-    assert np.unique(ann.values["painted_value"]).size <= 9
+    pv, feature = ann.values["painted_value"], astronaut.percepts["feature"]
+    assert np.unique(pv[feature == 0]).size <= 9
+    drawn = feature > 0
+    assert np.unique(pv[drawn]).size > 100  # the lids' and the lips' modelling kept
+    snapped = annotate(astronaut, load_knowledge([shipped_knowledge()], params={"value_plan.drawn_gradation": 0})
+                       .infer(astronaut.percepts)).values["painted_value"]
+    assert np.unique(snapped).size <= 9
+    lo, hi = astronaut.plan["value_plan"].get("painted_range", (0.0, 1.0))
+    cuts = lo + (hi - lo) * np.asarray(astronaut.plan["value_plan"]["thresholds"])
+    assert (np.digitize(pv[drawn], cuts) == np.digitize(snapped[drawn], cuts)).all()  # each in its mass
 
 
 @pytest.mark.parametrize("style", STYLES)

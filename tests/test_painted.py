@@ -60,6 +60,18 @@ def test_nine_steps_three_per_band():
     assert np.array_equal(np.digitize(s, T), np.digitize(v, T))  # a step never leaves its band
 
 
+def test_gradation_keeps_the_values_between_the_steps_inside_their_band():
+    v = np.linspace(0, 1, 1000, dtype=np.float32)
+    snapped = nine_steps(v, T, dark_range=0.4)
+    assert np.array_equal(nine_steps(v, T, 0.4, gradation=0.0), snapped)
+    assert np.allclose(nine_steps(v, T, 0.4, gradation=1.0), v)
+    half = nine_steps(v, T, 0.4, gradation=np.full_like(v, 0.5))
+    assert np.allclose(half, (snapped + v) / 2)
+    assert np.array_equal(np.digitize(half, T), np.digitize(v, T))
+    only_some = nine_steps(v, T, 0.4, gradation=(v > 0.5).astype(np.float32))
+    assert np.array_equal(only_some[v <= 0.5], snapped[v <= 0.5]) and np.allclose(only_some[v > 0.5], v[v > 0.5])
+
+
 def test_painted_value_applies_the_scale_and_the_painted_range():
     v = np.full((4, 4), 0.5, np.float32)
     p, _ = painted_value(v, np.full((4, 4), 0.5), T, dominance=0.7, painted_range=(0.1, 0.9))
