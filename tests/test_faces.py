@@ -202,11 +202,11 @@ def test_likeness_is_measured_by_the_face_mesh_on_the_painting():
 def test_drawn_features_bring_the_paintings_landmarks_nearer_the_photos(name):
     """The face mesh run on the painting finds the features nearer the photo's when they are
     drawn. One painting's figure swings by a third from seed to seed (side-lit: 3.0-6.3%), so
-    the median of five seeds is compared (measured: warm-key 3.3% -> 2.4% of the inter-ocular
+    the median of five seeds is compared (measured: warm-key 2.7% -> 2.3% of the inter-ocular
     distance). On the half-shadowed side-lit face the quiet shadow's melted strokes move the
-    mesh's fit of the shadowed eye and brow more than the drawing does (by default 4.8% ->
-    4.9%; docs/critique.md), so there the drawing is measured with the shadow painted as the
-    light is (4.9% -> 3.5%)."""
+    mesh's fit of the shadowed eye and brow more than the drawing does (by default 4.1% ->
+    4.4%; docs/critique.md), so there the drawing is measured with the shadow painted as the
+    light is (4.9% -> 3.6%)."""
     import kbpaint
 
     a = analyze(read_photo(SHARED_PHOTOS / f"{name}.jpg"), options=Options(faces="mesh"))
