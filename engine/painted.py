@@ -3,7 +3,7 @@
 The rules scale each region's value (``value_scale``); a painter then checks the whole
 picture: one of dark, middle and light must dominate, the other two together covering
 less than half of it (docs/painter-knowledge.md §1, unequal dominant value), and the values are laid
-in about nine steps, three in each mass. Pure functions of arrays.
+in about nine steps, three in each mass (``value_plan.steps``). Pure functions of arrays.
 """
 from __future__ import annotations
 
@@ -88,20 +88,22 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     return out, Dominance(dom, before, shares(out, thresholds))
 
 
-def step_values(thresholds: tuple[float, float], dark_range: float = 1.0) -> list[float]:
-    """The nine values :func:`nine_steps` snaps to, dark to light: the middle of each third of
-    each band, the dark band's three drawn together around its middle to ``dark_range`` of
-    their spread (the shadows' narrower range of values)."""
+def step_values(thresholds: tuple[float, float], dark_range: float = 1.0, per_band: int = 3) -> list[float]:
+    """The values :func:`snap_to_steps` snaps to, dark to light, ``per_band`` in each band (nine
+    at three): the middle of each of the band's equal parts, the dark band's drawn together
+    around its middle to ``dark_range`` of their spread (the shadows' narrower range of values)."""
     t1, t2 = thresholds
-    out = [lo + (k + 0.5) * (hi - lo) / 3 for lo, hi in ((0.0, t1), (t1, t2), (t2, 1.0)) for k in range(3)]
-    out[0], out[2] = out[1] - dark_range * (out[1] - out[0]), out[1] + dark_range * (out[2] - out[1])
+    out = [lo + (k + 0.5) * (hi - lo) / per_band for lo, hi in ((0.0, t1), (t1, t2), (t2, 1.0))
+           for k in range(per_band)]
+    mid = t1 / 2
+    out[:per_band] = [mid + dark_range * (v - mid) for v in out[:per_band]]
     return out
 
 
-def nine_steps(values: np.ndarray, thresholds: tuple[float, float], dark_range: float = 1.0,
-               gradation: np.ndarray | float = 0.0) -> np.ndarray:
-    """Snap values to nine steps, three in each of the dark, middle and light bands (each
-    band cut in equal thirds, a value snapped to its third's step, :func:`step_values`).
+def snap_to_steps(values: np.ndarray, thresholds: tuple[float, float], dark_range: float = 1.0,
+                  gradation: np.ndarray | float = 0.0, per_band: int = 3) -> np.ndarray:
+    """Snap values to steps, ``per_band`` in each of the dark, middle and light bands (nine
+    at three; each band cut in equal parts, a value snapped to its part's step, :func:`step_values`).
     Where ``gradation`` (0..1, a map or one share) is above 0 a value moves that share of
     the way back from its step to itself: the finer gradations inside a mass, which stay
     in their band (the dark accents, a pupil or a nostril, keep their depth rather than
@@ -110,8 +112,8 @@ def nine_steps(values: np.ndarray, thresholds: tuple[float, float], dark_range: 
     edges = np.array([0.0, t1, t2, 1.0])
     g = np.clip(np.digitize(values, [t1, t2]), 0, 2)
     lo, width = edges[g], (edges[g + 1] - edges[g])
-    third = np.clip(np.floor((values - lo) / np.maximum(width, 1e-9) * 3), 0, 2).astype(int)
-    stepped = np.asarray(step_values(thresholds, dark_range), np.float64)[3 * g + third]
+    part = np.clip(np.floor((values - lo) / np.maximum(width, 1e-9) * per_band), 0, per_band - 1).astype(int)
+    stepped = np.asarray(step_values(thresholds, dark_range, per_band), np.float64)[per_band * g + part]
     if np.any(np.asarray(gradation) > 0):
         stepped = stepped + np.asarray(gradation) * (values - stepped)
     return stepped.astype(values.dtype)
@@ -122,13 +124,13 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
                   contrast: float = 0.0, reach: float | np.ndarray = 1.0, dark_range: float = 1.0,
                   coherence: float = 0.0, background: np.ndarray | None = None,
                   painted_range: tuple[float, float] = (0.0, 1.0),
-                  gradation: np.ndarray | float = 0.0) -> tuple[np.ndarray, Dominance]:
+                  gradation: np.ndarray | float = 0.0, per_band: int = 3) -> tuple[np.ndarray, Dominance]:
     """The value to paint (0..1): the percept ``value`` times ``value_scale``, spread
     away from the middle of the halftone band by ``contrast`` (0 as seen, 0.3 a third
     wider, negative narrower), with one dominant group (:func:`unequal_dominance`, its reach
     judged on the ``background`` (a mask) seen at ``coherence``, a fraction of the long side),
-    in nine steps keeping ``gradation`` of the values within them (:func:`nine_steps`), on
-    the plan's painted range."""
+    in ``per_band`` steps a band keeping ``gradation`` of the values within them
+    (:func:`snap_to_steps`), on the plan's painted range."""
     v = np.asarray(value, np.float32) * np.asarray(value_scale, np.float32)
     middle = (thresholds[0] + thresholds[1]) / 2
     v = np.clip(middle + (v - middle) * (1 + contrast), 0, 1).astype(np.float32)
@@ -137,7 +139,7 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
         regions = _background_seen(v, background, coherence * max(v.shape))
     v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions)
     lo, hi = painted_range
-    return (lo + (hi - lo) * nine_steps(v, thresholds, dark_range, gradation)).astype(np.float32), report
+    return (lo + (hi - lo) * snap_to_steps(v, thresholds, dark_range, gradation, per_band)).astype(np.float32), report
 
 
 def _background_seen(v: np.ndarray, background: np.ndarray, sigma: float) -> np.ndarray:
@@ -171,8 +173,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     value moves at most ``value_plan.massing_reach`` (on the skin and where ``importance``
     exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``; on the clothes at most
     ``value_plan.clothes_reach``): the sitter's face, hair and clothes are not repainted in another key.
-    On the features to be drawn (the percept ``feature``) the values keep
-    ``value_plan.drawn_gradation`` of their gradations within the nine steps.
+    The values are laid in ``value_plan.steps`` steps a band; on the features to be drawn
+    (the percept ``feature``) they keep ``value_plan.drawn_gradation`` of their gradations
+    within them.
     On the background that reach is judged on the background's values seen at
     ``value_plan.massing_coherence``: it is massed whole, not with its lightest (or darkest)
     patches left behind as blobs; the figure's accents (a white collar) are judged alone."""
@@ -194,4 +197,10 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          dark_range=parameters["value_plan.dark_range"],
                          painted_range=tuple(vp.get("painted_range", (0.0, 1.0))),
                          gradation=parameters["value_plan.drawn_gradation"]
-                         * np.asarray(percepts.get("feature", 0.0), np.float32))
+                         * np.asarray(percepts.get("feature", 0.0), np.float32),
+                         per_band=steps_per_band(parameters))
+
+
+def steps_per_band(parameters: dict[str, float]) -> int:
+    """``value_plan.steps``, the values painted in each of the dark, middle and light bands."""
+    return int(round(parameters["value_plan.steps"]))

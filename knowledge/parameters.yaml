@@ -45,6 +45,11 @@ parameters:
     range: [0, 1]
     unit: share of the dark steps' spread
     doc: The dark group, where the shadows lie, is painted in this share of its three steps' spread, drawn together around its middle step; the shadows' narrower range of values (§3).
+  value_plan.steps:
+    default: 3
+    range: [1, 5]
+    unit: values per band
+    doc: Each of the dark, middle and light bands is painted in this many values, the middle of each of its equal parts; three gives the usual nine (§1, about 9 values in all; not every painting uses all 9), two a broader six, one the three gross masses alone.
   value_plan.drawn_gradation:
     default: 1
     range: [0, 1]

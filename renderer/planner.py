@@ -90,6 +90,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     value = np.asarray(ann["painted_value"], np.float32) * 100
     plan = annotations.meta.get("value_plan", {})
     cuts, steps = plan.get("cuts"), np.asarray(plan.get("steps", []), np.float32) * 100
+    per_band = len(steps) // 3  # the plan's steps, as many in each of the dark, middle and light bands
     pal_lab = palette_lab(annotations.palettes.get("overall"))
     mass_lab = {m: palette_lab(annotations.palettes.get(name)) for m, name in enumerate(MASSES)}
     gross = percepts.get("gross_tone")
@@ -166,7 +167,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             widths = np.maximum(np.minimum(widths, 2 * room), 2 * b.radius(b.layers - 1, long)) / long
             lab = target[sy, sx].copy()
             if len(steps):  # a value first: the step of its level mass nearest to what this brush sees
-                own = steps[3 * bands[sy, sx]:3 * bands[sy, sx] + 3]
+                own = steps[per_band * bands[sy, sx]:per_band * (bands[sy, sx] + 1)]
                 lab[0] = own[np.argmin(np.abs(own - lab[0]))]
             if gross is not None:
                 lab, _ = palette_colour(lab, mass_lab.get(int(gross[sy, sx]), pal_lab), b.palette_pull,

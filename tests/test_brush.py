@@ -486,6 +486,24 @@ def test_drawn_features_keep_the_photos_gradations_inside_their_steps(astronaut)
     assert follows(1) > follows(0) + 0.05
 
 
+def test_the_steps_per_band_show_as_modelling_inside_the_masses(astronaut):
+    """value_plan.steps: with one value per band each mass is laid in one value; with three
+    (the usual nine) the painting follows the photo's modelling inside the middle and light
+    masses (the painting's L* against the photo's value there, correlation measured 0.34 ->
+    0.45), off the features, whose gradations are kept either way."""
+    fig = (astronaut.percepts["background"] < 0.5) & (astronaut.percepts["feature"] == 0)
+    ann = kbpaint.annotate(astronaut)
+    band = np.digitize(ann.values["painted_value"], ann.meta["value_plan"]["cuts"])
+    value = astronaut.percepts["value"]
+
+    def follows(steps):
+        painting = kbpaint.paint(astronaut, set={"value_plan.steps": steps})
+        assert len(painting.annotations.meta["value_plan"]["steps"]) == 3 * steps
+        L = cv2.GaussianBlur(_lab(painting.image[..., :3].astype(np.float32) / 255)[..., 0], (0, 0), 2)
+        return np.mean([np.corrcoef(L[fig & (band == k)], value[fig & (band == k)])[0, 1] for k in (1, 2)])
+    assert follows(3) > follows(1) + 0.07
+
+
 def _one_mark(brush, **paint):
     """A single black horizontal stroke (radius 20 px on a 200 px canvas, its end node at x 120),
     as rendered without texture: the ink's darkness, 0..1."""

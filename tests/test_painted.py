@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from kbpaint.engine.painted import nine_steps, painted_value, shares, unequal_dominance
+from kbpaint.engine.painted import snap_to_steps, painted_value, shares, unequal_dominance
 
 T = (0.35, 0.65)
 
@@ -55,20 +55,29 @@ def test_moves_keep_the_order_of_the_moved_values():
 
 def test_nine_steps_three_per_band():
     v = np.linspace(0, 1, 1000, dtype=np.float32)
-    s = nine_steps(v, T)
+    s = snap_to_steps(v, T)
     assert np.unique(s).size == 9
     assert np.array_equal(np.digitize(s, T), np.digitize(v, T))  # a step never leaves its band
 
 
+def test_steps_per_band():
+    v = np.linspace(0, 1, 1000, dtype=np.float32)
+    for n in (1, 2, 5):
+        s = snap_to_steps(v, T, dark_range=0.4, per_band=n)
+        assert np.unique(s).size == 3 * n
+        assert np.array_equal(np.digitize(s, T), np.digitize(v, T))
+    assert np.array_equal(snap_to_steps(v, T, 0.4, per_band=3), snap_to_steps(v, T, 0.4))
+
+
 def test_gradation_keeps_the_values_between_the_steps_inside_their_band():
     v = np.linspace(0, 1, 1000, dtype=np.float32)
-    snapped = nine_steps(v, T, dark_range=0.4)
-    assert np.array_equal(nine_steps(v, T, 0.4, gradation=0.0), snapped)
-    assert np.allclose(nine_steps(v, T, 0.4, gradation=1.0), v)
-    half = nine_steps(v, T, 0.4, gradation=np.full_like(v, 0.5))
+    snapped = snap_to_steps(v, T, dark_range=0.4)
+    assert np.array_equal(snap_to_steps(v, T, 0.4, gradation=0.0), snapped)
+    assert np.allclose(snap_to_steps(v, T, 0.4, gradation=1.0), v)
+    half = snap_to_steps(v, T, 0.4, gradation=np.full_like(v, 0.5))
     assert np.allclose(half, (snapped + v) / 2)
     assert np.array_equal(np.digitize(half, T), np.digitize(v, T))
-    only_some = nine_steps(v, T, 0.4, gradation=(v > 0.5).astype(np.float32))
+    only_some = snap_to_steps(v, T, 0.4, gradation=(v > 0.5).astype(np.float32))
     assert np.array_equal(only_some[v <= 0.5], snapped[v <= 0.5]) and np.allclose(only_some[v > 0.5], v[v > 0.5])
 
 
@@ -76,7 +85,7 @@ def test_painted_value_applies_the_scale_and_the_painted_range():
     v = np.full((4, 4), 0.5, np.float32)
     p, _ = painted_value(v, np.full((4, 4), 0.5), T, dominance=0.7, painted_range=(0.1, 0.9))
     assert p.dtype == np.float32 and p.shape == (4, 4)
-    assert np.allclose(p, 0.1 + 0.8 * nine_steps(np.full((4, 4), 0.25, np.float32), T))
+    assert np.allclose(p, 0.1 + 0.8 * snap_to_steps(np.full((4, 4), 0.25, np.float32), T))
 
 
 def test_share_outside_its_range_is_refused():
