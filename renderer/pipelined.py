@@ -1,7 +1,8 @@
 """Rasterising while the strokes are planned: the planner hands each layer's strokes to a
 forked process (:class:`PipelinedRaster`), which draws them (:class:`.raster.Canvas`) while
 the planner works out the next layer; the finished painting comes back through shared
-memory. The same strokes are drawn in the same order as :func:`.raster.render` draws
+memory. A thread writes the batches into the pipe, so that the planner never waits for the
+drawing process to read a layer while it still draws an earlier one. The same strokes are drawn in the same order as :func:`.raster.render` draws
 them, so the pixels are the same. Where no process can be forked (a platform without
 ``fork``, or inside a daemonic worker such as a ``multiprocessing.Pool``'s) the strokes
 are drawn here, as they come.
@@ -9,7 +10,10 @@ are drawn here, as they come.
 from __future__ import annotations
 
 import multiprocessing as mp
+import queue
+import threading
 from multiprocessing import shared_memory
+from multiprocessing.reduction import ForkingPickler
 
 import numpy as np
 
@@ -54,6 +58,10 @@ class PipelinedRaster:
                                  daemon=True)
         self._proc.start()
         child.close()
+        self._outbox: queue.SimpleQueue = queue.SimpleQueue()
+        self._stopped = False  # the drawing process stopped reading: the pipe is broken
+        self._sender = threading.Thread(target=self._send_all, name="kbpaint-strokes", daemon=True)
+        self._sender.start()
 
     def add(self, strokes) -> None:
         strokes = list(strokes)
@@ -68,17 +76,28 @@ class PipelinedRaster:
             return self._local.image()
         try:
             self._send(None)
+            self._outbox.put(None)
+            self._sender.join()
             self._reply()
             return np.ndarray(self._shape, np.uint8, buffer=self._shm.buf).copy()
         finally:
             self.close()
 
     def _send(self, message) -> None:
-        try:
-            self._conn.send(message)
-        except OSError:  # the drawing process has stopped: say why
+        """Queue ``message`` (pickled here, written by the sender thread) for the drawing process."""
+        if self._stopped:  # the drawing process has stopped: say why
             self._reply()
-            raise RuntimeError("the drawing process stopped") from None
+            raise RuntimeError("the drawing process stopped")
+        self._outbox.put(bytes(ForkingPickler.dumps(message)))
+
+    def _send_all(self) -> None:
+        """The sender thread: write each queued message into the pipe, until the end (None)."""
+        while (data := self._outbox.get()) is not None:
+            try:
+                self._conn.send_bytes(data)
+            except OSError:
+                self._stopped = True
+                return
 
     def _reply(self) -> None:
         """Wait for the drawing process's word; raise if it failed or died."""
@@ -96,6 +115,11 @@ class PipelinedRaster:
         """Stop the drawing process (if it still runs) and free the shared memory."""
         if self._local is not None or self._shm is None:
             return
+        self._outbox.put(None)
+        self._sender.join(timeout=POLL)
+        if self._sender.is_alive():  # blocked on a drawing process that reads no more: stopping it ends the write
+            self._proc.kill()
+            self._sender.join()
         self._conn.close()
         self._proc.join(timeout=POLL)
         if self._proc.is_alive():
