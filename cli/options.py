@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import argparse
 import os
+from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
 from pathlib import Path
 
 from kbpaint.engine.errors import KbpaintError
@@ -99,6 +101,21 @@ def load_kb(args):
     from kbpaint.engine.fuzzy.knowledge_base import load_knowledge
 
     return load_knowledge(knowledge_paths(args), style=args.style, params=settings(args))
+
+
+@contextmanager
+def loading_kb(args):
+    """:func:`load_kb` in a thread, the inference's compiled code warming up after it, while
+    the caller goes on with work that runs mostly outside the interpreter (reading the photo,
+    OpenCV's faces and GrabCut); yields the function that waits for the knowledge base and
+    returns it (raising the loading's error, if any)."""
+    def load():
+        kb = load_kb(args)
+        kb.warm_up()
+        return kb
+
+    with ThreadPoolExecutor(1, thread_name_prefix="kbpaint-knowledge") as pool:
+        yield pool.submit(load).result
 
 
 #: Options that are shortcuts for knowledge parameters: option dest -> parameter.

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from kbpaint.engine.errors import KbpaintError
 
-from .options import add_knowledge_options, add_workers_option, load_kb, refuse, stage_file, whole, workers
+from .options import add_knowledge_options, add_workers_option, loading_kb, refuse, stage_file, whole, workers
 from .perceive import SAVED, add_photo_options, perceive, refuse_photo_options
 
 KNOWLEDGE_OPTIONS = {"knowledge": "--knowledge", "extend": "--extend", "style": "--style", "set": "--set"}
@@ -48,10 +48,10 @@ def annotations_for(args):
         return Annotations.load(stage_file(args.annotations, "annotations.npz"))
     if args.percepts:
         refuse_photo_options(args, SAVED)
-    kb = load_kb(args)
-    kb.warm_up()  # the inference's compiled code loads while the photo is perceived
-    analysis = (Analysis.load(stage_file(args.percepts, "percepts.npz")) if args.percepts
-                else perceive(args, kb.parameters, workers(args)))
+    with loading_kb(args) as knowledge:  # the knowledge loads while the photo's objects are found
+        analysis = (Analysis.load(stage_file(args.percepts, "percepts.npz")) if args.percepts
+                    else perceive(args, lambda: knowledge().parameters, workers(args)))
+        kb = knowledge()
     annotations = annotate(analysis, kb.infer(analysis.percepts, workers=workers(args)), style=args.style)
     if "value_plan" in annotations.meta:
         print(f"  {annotations.meta['value_plan']['text']}", file=sys.stderr)

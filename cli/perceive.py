@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import Callable
 
 from kbpaint.engine.errors import KbpaintError
 
@@ -81,8 +82,10 @@ def analysis_for(args, parameters: dict[str, float], workers: int):
     return perceive(args, parameters, workers)
 
 
-def perceive(args, parameters: dict[str, float], workers: int):
-    """Perception of the photo the options name, with the knowledge's ``perception.*`` parameters."""
+def perceive(args, parameters: dict[str, float] | Callable[[], dict[str, float]], workers: int):
+    """Perception of the photo the options name, with the knowledge's ``perception.*``
+    parameters (or a function giving them, called when perception needs them: see
+    :func:`~kbpaint.engine.perception.analysis.analyze`)."""
     import cv2
 
     from kbpaint.engine.perception import coi as coi_mod
@@ -118,7 +121,9 @@ def perceive(args, parameters: dict[str, float], workers: int):
     scale = min(1.0, long_side / max(full))
     coi = _coi(args.coi or "auto", full, scale, coi_mod)
     overrides = read_plan(args.plan) if args.plan else None
-    analysis = analyze(photo, options=opts, settings=Perception.from_parameters(parameters), object_map=objs, coi=coi,
+    settings = ((lambda: Perception.from_parameters(parameters())) if callable(parameters)
+                else Perception.from_parameters(parameters))
+    analysis = analyze(photo, options=opts, settings=settings, object_map=objs, coi=coi,
                        overrides=overrides, progress=_progress)
     for note in analysis.notes:  # e.g. no face found, and where the centre of interest came from
         print(f"  note: {note}", file=sys.stderr)

@@ -165,20 +165,21 @@ def face_backend(name: str) -> str:
     return name
 
 
-def analyze(photo: Photo, *, options: Options | None = None, settings: Perception | None = None,
+def analyze(photo: Photo, *, options: Options | None = None,
+            settings: Perception | Callable[[], Perception] | None = None,
             object_map: np.ndarray | None = None, coi: coi_mod.CentreOfInterest | Callable | str | None = None,
             overrides: dict | None = None, progress: Callable[[str, float], None] | None = None) -> Analysis:
     """Run perception on a photo.
 
     ``settings`` are the knowledge's ``perception.*`` parameters (the shipped ones when
-    None). ``object_map`` is a hand-made map at the photo's size (see :mod:`.objects`),
+    None), or a function giving them, called once the object map is made (so that the
+    knowledge can load meanwhile: the map is mostly OpenCV's work, outside the interpreter). ``object_map`` is a hand-made map at the photo's size (see :mod:`.objects`),
     else one is computed. ``coi`` is ``'auto'`` / ``'eyes'`` / ``'mouth'`` / None
     (automatic), or a callable taking the working shape and the importance fall-off and
     returning a :class:`CentreOfInterest`. ``overrides`` holds the editable parts of a
     plan file (see :func:`.plan.read_plan`).
     """
     opt = options or Options()
-    st = settings or shipped_settings()
     h, w = photo.rgb.shape[:2]
     if min(h, w) < MIN_SIDE:
         raise KbpaintError(f"{photo.source}: {w}x{h} pixels is too small to paint",
@@ -219,6 +220,10 @@ def analyze(photo: Photo, *, options: Options | None = None, settings: Perceptio
                            hint=f"faces are numbered from 0, largest first: give 0..{len(faces) - 1}")
     face = faces[opt.face_index] if faces else None
     step("objects")
+    if callable(settings):
+        settings = settings()
+        step("knowledge")
+    st = settings or shipped_settings()
     figure = objs != objects.BACKGROUND
     skin = np.isin(objs, (objects.SKIN, objects.EYES, objects.LIPS))
 
