@@ -32,15 +32,16 @@ class Lines:
                 self.lines.append(line)
                 self.cond.notify_all()
 
-    def wait(self, text: str, after: int = 0, timeout: float = 120) -> int:
+    def wait(self, pattern: str, after: int = 0, timeout: float = 120) -> int:
+        """The index after the first line from ``after`` on that ``pattern`` (a regex) is found in."""
         end = time.monotonic() + timeout
         with self.cond:
             while True:
                 for i, line in enumerate(self.lines[after:], after):
-                    if text in line:
+                    if re.search(pattern, line):
                         return i + 1
                 left = end - time.monotonic()
-                assert left > 0, f"no line with {text!r} in {self.lines}"
+                assert left > 0, f"no line matching {pattern!r} in {self.lines}"
                 self.cond.wait(left)
 
 
@@ -54,10 +55,10 @@ def test_a_save_repaints_and_an_error_does_not_end_the_loop(tmp_path):
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
         out = Lines(proc.stdout)
-        seen = out.wait("watching")
+        seen = out.wait("^watching")
         first = preview.read_bytes()
         overlay.write_text(OVERLAY.format(drama=1))
-        seen = out.wait("painted", seen)
+        seen = out.wait("^painted ", seen)
         assert preview.read_bytes() != first           # drama moved the painting
         overlay.write_text("set:\n  drama: [1\n")       # a broken file: located, and the loop goes on
         seen = out.wait("not repainted", seen)
@@ -65,10 +66,13 @@ def test_a_save_repaints_and_an_error_does_not_end_the_loop(tmp_path):
                    for line in out.lines), out.lines
         assert proc.poll() is None
         overlay.write_text(OVERLAY.format(drama=0))
-        seen = out.wait("painted", seen)
+        seen = out.wait("^painted ", seen)
         assert preview.read_bytes() == first           # the same knowledge, the same painting
         proc.send_signal(signal.SIGINT)
-        assert proc.wait(timeout=60) == 0
+        try:
+            assert proc.wait(timeout=60) == 0, out.lines
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"Ctrl-C did not end the watch; its output: {out.lines}")
     finally:
         if proc.poll() is None:
             proc.kill()
