@@ -14,7 +14,7 @@ from kbpaint.cli.main import main
 from kbpaint.engine import KbpaintError
 from kbpaint.engine.perception import coi, objects, tone
 from kbpaint.engine.perception.analysis import PERCEPTS, analyze
-from kbpaint.engine.perception.photo import Photo, clipped_share, fuse_bracket, read_photo
+from kbpaint.engine.perception.photo import Photo, clipped_share, fuse_bracket, photo_from_array, read_photo
 from kbpaint.engine.perception.plan import read_plan, write_plan
 
 from conftest import SHARED_PHOTOS
@@ -282,3 +282,23 @@ def test_three_class_otsu_is_scikit_images_multi_otsu():
              np.concatenate([rng.normal(m, 0.05, 3000) for m in (0.2, 0.5, 0.8)])]
     for v in cases:
         assert np.allclose(three_class_otsu(v), threshold_multiotsu(v, classes=3, nbins=128), atol=1e-7)
+
+
+def test_settings_given_as_a_function_are_asked_for_once_the_objects_are_found():
+    from dataclasses import replace
+
+    from kbpaint.engine.perception.settings import shipped
+
+    photo = photo_from_array(cv2.resize(data.astronaut(), (160, 160)), "astronaut")
+    settings = replace(shipped(), mass_size=0.06)
+    asked = []
+
+    def later():
+        asked.append(True)
+        return settings
+
+    lazy, given = analyze(photo, settings=later), analyze(photo, settings=settings)
+    assert asked == [True] and "knowledge" in lazy.timings
+    assert list(lazy.timings).index("knowledge") == list(lazy.timings).index("objects") + 1
+    assert all(np.array_equal(lazy.percepts[k], given.percepts[k]) for k in given.percepts)
+    assert not np.array_equal(lazy.percepts["squinted_value"], analyze(photo).percepts["squinted_value"])
