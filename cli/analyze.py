@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .options import add_knowledge_options, add_workers_option, load_kb, workers
+from .options import add_knowledge_options, add_workers_option, loading_kb, workers
 from .perceive import add_photo_options, perceive
 
 
@@ -15,8 +15,8 @@ def run(args) -> int:
     out: Path = args.output
     with Outputs([args.photo, *(args.bracket or [])]) as files:
         files.check(out, "-o", folder=True)
-        kb = load_kb(args)
-        a = perceive(args, kb.parameters, workers(args))
+        with loading_kb(args, infer=False) as knowledge:  # the knowledge loads while the objects are found
+            a = perceive(args, lambda: knowledge().parameters, workers(args))
         pictures = views(a)
         files.folder(out)
         files.add(out / "percepts.npz", a.bundle())

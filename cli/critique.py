@@ -6,7 +6,7 @@ from pathlib import Path
 
 from kbpaint.engine.errors import KbpaintError
 
-from .options import add_knowledge_options, add_workers_option, load_kb, workers
+from .options import add_knowledge_options, add_workers_option, loading_kb, workers
 from .perceive import add_percepts_option, add_photo_options, analysis_for
 
 
@@ -14,7 +14,8 @@ def run(args) -> int:
     from kbpaint.engine.critique import critique, table
     from kbpaint.engine.perception.photo import read_photo
 
-    analysis = analysis_for(args, load_kb(args).parameters, workers(args))
+    with loading_kb(args, infer=False) as knowledge:  # the knowledge loads while the photo's objects are found
+        analysis = analysis_for(args, lambda: knowledge().parameters, workers(args))
     if not args.painting.is_file():
         raise KbpaintError(f"{args.painting}: no such painting")
     painting = read_photo(args.painting).rgb

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from kbpaint.engine.errors import KbpaintError
 
-from .options import add_knowledge_options, add_workers_option, fraction, load_kb, point, stage_file, workers
+from .options import add_knowledge_options, add_workers_option, fraction, loading_kb, point, stage_file, workers
 from .perceive import SAVED, add_photo_options, perceive, refuse_photo_options
 
 FIRED = 0.1  # the default of --threshold: kbpaint.engine.fuzzy.explain.FIRED (checked by a test)
@@ -47,8 +47,10 @@ def _run(args, out) -> int:
 
     if args.percepts:
         refuse_photo_options(args, SAVED)
-    kb = load_kb(args)
-    loaded = load_percepts(args.percepts) if args.percepts else perceive(args, kb.parameters, workers(args))
+    with loading_kb(args) as knowledge:  # the knowledge loads while the photo's objects are found
+        loaded = (load_percepts(args.percepts) if args.percepts
+                  else perceive(args, lambda: knowledge().parameters, workers(args)))
+        kb = knowledge()
     analysis = None if isinstance(loaded, dict) else loaded
     percepts = loaded if analysis is None else analysis.percepts
     result = kb.infer(percepts, workers=workers(args))

@@ -104,14 +104,16 @@ def load_kb(args):
 
 
 @contextmanager
-def loading_kb(args):
-    """:func:`load_kb` in a thread, the inference's compiled code warming up after it, while
-    the caller goes on with work that runs mostly outside the interpreter (reading the photo,
-    OpenCV's faces and GrabCut); yields the function that waits for the knowledge base and
-    returns it (raising the loading's error, if any)."""
+def loading_kb(args, *, infer: bool = True):
+    """:func:`load_kb` in a thread (for a command that will ``infer``, the inference's
+    compiled code warming up after it) while the caller goes on with work that runs mostly
+    outside the interpreter (reading the photo, OpenCV's faces and GrabCut); yields the
+    function that waits for the knowledge base and returns it (raising the loading's error,
+    if any)."""
     def load():
         kb = load_kb(args)
-        kb.warm_up()
+        if infer:
+            kb.warm_up()
         return kb
 
     with ThreadPoolExecutor(1, thread_name_prefix="kbpaint-knowledge") as pool:
