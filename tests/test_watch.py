@@ -50,8 +50,8 @@ def test_a_save_repaints_and_an_error_does_not_end_the_loop(tmp_path):
     overlay = tmp_path / "mine.yaml"
     overlay.write_text(OVERLAY.format(drama=0))
     preview = tmp_path / "preview.png"
-    proc = subprocess.Popen([sys.executable, "-m", "kbpaint.cli", "paint", "--percepts", str(tmp_path / "an"),
-                             "-o", str(preview), "--watch", "--extend", str(overlay)],
+    proc = subprocess.Popen([sys.executable, "-X", "faulthandler", "-m", "kbpaint.cli", "paint",
+                             "--percepts", str(tmp_path / "an"), "-o", str(preview), "--watch", "--extend", str(overlay)],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
         out = Lines(proc.stdout)
@@ -71,8 +71,11 @@ def test_a_save_repaints_and_an_error_does_not_end_the_loop(tmp_path):
         proc.send_signal(signal.SIGINT)
         try:
             assert proc.wait(timeout=60) == 0, out.lines
-        except subprocess.TimeoutExpired:
-            pytest.fail(f"Ctrl-C did not end the watch; its output: {out.lines}")
+        except subprocess.TimeoutExpired:  # where it hangs: faulthandler prints every thread's stack on SIGABRT
+            proc.send_signal(signal.SIGABRT)
+            proc.wait(timeout=10)
+            time.sleep(1)
+            pytest.fail("Ctrl-C did not end the watch; its output:\n" + "".join(out.lines))
     finally:
         if proc.poll() is None:
             proc.kill()
