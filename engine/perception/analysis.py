@@ -173,8 +173,9 @@ def analyze(photo: Photo, *, options: Options | None = None,
 
     ``settings`` are the knowledge's ``perception.*`` parameters (the shipped ones when
     None), or a function giving them, called once the object map is made (so that the
-    knowledge can load meanwhile: the map is mostly OpenCV's work, outside the interpreter). ``object_map`` is a hand-made map at the photo's size (see :mod:`.objects`),
-    else one is computed. ``coi`` is ``'auto'`` / ``'eyes'`` / ``'mouth'`` / None
+    knowledge can load meanwhile: the map is mostly OpenCV's work, outside the
+    interpreter). ``object_map`` is a hand-made map at the photo's size (see
+    :mod:`.objects`), else one is computed. ``coi`` is ``'auto'`` / ``'eyes'`` / ``'mouth'`` / None
     (automatic), or a callable taking the working shape and the importance fall-off and
     returning a :class:`CentreOfInterest`. ``overrides`` holds the editable parts of a
     plan file (see :func:`.plan.read_plan`).
