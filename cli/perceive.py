@@ -70,7 +70,7 @@ def add_percepts_option(p: argparse.ArgumentParser) -> None:
                    help="a percepts bundle ('kbpaint analyze -o DIR': the folder or its percepts.npz) instead of a photo")
 
 
-def analysis_for(args, parameters: dict[str, float], workers: int):
+def analysis_for(args, parameters: dict[str, float] | Callable[[], dict[str, float]], workers: int):
     """The photo's :class:`Analysis`: read from ``--percepts`` (the photo options refused), or perceived."""
     if args.percepts:
         from kbpaint.engine.perception.analysis import Analysis
