@@ -41,7 +41,7 @@ def shares(values: np.ndarray, thresholds: tuple[float, float]) -> dict[str, flo
 def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share: float,
                       weight: np.ndarray | None = None, key_bias: float = 0.0,
                       reach: float | np.ndarray = 1.0,
-                      regions: np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
+                      regions: np.ndarray | None = None, per_band: int = 3) -> tuple[np.ndarray, Dominance]:
     """Move values into the dominant group until it covers ``share`` of them.
 
     The dominant group is the one with the largest share plus ``key_bias`` for light and
@@ -52,8 +52,9 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     modelling of the centre of interest alone: each value outside the dominant band, and
     at most ``reach`` from it, costs its distance to the band times ``weight`` (e.g. higher
     on the face), and the cheapest
-    move first. A moved value lands in the band's outer third next to where it came from,
-    nearer ones deeper in, so the order among moved values is kept. Whether a value lies
+    move first. A moved value lands in the band's outer step (one of its ``per_band``
+    equal parts, :func:`snap_to_steps`) next to where it came from, nearer ones deeper in,
+    so the order among moved values is kept. Whether a value lies
     within ``reach`` is judged on ``regions`` where given (the values seen around each one),
     so that a region is moved or kept whole.
     """
@@ -79,12 +80,12 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     moved[order] = True
     moved = moved.reshape(values.shape)
     out = values.copy()
-    third = (hi - lo) / 3
+    step = (hi - lo) / per_band
     for side, edge, sign in ((below, lo, 1.0), (above, hi - 1e-6, -1.0)):
         sel = moved & (side > 0)
         if sel.any():
             far = float(side[sel].max())
-            out[sel] = edge + sign * third * (1 - side[sel] / far * 0.999)
+            out[sel] = edge + sign * step * (1 - side[sel] / far * 0.999)
     return out, Dominance(dom, before, shares(out, thresholds))
 
 
@@ -137,7 +138,7 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
     regions = None
     if coherence > 0 and background is not None and np.any(background):  # the background is massed whole
         regions = _background_seen(v, background, coherence * max(v.shape))
-    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions)
+    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band)
     lo, hi = painted_range
     return (lo + (hi - lo) * snap_to_steps(v, thresholds, dark_range, gradation, per_band)).astype(np.float32), report
 

@@ -44,7 +44,7 @@ parameters:
     default: 0.4
     range: [0, 1]
     unit: share of the dark steps' spread
-    doc: The dark group, where the shadows lie, is painted in this share of its three steps' spread, drawn together around its middle step; the shadows' narrower range of values (§3).
+    doc: The dark group, where the shadows lie, is painted in this share of its steps' spread (value_plan.steps), drawn together around its middle; the shadows' narrower range of values (§3).
   value_plan.steps:
     default: 3
     range: [1, 5]

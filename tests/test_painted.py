@@ -131,3 +131,15 @@ def test_the_clothes_keep_their_value_when_a_light_background_dominates():
     coat = obj == CLOTHES
     # the light group needs a sixth of the coat: kept dark, or by default that much of it painted light
     assert kept[coat].max() < 0.4 and 0.1 < (moved[coat] > 0.6).mean() < 0.3
+
+
+def test_moved_values_join_the_outer_step_of_the_dominant_band():
+    v = np.linspace(0, 1, 1000).astype(np.float32)
+    v = np.r_[v, np.full(100, 0.5, np.float32)]
+    for n in (1, 3, 5):
+        out, rep = unequal_dominance(v, T, 0.7, per_band=n)
+        moved = (out != v) & (v < T[0])
+        assert rep.dominant == "middle" and moved.any()
+        # each lands in the band's part nearest to where it came from: one step once snapped
+        assert out[moved].min() >= T[0] and out[moved].max() < T[0] + (T[1] - T[0]) / n
+        assert np.unique(snap_to_steps(out[moved], T, per_band=n)).size == 1
