@@ -16,7 +16,7 @@ def run(args) -> int:
     with Outputs([args.photo, *(args.bracket or [])]) as files:
         files.check(out, "-o", folder=True)
         with loading_kb(args, infer=False) as knowledge:  # the knowledge loads while the objects are found
-            a = perceive(args, lambda: knowledge().parameters, workers(args))
+            a = perceive(args, knowledge.parameters, workers(args))
         pictures = views(a)
         files.folder(out)
         files.add(out / "percepts.npz", a.bundle())

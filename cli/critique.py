@@ -15,7 +15,7 @@ def run(args) -> int:
     from kbpaint.engine.perception.photo import read_photo
 
     with loading_kb(args, infer=False) as knowledge:  # the knowledge loads while the photo's objects are found
-        analysis = analysis_for(args, lambda: knowledge().parameters, workers(args))
+        analysis = analysis_for(args, knowledge.parameters, workers(args))
     if not args.painting.is_file():
         raise KbpaintError(f"{args.painting}: no such painting")
     painting = read_photo(args.painting).rgb

@@ -49,7 +49,7 @@ def _run(args, out) -> int:
         refuse_photo_options(args, SAVED)
     with loading_kb(args) as knowledge:  # the knowledge loads while the photo's objects are found
         loaded = (load_percepts(args.percepts) if args.percepts
-                  else perceive(args, lambda: knowledge().parameters, workers(args)))
+                  else perceive(args, knowledge.parameters, workers(args)))
         kb = knowledge()
     analysis = None if isinstance(loaded, dict) else loaded
     percepts = loaded if analysis is None else analysis.percepts

@@ -103,13 +103,27 @@ def load_kb(args):
     return load_knowledge(knowledge_paths(args), style=args.style, params=settings(args))
 
 
+class Loading:
+    """A knowledge base loading in a thread: calling it waits for the knowledge base and
+    returns it (raising the loading's error, if any); :meth:`parameters` its parameter
+    values, for :func:`.perceive.perceive`."""
+
+    def __init__(self, future):
+        self._future = future
+
+    def __call__(self):
+        return self._future.result()
+
+    def parameters(self) -> dict[str, float]:
+        return self().parameters
+
+
 @contextmanager
 def loading_kb(args, *, infer: bool = True):
     """:func:`load_kb` in a thread (for a command that will ``infer``, the inference's
     compiled code warming up after it) while the caller goes on with work that runs mostly
-    outside the interpreter (reading the photo, OpenCV's faces and GrabCut); yields the
-    function that waits for the knowledge base and returns it (raising the loading's error,
-    if any)."""
+    outside the interpreter (reading the photo, OpenCV's faces and GrabCut); yields a
+    :class:`Loading`."""
     def load():
         kb = load_kb(args)
         if infer:
@@ -117,7 +131,7 @@ def loading_kb(args, *, infer: bool = True):
         return kb
 
     with ThreadPoolExecutor(1, thread_name_prefix="kbpaint-knowledge") as pool:
-        yield pool.submit(load).result
+        yield Loading(pool.submit(load))
 
 
 #: Options that are shortcuts for knowledge parameters: option dest -> parameter.

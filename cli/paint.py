@@ -50,7 +50,7 @@ def annotations_for(args):
         refuse_photo_options(args, SAVED)
     with loading_kb(args) as knowledge:  # the knowledge loads while the photo's objects are found
         analysis = (Analysis.load(stage_file(args.percepts, "percepts.npz")) if args.percepts
-                    else perceive(args, lambda: knowledge().parameters, workers(args)))
+                    else perceive(args, knowledge.parameters, workers(args)))
         kb = knowledge()
     annotations = annotate(analysis, kb.infer(analysis.percepts, workers=workers(args)), style=args.style)
     if "value_plan" in annotations.meta:

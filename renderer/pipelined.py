@@ -76,8 +76,7 @@ class PipelinedRaster:
             return self._local.image()
         try:
             self._send(None)
-            self._outbox.put(None)
-            self._sender.join()
+            self._stop_sending(timeout=None)
             self._reply()
             return np.ndarray(self._shape, np.uint8, buffer=self._shm.buf).copy()
         finally:
@@ -99,6 +98,13 @@ class PipelinedRaster:
                 self._stopped = True
                 return
 
+    def _stop_sending(self, timeout: float | None) -> bool:
+        """End the sender thread once what is queued is written; whether it ended in ``timeout``."""
+        if self._sender.is_alive():
+            self._outbox.put(None)
+            self._sender.join(timeout)
+        return not self._sender.is_alive()
+
     def _reply(self) -> None:
         """Wait for the drawing process's word; raise if it failed or died."""
         while not self._conn.poll(POLL):
@@ -115,10 +121,8 @@ class PipelinedRaster:
         """Stop the drawing process (if it still runs) and free the shared memory."""
         if self._local is not None or self._shm is None:
             return
-        self._outbox.put(None)
-        self._sender.join(timeout=POLL)
-        if self._sender.is_alive():  # blocked on a drawing process that reads no more: stopping it ends the write
-            self._proc.kill()
+        if not self._stop_sending(timeout=POLL):  # blocked on a drawing process that reads no more
+            self._proc.kill()  # which ends the write
             self._sender.join()
         self._conn.close()
         self._proc.join(timeout=POLL)
