@@ -180,9 +180,11 @@ def _likeness(photo_rgb, painting_rgb, face_mesh) -> list[Check]:
     out = [Check("the face mesh finds the painting's face (1) as it finds the photo's", "likeness (§6)", 1.0,
                  1.0 if found["painting_face"] else 0.0, "1", bool(found["painting_face"]))]
     if found["painting_face"]:
-        e = found["median_error"]
+        # the photo's column: the photo moved by a pixel, the mesh's own spread on it
+        e, spread = found["median_error"], found["photo_spread"]
+        target = f"<= {LIKENESS}" + ("" if spread <= LIKENESS else " (the mesh's own spread here is larger)")
         out.append(Check("feature landmarks' median distance from the photo's / inter-ocular distance",
-                         "likeness (§6)", None, e, f"<= {LIKENESS}", e <= LIKENESS))
+                         "likeness (§6)", spread, e, target, e <= LIKENESS))
     return out
 
 

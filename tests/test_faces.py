@@ -189,11 +189,30 @@ def test_likeness_is_measured_by_the_face_mesh_on_the_painting():
     shifted = face_mesh.likeness(rgb8, np.roll(rgb8, round(0.1 * same["inter_ocular"]), axis=1))
     assert 0.07 < shifted["median_error"] < 0.13           # a tenth of the eyes' distance to the side
     blank = face_mesh.likeness(rgb8, np.full_like(rgb8, 128))
-    assert blank == {"photo_face": True, "painting_face": False}
+    assert blank["photo_face"] and not blank["painting_face"] and "median_error" not in blank
+    # the mesh's own spread: the photo moved by a pixel, the move taken back (measured 0.3-0.6%)
+    assert same["photo_spread"] == blank["photo_spread"] < 0.01
     a = analyze(Photo(photo, "smiling", 8, False, False, False), options=Options(long_side=640, faces="mesh"))
     checks = {c.name: c for c in critique(a.rgb, a.rgb, a.percepts, a.plan)}
     found = checks["the face mesh finds the painting's face (1) as it finds the photo's"]
-    assert found.ok and checks["feature landmarks' median distance from the photo's / inter-ocular distance"].ok
+    near = checks["feature landmarks' median distance from the photo's / inter-ocular distance"]
+    assert found.ok and near.ok and near.photo < 0.01 and near.target == "<= 0.02"
+
+
+@needs_mesh
+@needs_photos
+def test_the_likeness_check_says_where_the_mesh_cannot_measure_two_percent():
+    """On the greyscale portrait (a small face in a dark, grainy print) the mesh moves its
+    landmarks by 2.5-5.8% of the inter-ocular distance when the photo is moved by one
+    pixel, more than the 2% the knowledge asks of the painting: the check's photo column
+    shows that spread and its target says so."""
+    from kbpaint.engine.critique import critique
+
+    a = analyze(read_photo(SHARED_PHOTOS / "grayscale-black-and-white.jpg"), options=Options(faces="mesh"))
+    near = {c.name: c for c in critique(a.rgb, a.rgb, a.percepts, a.plan)}[
+        "feature landmarks' median distance from the photo's / inter-ocular distance"]
+    assert near.photo > 0.02 and near.painting < 0.005, near
+    assert near.target == "<= 0.02 (the mesh's own spread here is larger)"
 
 
 @needs_mesh

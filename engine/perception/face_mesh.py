@@ -98,18 +98,37 @@ def feature_landmarks() -> np.ndarray:
 def likeness(photo8: np.ndarray, painting8: np.ndarray) -> dict:
     """The face mesh run on a photo and on its painting (same size): whether the painting's
     face is found where the photo's is, and how far its feature landmarks lie from the
-    photo's, as the median distance over the inter-ocular distance (the photo's irises)."""
+    photo's, as the median distance over the inter-ocular distance (the photo's irises).
+
+    ``photo_spread`` is the same figure for the photo moved by one pixel (the largest of the
+    four directions, the move taken back): the mesh's own spread on this photo, below
+    which a painting's figure means nothing."""
     ours, theirs = detect(photo8, max_faces=1), detect(painting8, max_faces=1)
     if not ours:
         return {"photo_face": False}
-    if not theirs:
-        return {"photo_face": True, "painting_face": False}
     idx = feature_landmarks()
-    a, b = ours[0].landmarks[idx, :2], theirs[0].landmarks[idx, :2]
-    iod = float(np.hypot(*np.subtract(*ours[0].eyes[:2])))
-    err = np.hypot(*(a - b).T) / max(iod, 1e-6)
-    return {"photo_face": True, "painting_face": True, "inter_ocular": round(iod, 2),
-            "median_error": round(float(np.median(err)), 4), "p90_error": round(float(np.percentile(err, 90)), 4)}
+    iod = max(float(np.hypot(*np.subtract(*ours[0].eyes[:2]))), 1e-6)
+
+    def errors(face, offset=(0, 0)):
+        return np.hypot(*(ours[0].landmarks[idx, :2] + offset - face.landmarks[idx, :2]).T) / iod
+
+    spread = 0.0
+    for dx, dy in ((1, 0), (0, 1), (-1, 0), (0, -1)):
+        again = detect(moved(photo8, dx, dy), max_faces=1)
+        spread = max(spread, float(np.median(errors(again[0], (dx, dy)))) if again else np.inf)
+    found = {"photo_face": True, "inter_ocular": round(iod, 2), "photo_spread": round(spread, 4)}
+    if not theirs:
+        return {**found, "painting_face": False}
+    err = errors(theirs[0])
+    return {**found, "painting_face": True, "median_error": round(float(np.median(err)), 4),
+            "p90_error": round(float(np.percentile(err, 90)), 4)}
+
+
+def moved(rgb8: np.ndarray, dx: int, dy: int) -> np.ndarray:
+    """The picture moved by whole pixels (right and down positive), its edge rows repeated."""
+    h, w = rgb8.shape[:2]
+    pad = np.pad(rgb8, ((abs(dy),) * 2, (abs(dx),) * 2) + ((0, 0),) * (rgb8.ndim - 2), mode="edge")
+    return np.ascontiguousarray(pad[abs(dy) - dy:abs(dy) - dy + h, abs(dx) - dx:abs(dx) - dx + w])
 
 
 def person_mask(rgb8: np.ndarray) -> np.ndarray:
