@@ -31,7 +31,7 @@ from kbpaint.engine.annotations import IN_MASK
 from .brush import Brush
 from .model import Stroke
 from .colours import Targets, in_gamut
-from .tracing import rules_at, trace
+from .tracing import draws, rules_at, trace
 
 #: Field -> knowledge parameter.
 PARAMETERS = {"draw": "features.draw", "threshold": "features.threshold", "least_detail": "features.least_detail",
@@ -81,8 +81,9 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
     xs = (xs + rng.uniform(-b.jitter, b.jitter, xs.shape) * step).clip(0, w - 1).ravel()
     ys = (ys + rng.uniform(-b.jitter, b.jitter, ys.shape) * step).clip(0, h - 1).ravel()
     ix, iy = xs.astype(int), ys.astype(int)
+    chance = draws(rng, xs.size)
     inside = where[iy, ix] | lit[iy, ix]
-    xs, ys, ix, iy = xs[inside], ys[inside], ix[inside], iy[inside]
+    xs, ys, ix, iy, chance = xs[inside], ys[inside], ix[inside], iy[inside], chance[inside]
     lab = targets.at(r * d.sees, borrowing=False)
     painted_so_far = look()
     ph, pw = painted_so_far.shape[:2]
@@ -93,15 +94,15 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
     dark = lit[iy, ix] & ~where[iy, ix] & (photo_l[iy, ix] - painted_so_far[py, px, 0] > d.restore)
     lab[iy[dark], ix[dark], 0] = np.minimum(lab[iy[dark], ix[dark], 0], photo_l[iy[dark], ix[dark]])
     misses = ((np.linalg.norm(lab[iy, ix] - painted_so_far[py, px], axis=1) > d.delta_e) & where[iy, ix]) | dark
-    xs, ys = xs[misses], ys[misses]
+    xs, ys, chance = xs[misses], ys[misses], chance[misses]
     if xs.size == 0:
         return []
-    order = rng.permutation(xs.size)
-    xs, ys = xs[order], ys[order]
+    order = np.argsort(chance[:, 0], kind="stable")
+    xs, ys, chance = xs[order], ys[order], chance[order]
     along = {"stroke_length": np.ones((h, w), np.float32), "opposing_strokes": np.zeros((h, w), np.float32)}
     drawn = replace(b, segments=d.segments)
     paths, counts, _ = trace(xs, ys, r, lab, lab, percepts["orientation"], percepts["edge_strength"],
-                             ann["edge_hardness"], np.zeros((h, w), np.uint8), along, drawn, rng)
+                             ann["edge_hardness"], np.zeros((h, w), np.uint8), along, drawn, chance)
     out = []
     for k in range(xs.size):
         pts = paths[k, :counts[k]]

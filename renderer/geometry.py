@@ -102,7 +102,8 @@ def marks(s, scale: float, paint: dict, *, texture: bool = True) -> Marks:
     count = int(paint.get("bristles", 0))
     if texture and s.brush != "highlight" and widths.max() >= paint["streaks_from"] and count and s.texture > 0:
         spread, tint = paint["bristle_spread"], paint["bristle_shade"]
-        rng = random.Random(s.id)  # the same streaks for the same stroke, at any size
+        # the same streaks for the same stroke, at any size, whatever strokes were left out before it
+        rng = random.Random(f"{s.layer} {s.nodes[0, 0]:.5f} {s.nodes[0, 1]:.5f}")
         for _ in range(count):
             off = rng.uniform(-spread, spread)
             shade = rng.uniform(-tint, tint)

@@ -43,7 +43,7 @@ from .colours import Targets, broad_colours, in_gamut, palette_colour, palette_l
 from .drawing import Drawing, feature_strokes
 from .model import Stroke, StrokeList
 from .raster import Canvas
-from .tracing import along_planes, rules_at, trace
+from .tracing import along_planes, draws, rules_at, trace
 
 #: The annotations whose dominating rules a stroke records: its value, colour, size and edges.
 DRIVEN = ("value_scale", "temperature", "chroma_scale", "detail", "stroke_length", "edge_hardness")
@@ -114,6 +114,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         xs = (xs + rng.uniform(-b.jitter, b.jitter, xs.shape) * step).clip(0, w - 1).ravel()
         ys = (ys + rng.uniform(-b.jitter, b.jitter, ys.shape) * step).clip(0, h - 1).ravel()
         ix, iy = xs.astype(int), ys.astype(int)
+        drawn = draws(rng, xs.size)
         laying = np.zeros(xs.size, bool)  # strokes that lay in a mass rather than add detail
         bare = np.zeros(xs.size, bool)    # strokes that cover ground the layers before left bare
         if layer == 0:
@@ -132,19 +133,19 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
                 laying = ((np.digitize(painted[py, px, 0] / 100, cuts) != bands[iy, ix])
                           & (np.abs(painted[py, px, 0] - value[iy, ix]) > b.repaint_delta_e) & ~keep)
                 keep |= laying
-        xs, ys, laying, bare = xs[keep], ys[keep], laying[keep], bare[keep]
+        xs, ys, laying, bare, drawn = xs[keep], ys[keep], laying[keep], bare[keep], drawn[keep]
         if xs.size == 0:
             continue
-        order = rng.permutation(xs.size)
+        order = np.argsort(drawn[:, 0], kind="stable")
         if layer == 0:  # the background first, then the figure mass by mass
             iy0, ix0 = ys[order].astype(int), xs[order].astype(int)
             mass = masses[iy0, ix0].astype(int)
             key = (background[iy0, ix0] < IN_MASK).astype(int) * 3 + (mass if b.shadow_first else 2 - mass)
             order = order[np.argsort(key, kind="stable")]
-        xs, ys, laying, bare = xs[order], ys[order], laying[order], bare[order]
+        xs, ys, laying, bare, drawn = xs[order], ys[order], laying[order], bare[order], drawn[order]
         # strokes stop against the photo seen sharper than the brush: its edges are not yet smeared
         guide = targets.at(r * b.stops_at)
-        paths, alive_len, grew = trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b, rng)
+        paths, alive_len, grew = trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b, drawn)
         laid = np.full((int(h // step) + 1, int(w // step) + 1, 3), np.nan, np.float32)  # this layer's colours
         for k in range(xs.size):
             if layer and not grew[k] and not bare[k] and detail[int(ys[k]), int(xs[k])] < b.admits(b.layers - 1):

@@ -19,12 +19,22 @@ def along_planes(orientation: np.ndarray, plane_orientation: np.ndarray, weight:
     return (0.5 * np.arctan2(s, c)).astype(np.float32)
 
 
-def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush, rng):
+def draws(rng, n: int) -> np.ndarray:
+    """The random numbers of ``n`` candidate strokes, one row each (its place in the painting
+    order, whether it opposes, by how much, which way it pulls), drawn before any is
+    chosen: leaving one stroke out changes no other stroke's draws, so a small change to
+    the knowledge changes the painting where it applies, not everywhere after it."""
+    out = rng.random((n, 4))
+    out[:, 2] = rng.standard_normal(n)
+    return out
+
+
+def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush, drawn: np.ndarray):
     """Grow all strokes of a layer together, one segment of one radius at a time; a stroke
     stops where ``guide`` (the photo seen sharper) no longer matches its colour — the more
     tolerantly the more lost the edge there —, at a found edge, or where its level's mass
     (dark, middle, light: ``bands``) changes, at the next node or on the way to it: light and
-    shadow do not borrow values.
+    shadow do not borrow values. ``drawn``: each stroke's row of :func:`draws`.
     Returns the paths, their node counts and which strokes grew at all (the others are dabs)."""
     h, w = orient.shape
     n = xs.size
@@ -34,9 +44,9 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
     paths[:, 0, 0], paths[:, 0, 1] = xs, ys
     start = target[iy, ix]
     theta = orient[iy, ix].astype(np.float64)
-    across = rng.random(n) < ann["opposing_strokes"][iy, ix]
-    theta = theta + across * (np.pi / 2 + rng.normal(0, b.opposing_jitter, n))
-    sign = np.where(rng.random(n) < b.pull_back, -1.0, 1.0)  # against the structure's direction, or with it
+    across = drawn[:, 1] < ann["opposing_strokes"][iy, ix]
+    theta = theta + across * (np.pi / 2 + b.opposing_jitter * drawn[:, 2])
+    sign = np.where(drawn[:, 3] < b.pull_back, -1.0, 1.0)  # against the structure's direction, or with it
     d = np.stack([np.cos(theta), np.sin(theta)], axis=1) * sign[:, None]
     alive = np.ones(n, bool)
     count = np.ones(n, int)

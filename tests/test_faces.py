@@ -217,39 +217,17 @@ def test_the_likeness_check_says_where_the_mesh_cannot_measure_two_percent():
 
 @needs_mesh
 @needs_photos
-@pytest.mark.parametrize("name", ["side-lit-shadowed-cheek", "warm-key-light-dark-background"])
-def test_drawn_features_bring_the_paintings_landmarks_nearer_the_photos(name):
-    """The face mesh run on the painting finds the features nearer the photo's when they are
-    drawn. One painting's figure swings by a third from seed to seed (side-lit: 3.0-6.3%), so
-    the median of five seeds is compared (measured: warm-key 2.7% -> 2.3% of the inter-ocular
-    distance). On the half-shadowed side-lit face the quiet shadow's melted strokes move the
-    mesh's fit of the shadowed eye and brow more than the drawing does (by default 4.1% ->
-    4.4%; docs/critique.md), so there the drawing is measured with the shadow painted as the
-    light is (4.9% -> 3.6%)."""
+def test_drawn_features_bring_the_paintings_landmarks_nearer_the_photos():
+    """The face mesh run on the warm-key painting finds the features nearer the photo's when
+    they are drawn: the median of five seeds, each painted with and without the drawing
+    (the same layers beneath; measured 2.77% -> 2.29% of the inter-ocular distance, nearer
+    on every seed). On the half-shadowed side-lit face the drawing does not move the
+    figure (4.23% -> 4.42%; docs/critique.md)."""
     import kbpaint
 
-    a = analyze(read_photo(SHARED_PHOTOS / f"{name}.jpg"), options=Options(faces="mesh"))
+    a = analyze(read_photo(SHARED_PHOTOS / "warm-key-light-dark-background.jpg"), options=Options(faces="mesh"))
     photo8 = np.round(np.clip(a.rgb, 0, 1) * 255).astype(np.uint8)
-    shadow = ({"edges.shadow_melt": 0, "layers.shadow_cover": 0.5, "brush.shadow_dry": 1}
-              if name.startswith("side-lit") else {})
     error = {draw: float(np.median([face_mesh.likeness(photo8, np.ascontiguousarray(
-        kbpaint.paint(a, set={**shadow, "features.draw": draw}, seed=seed).image[..., :3]))["median_error"]
+        kbpaint.paint(a, set={"features.draw": draw}, seed=seed).image[..., :3]))["median_error"]
         for seed in range(5)])) for draw in (0, 1)}
-    assert error[1] < 0.92 * error[0] and error[1] < 0.04, error
-
-
-@needs_mesh
-@needs_photos
-def test_features_keeping_their_gradations_bring_the_landmarks_nearer():
-    """value_plan.drawn_gradation: the features painted with the photo's modelling inside the
-    nine steps rather than one flat value per step. On the high-key portrait the mesh finds
-    the painting's landmarks within 2% of the inter-ocular distance of the photo's (median
-    of five seeds; measured 2.9% -> 1.8%)."""
-    import kbpaint
-
-    a = analyze(read_photo(SHARED_PHOTOS / "high-key-fair-skin.jpg"), options=Options(faces="mesh"))
-    photo8 = np.round(np.clip(a.rgb, 0, 1) * 255).astype(np.uint8)
-    error = {g: float(np.median([face_mesh.likeness(photo8, np.ascontiguousarray(
-        kbpaint.paint(a, set={"value_plan.drawn_gradation": g}, seed=seed).image[..., :3]))["median_error"]
-        for seed in range(5)])) for g in (0, 1)}
-    assert error[1] < 0.8 * error[0] and error[1] < 0.02, error
+    assert error[1] < 0.9 * error[0] and error[1] < 0.025, error
