@@ -231,6 +231,11 @@ parameters:
     range: [0, 30]
     unit: CIELAB units
     doc: How far temperature +1 (or -1) moves a stroke's colour along the warm-cool axis (§2).
+  colour.shift_reach:
+    default: 0.5
+    range: [0, 10]
+    unit: share of the colour's chroma
+    doc: The temperature shift's part against a colour's own hue, the part that greys it, takes off at most this share of its chroma (CIELAB C*); the rest of the shift, across the hue, is kept, so a greyed shadow on the skin turns cooler and stays flesh rather than being pushed through grey to blue (§2, warm light and cool shadow; §5, more subtle colour in the darks than the photo shows). 1 lets a shift grey a colour to neutral, 10 shifts colourful and grey colours alike.
   colour.core_chroma:
     default: 0.35
     range: [0, 1]

@@ -34,7 +34,8 @@ PARAMETERS = {
     "found_hardness": "edges.found_hardness", "found_strength": "edges.found_strength",
     "found_overlap": "edges.found_overlap",
     "lost_reach": "edges.lost_reach", "melt": "edges.melt",
-    "temperature_shift": "colour.temperature_shift", "core_chroma": "colour.core_chroma",
+    "temperature_shift": "colour.temperature_shift", "shift_reach": "colour.shift_reach",
+    "core_chroma": "colour.core_chroma",
     "borrowing": "colour.borrowing", "most_chroma": "colour.most_chroma", "palette_pull": "colour.palette_pull", "palette_window": "colour.palette_window",
     "palette_reach": "colour.palette_reach",
     "merge": "background.merge", "merge_sees": "background.merge_sees", "broad_chroma": "background.broad_chroma", "texture_loss": "background.texture_loss",
@@ -115,6 +116,7 @@ class Brush:
     melt: float
     shadow_melt: float
     temperature_shift: float
+    shift_reach: float
     core_chroma: float
     borrowing: float
     most_chroma: float

@@ -45,7 +45,8 @@ class Targets:
     Value: ``painted_value`` seen at that size. Chroma: times ``chroma_scale``, raised
     in the core by ``core_emphasis`` (``colour.core_chroma``), at most ``colour.most_chroma``
     times the photo's; hue pushed along the
-    warm-cool axis by ``temperature`` (``colour.temperature_shift``). ``borrowed_colour``
+    warm-cool axis by ``temperature`` (``colour.temperature_shift``), the part of it that
+    greys the colour taking off at most ``colour.shift_reach`` of its chroma (:func:`shifted`). ``borrowed_colour``
     moves a* and b* towards ``borrow`` (the clothing's colour, else the background's) by
     ``colour.borrowing``: shadows on planes turning down. ``background_treatment`` then
     moves the hue and chroma towards ``broad`` (:func:`broad_colours`) by
@@ -59,6 +60,7 @@ class Targets:
         self.chroma = np.minimum(np.asarray(ann["chroma_scale"]) * (1 + b.core_chroma * np.asarray(ann["core_emphasis"])),
                                  b.most_chroma)[..., None]
         self.shift = b.temperature_shift * np.asarray(ann["temperature"])[..., None] * WARM_AXIS
+        self.reach = b.shift_reach
         self.borrow = None
         if borrow is not None:
             t = b.borrowing * np.asarray(ann["borrowed_colour"], np.float32)[..., None]
@@ -72,12 +74,23 @@ class Targets:
         s = max(0.5, sigma)
         lab = to_lab(cv2.GaussianBlur(self.rgb, (0, 0), s))
         lab[..., 0] = cv2.GaussianBlur(self.value, (0, 0), s) * 100
-        ab = lab[..., 1:] * self.chroma
-        ab += self.shift
+        ab = shifted(lab[..., 1:] * self.chroma, self.shift, self.reach)
         if borrowing and self.borrow is not None:
             ab = self.borrow[0] * ab + self.borrow[1]
         lab[..., 1:] = self.merge[0] * ab + self.merge[1]
         return lab
+
+
+def shifted(ab: np.ndarray, shift: np.ndarray, reach: float) -> np.ndarray:
+    """CIELAB a*, b* moved by ``shift``, its part against the colour's own hue (the part that
+    greys it) at most ``reach`` times the colour's chroma: a greyed flesh shadow is cooled
+    towards violet or green and stays flesh, rather than being pushed through grey to blue.
+    The rest of the shift (across the hue, or with it) is kept whole."""
+    chroma = np.linalg.norm(ab, axis=-1, keepdims=True)
+    hue = ab / np.maximum(chroma, 1e-6)
+    along = (shift * hue).sum(axis=-1, keepdims=True)
+    kept = np.maximum(along, -reach * chroma)
+    return (ab + shift + (kept - along) * hue).astype(ab.dtype)
 
 
 def broad_colours(rgb: np.ndarray, b: Brush) -> np.ndarray:

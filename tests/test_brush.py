@@ -177,6 +177,43 @@ def test_each_of_the_shadows_treatments_quiets_the_painted_shadow():
         assert quiet[id(a)] < 0.6 * ratio(a, seeds=[0], **LOUD_SHADOW, **{"texture.light_gain": 0})
 
 
+def test_the_cool_shift_cools_a_greyed_colour_without_greying_it_through():
+    """colour.shift_reach: the shift's part against a colour's hue takes off at most that
+    share of its chroma; the part across the hue, and a shift with the hue, are kept."""
+    from kbpaint.engine.colour import WARM_AXIS
+    from kbpaint.renderer.colours import shifted
+
+    flesh = 6 * np.array([[np.cos(np.radians(45)), np.sin(np.radians(45))]], np.float32)  # a greyed shadow's a*, b*
+    cool = -9 * WARM_AXIS[None]
+    out = shifted(flesh, cool, 0.5)
+    along = float((out @ flesh.T / 6).item())
+    assert along == pytest.approx(0.5 * 6, abs=1e-4)                   # half of its chroma taken off
+    assert abs(float(np.degrees(np.arctan2(out[0, 1], out[0, 0]))) - 45) < 45  # still a flesh hue
+    assert np.allclose(shifted(flesh, cool, 10), flesh + cool)           # 10: the shift as it is
+    assert np.allclose(shifted(flesh, -cool, 0.5), flesh - cool)        # warming is not bounded
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
+    """On the elderly and the frontal-flat sitters' shadowed skin (percepts skin and
+    tone_shadow) the painting's median colour keeps more of its chroma and a hue nearer
+    the photo's with the cool shift bounded (colour.shift_reach 0.5) than with it free (10):
+    measured C* 3.3 and 4.3 against 2.5 and 3.3, hue 28 and 33 degrees against 19 and 25
+    (the photo's 43 and 49)."""
+    for name in ("elderly-overcast-soft", "frontal-flat-daylight-busy-background"):
+        a = kbpaint.analyze(SHARED_PHOTOS / f"{name}.jpg")
+        shade = (a.percepts["skin"] > 0.5) & (a.percepts["tone_shadow"] > 0.5)
+
+        def colour(rgb):
+            ab = np.median(_lab(rgb)[shade][:, 1:], axis=0)
+            return float(np.hypot(*ab)), float(np.degrees(np.arctan2(ab[1], ab[0])))
+
+        photo_hue = colour(a.rgb)[1]
+        (c, h), (c_free, h_free) = (colour(kbpaint.paint(a, set=p).image[..., :3].astype(np.float32) / 255)
+                                    for p in ({}, {"colour.shift_reach": 10}))
+        assert c > 1.2 * c_free and abs(h - photo_hue) < abs(h_free - photo_hue) - 5, (name, c, h, c_free, h_free)
+
+
 def test_the_paints_texture_goes_in_the_light():
     """On lit skin (percepts skin and tone_light) a stroke's bristle marks show as if the
     detail were higher by texture.light_gain: the painting's fine detail rises with it."""
