@@ -182,7 +182,8 @@ def _likeness(photo_rgb, painting_rgb, face_mesh) -> list[Check]:
     if found["painting_face"]:
         # the photo's column: the photo moved by a pixel, the mesh's own spread on it
         e, spread = found["median_error"], found["photo_spread"]
-        target = f"<= {LIKENESS}" + ("" if spread <= LIKENESS else " (the mesh's own spread here is larger)")
+        target = f"<= {LIKENESS}" + (" (a one-pixel move of the photo loses its face)" if spread is None else
+                                     "" if spread <= LIKENESS else " (the mesh's own spread here is larger)")
         out.append(Check("feature landmarks' median distance from the photo's / inter-ocular distance",
                          "likeness (§6)", spread, e, target, e <= LIKENESS))
     return out

@@ -201,6 +201,19 @@ def test_likeness_is_measured_by_the_face_mesh_on_the_painting():
 
 @needs_mesh
 @needs_photos
+def test_a_face_lost_by_a_one_pixel_move_gives_no_spread(monkeypatch):
+    import cv2
+
+    photo = read_photo(SHARED_PHOTOS / "smiling-outdoor-daylight.jpg").rgb
+    s = 320 / max(photo.shape[:2])
+    rgb8 = np.round(np.clip(cv2.resize(photo, None, fx=s, fy=s, interpolation=cv2.INTER_AREA), 0, 1) * 255).astype(np.uint8)
+    monkeypatch.setattr(face_mesh, "moved", lambda rgb, dx, dy: np.full_like(rgb, 128))
+    found = face_mesh.likeness(rgb8, rgb8)
+    assert found["painting_face"] and found["photo_spread"] is None and found["median_error"] == 0
+
+
+@needs_mesh
+@needs_photos
 def test_the_likeness_check_says_where_the_mesh_cannot_measure_two_percent():
     """On the greyscale portrait (a small face in a dark, grainy print) the mesh moves its
     landmarks by 2.5-5.8% of the inter-ocular distance when the photo is moved by one

@@ -102,7 +102,7 @@ def likeness(photo8: np.ndarray, painting8: np.ndarray) -> dict:
 
     ``photo_spread`` is the same figure for the photo moved by one pixel (the largest of the
     four directions, the move taken back): the mesh's own spread on this photo, below
-    which a painting's figure means nothing."""
+    which a painting's figure means nothing (None where a move loses the face)."""
     ours, theirs = detect(photo8, max_faces=1), detect(painting8, max_faces=1)
     if not ours:
         return {"photo_face": False}
@@ -112,11 +112,11 @@ def likeness(photo8: np.ndarray, painting8: np.ndarray) -> dict:
     def errors(face, offset=(0, 0)):
         return np.hypot(*(ours[0].landmarks[idx, :2] + offset - face.landmarks[idx, :2]).T) / iod
 
-    spread = 0.0
+    spread: float | None = 0.0
     for dx, dy in ((1, 0), (0, 1), (-1, 0), (0, -1)):
         again = detect(moved(photo8, dx, dy), max_faces=1)
-        spread = max(spread, float(np.median(errors(again[0], (dx, dy)))) if again else np.inf)
-    found = {"photo_face": True, "inter_ocular": round(iod, 2), "photo_spread": round(spread, 4)}
+        spread = None if not again or spread is None else max(spread, float(np.median(errors(again[0], (dx, dy)))))
+    found = {"photo_face": True, "inter_ocular": round(iod, 2), "photo_spread": spread and round(spread, 4)}
     if not theirs:
         return {**found, "painting_face": False}
     err = errors(theirs[0])
