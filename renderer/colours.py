@@ -46,7 +46,8 @@ class Targets:
     in the core by ``core_emphasis`` (``colour.core_chroma``), at most ``colour.most_chroma``
     times the photo's; hue pushed along the
     warm-cool axis by ``temperature`` (``colour.temperature_shift``), the part of it that
-    greys the colour taking off at most ``colour.shift_reach`` of its chroma (:func:`shifted`). ``borrowed_colour``
+    greys the pixel's own colour taking off at most ``colour.shift_reach`` of its chroma
+    (:func:`shifted`). ``borrowed_colour``
     moves a* and b* towards ``borrow`` (the clothing's colour, else the background's) by
     ``colour.borrowing``: shadows on planes turning down. ``background_treatment`` then
     moves the hue and chroma towards ``broad`` (:func:`broad_colours`) by
@@ -59,8 +60,9 @@ class Targets:
         self.value = np.ascontiguousarray(ann["painted_value"], np.float32)
         self.chroma = np.minimum(np.asarray(ann["chroma_scale"]) * (1 + b.core_chroma * np.asarray(ann["core_emphasis"])),
                                  b.most_chroma)[..., None]
-        self.shift = b.temperature_shift * np.asarray(ann["temperature"])[..., None] * WARM_AXIS
-        self.reach = b.shift_reach
+        shift = b.temperature_shift * np.asarray(ann["temperature"])[..., None] * WARM_AXIS
+        own = to_lab(rgb)[..., 1:] * self.chroma  # the bound is judged on each pixel's own colour, once
+        self.shift = shifted(own, shift, b.shift_reach) - own
         self.borrow = None
         if borrow is not None:
             t = b.borrowing * np.asarray(ann["borrowed_colour"], np.float32)[..., None]
@@ -74,7 +76,8 @@ class Targets:
         s = max(0.5, sigma)
         lab = to_lab(cv2.GaussianBlur(self.rgb, (0, 0), s))
         lab[..., 0] = cv2.GaussianBlur(self.value, (0, 0), s) * 100
-        ab = shifted(lab[..., 1:] * self.chroma, self.shift, self.reach)
+        ab = lab[..., 1:] * self.chroma
+        ab += self.shift
         if borrowing and self.borrow is not None:
             ab = self.borrow[0] * ab + self.borrow[1]
         lab[..., 1:] = self.merge[0] * ab + self.merge[1]

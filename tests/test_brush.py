@@ -198,7 +198,7 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
     """On the elderly and the frontal-flat sitters' shadowed skin (percepts skin and
     tone_shadow) the painting's median colour keeps more of its chroma and a hue nearer
     the photo's with the cool shift bounded (colour.shift_reach 0.5) than with it free (10):
-    measured C* 3.3 and 4.3 against 2.5 and 3.3, hue 28 and 33 degrees against 19 and 25
+    measured C* 3.4 and 4.4 against 2.5 and 3.3, hue 27 and 34 degrees against 19 and 25
     (the photo's 43 and 49)."""
     for name in ("elderly-overcast-soft", "frontal-flat-daylight-busy-background"):
         a = kbpaint.analyze(SHARED_PHOTOS / f"{name}.jpg")
