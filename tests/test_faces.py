@@ -233,9 +233,9 @@ def test_the_likeness_check_says_where_the_mesh_cannot_measure_two_percent():
 def test_drawn_features_bring_the_paintings_landmarks_nearer_the_photos():
     """The face mesh run on the warm-key painting finds the features nearer the photo's when
     they are drawn: the median of five seeds, each painted with and without the drawing
-    (the same layers beneath; measured 2.95% -> 2.50% of the inter-ocular distance, nearer
+    (the same layers beneath; measured 3.00% -> 2.55% of the inter-ocular distance, nearer
     on every seed). On the half-shadowed side-lit face the drawing does not bring them
-    nearer (3.5% -> 4.3%; docs/critique.md)."""
+    nearer (3.7% -> 4.2%; docs/critique.md)."""
     import kbpaint
 
     a = analyze(read_photo(SHARED_PHOTOS / "warm-key-light-dark-background.jpg"), options=Options(faces="mesh"))
