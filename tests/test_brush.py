@@ -369,7 +369,7 @@ def _checks(analysis, image):
 def _obeys(analysis, image):
     """The checks the knowledge asks of the default painting, each with a margin; the
     shadow's detail, whose figure moves by up to a tenth from one seed to the next on a
-    face with little shadow (the profile: 0.51-0.75 over seeds 0-3, on 5,640 px of slivers
+    face with little shadow (the profile: 0.59-0.76 over seeds 0-3, on 5,640 px of slivers
     between the lights), as the median of seeds 0-2 against the bound itself."""
     checks = _checks(analysis, image)
     rel = lambda k: checks[k].painting / checks[k].photo  # noqa: E731
