@@ -165,9 +165,8 @@ def test_each_of_the_shadows_treatments_quiets_the_painted_shadow():
                         for n in ("elderly-overcast-soft", "profile-hat-directional-daylight"))
 
     def ratio(a, seeds=range(3), **p):
-        return float(np.median([next(c.painting for c in critique(
-            a.rgb, kbpaint.paint(a, set=p, seed=seed).image[..., :3].astype(np.float32) / 255,
-            a.percepts, a.plan, likeness=False) if c.checks.startswith("no-detail-in-shadow")) for seed in seeds]))
+        return float(np.median([_checks(a, kbpaint.paint(a, set=p, seed=seed).image, likeness=False)[
+            "no-detail-in-shadow"].painting for seed in seeds]))
 
     quiet = {id(a): ratio(a) for a in (elderly, profile)}
     for a, name, off in ((profile, "texture.shadow_loss", 0), (elderly, "edges.shadow_melt", 0),
@@ -361,9 +360,10 @@ def test_found_edges_are_crisper_than_lost_ones_at_equal_photo_contrast(name):
 MARGIN = 1.05  # each figure must clear the knowledge's bound by 5%
 
 
-def _checks(analysis, image):
+def _checks(analysis, image, likeness=None):
+    """The critique's checks of ``image`` (as rendered) by rule name."""
     return {c.checks.split(" ")[0]: c for c in critique(analysis.rgb, image[..., :3].astype(np.float32) / 255,
-                                                        analysis.percepts, analysis.plan)}
+                                                        analysis.percepts, analysis.plan, likeness=likeness)}
 
 
 def _obeys(analysis, image):
@@ -375,7 +375,8 @@ def _obeys(analysis, image):
     rel = lambda k: checks[k].painting / checks[k].photo  # noqa: E731
     assert rel("detail-at-centre") >= 1.5 * MARGIN, checks["detail-at-centre"]
     if "no-detail-in-shadow" in checks:  # at most 0.7 of the photo's ratio
-        others = [_checks(analysis, kbpaint.paint(analysis, seed=seed).image)["no-detail-in-shadow"] for seed in (1, 2)]
+        others = [_checks(analysis, kbpaint.paint(analysis, seed=seed).image, likeness=False)["no-detail-in-shadow"]
+                  for seed in (1, 2)]
         shadow = np.median([c.painting / c.photo for c in (checks["no-detail-in-shadow"], *others)])
         assert shadow <= 0.7, (checks["no-detail-in-shadow"], others)
     if "grey-the-shadows" in checks:
