@@ -148,7 +148,7 @@ def annotate(analysis, inference, *, style: str | None = None) -> Annotations:
                               "cuts": [lo + (hi - lo) * t for t in vp["thresholds"]],
                               "steps": [lo + (hi - lo) * v for v in
                                         step_values(tuple(vp["thresholds"]), params["value_plan.dark_range"],
-                                                    steps_per_band(params))]}
+                                                    steps_per_band(params), params["value_plan.dark_centre"])]}
     return Annotations(analysis.rgb, values, percepts, dominant, palettes, borrowed_ab(analysis), params, meta)
 
 

@@ -89,20 +89,22 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     return out, Dominance(dom, before, shares(out, thresholds))
 
 
-def step_values(thresholds: tuple[float, float], dark_range: float = 1.0, per_band: int = 3) -> list[float]:
+def step_values(thresholds: tuple[float, float], dark_range: float = 1.0, per_band: int = 3,
+                dark_centre: float = 0.5) -> list[float]:
     """The values :func:`snap_to_steps` snaps to, dark to light, ``per_band`` in each band (nine
     at three): the middle of each of the band's equal parts, the dark band's drawn together
-    around its middle to ``dark_range`` of their spread (the shadows' narrower range of values)."""
+    to ``dark_range`` of their spread around the point ``dark_centre`` of the way up the band
+    (0 its foot, 0.5 its middle, 1 its top): the shadows' narrower range of values."""
     t1, t2 = thresholds
     out = [lo + (k + 0.5) * (hi - lo) / per_band for lo, hi in ((0.0, t1), (t1, t2), (t2, 1.0))
            for k in range(per_band)]
-    mid = t1 / 2
-    out[:per_band] = [mid + dark_range * (v - mid) for v in out[:per_band]]
+    centre = dark_centre * t1
+    out[:per_band] = [centre + dark_range * (v - centre) for v in out[:per_band]]
     return out
 
 
 def snap_to_steps(values: np.ndarray, thresholds: tuple[float, float], dark_range: float = 1.0,
-                  gradation: np.ndarray | float = 0.0, per_band: int = 3) -> np.ndarray:
+                  gradation: np.ndarray | float = 0.0, per_band: int = 3, dark_centre: float = 0.5) -> np.ndarray:
     """Snap values to steps, ``per_band`` in each of the dark, middle and light bands (nine
     at three; each band cut in equal parts, a value snapped to its part's step, :func:`step_values`).
     Where ``gradation`` (0..1, a map or one share) is above 0 a value moves that share of
@@ -114,7 +116,7 @@ def snap_to_steps(values: np.ndarray, thresholds: tuple[float, float], dark_rang
     g = np.clip(np.digitize(values, [t1, t2]), 0, 2)
     lo, width = edges[g], (edges[g + 1] - edges[g])
     part = np.clip(np.floor((values - lo) / np.maximum(width, 1e-9) * per_band), 0, per_band - 1).astype(int)
-    stepped = np.asarray(step_values(thresholds, dark_range, per_band), np.float64)[per_band * g + part]
+    stepped = np.asarray(step_values(thresholds, dark_range, per_band, dark_centre), np.float64)[per_band * g + part]
     if np.any(np.asarray(gradation) > 0):
         stepped = stepped + np.asarray(gradation) * (values - stepped)
     return stepped.astype(values.dtype)
@@ -125,12 +127,14 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
                   contrast: float = 0.0, reach: float | np.ndarray = 1.0, dark_range: float = 1.0,
                   coherence: float = 0.0, background: np.ndarray | None = None,
                   painted_range: tuple[float, float] = (0.0, 1.0),
-                  gradation: np.ndarray | float = 0.0, per_band: int = 3) -> tuple[np.ndarray, Dominance]:
+                  gradation: np.ndarray | float = 0.0, per_band: int = 3,
+                  dark_centre: float = 0.5) -> tuple[np.ndarray, Dominance]:
     """The value to paint (0..1): the percept ``value`` times ``value_scale``, spread
     away from the middle of the halftone band by ``contrast`` (0 as seen, 0.3 a third
     wider, negative narrower), with one dominant group (:func:`unequal_dominance`, its reach
     judged on the ``background`` (a mask) seen at ``coherence``, a fraction of the long side),
-    in ``per_band`` steps a band keeping ``gradation`` of the values within them
+    in ``per_band`` steps a band keeping ``gradation`` of the values within them, the dark
+    ones drawn together around ``dark_centre`` of the way up their band
     (:func:`snap_to_steps`), on the plan's painted range."""
     v = np.asarray(value, np.float32) * np.asarray(value_scale, np.float32)
     middle = (thresholds[0] + thresholds[1]) / 2
@@ -140,7 +144,8 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
         regions = _background_seen(v, background, coherence * max(v.shape))
     v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band)
     lo, hi = painted_range
-    return (lo + (hi - lo) * snap_to_steps(v, thresholds, dark_range, gradation, per_band)).astype(np.float32), report
+    stepped = snap_to_steps(v, thresholds, dark_range, gradation, per_band, dark_centre)
+    return (lo + (hi - lo) * stepped).astype(np.float32), report
 
 
 def _background_seen(v: np.ndarray, background: np.ndarray, sigma: float) -> np.ndarray:
@@ -174,7 +179,8 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     value moves at most ``value_plan.massing_reach`` (on the skin and where ``importance``
     exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``; on the clothes at most
     ``value_plan.clothes_reach``): the sitter's face, hair and clothes are not repainted in another key.
-    The values are laid in ``value_plan.steps`` steps a band; on the features to be drawn
+    The values are laid in ``value_plan.steps`` steps a band (the dark ones drawn together
+    to ``value_plan.dark_range`` around ``value_plan.dark_centre``); on the features to be drawn
     (the percept ``feature``) they keep ``value_plan.drawn_gradation`` of their gradations
     within them.
     On the background that reach is judged on the background's values seen at
@@ -196,6 +202,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          background=np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None,
                          coherence=parameters["value_plan.massing_coherence"],
                          dark_range=parameters["value_plan.dark_range"],
+                         dark_centre=parameters["value_plan.dark_centre"],
                          painted_range=tuple(vp.get("painted_range", (0.0, 1.0))),
                          gradation=parameters["value_plan.drawn_gradation"]
                          * np.asarray(percepts.get("feature", 0.0), np.float32),

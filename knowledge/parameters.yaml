@@ -44,7 +44,12 @@ parameters:
     default: 0.4
     range: [0, 1]
     unit: share of the dark steps' spread
-    doc: The dark group, where the shadows lie, is painted in this share of its steps' spread (value_plan.steps), drawn together around its middle; the shadows' narrower range of values (§3).
+    doc: The dark group, where the shadows lie, is painted in this share of its steps' spread (value_plan.steps), drawn together around value_plan.dark_centre; the shadows' narrower range of values (§3).
+  value_plan.dark_centre:
+    default: 0.5
+    range: [0, 1]
+    unit: share of the dark group's range
+    doc: Where the dark group's steps are drawn together (value_plan.dark_range), from its foot (0, the darkest dark) to its top (1, where shadow meets halftone); 0.5, its middle. Higher lightens the face's shadows, which lie in the group's upper part, and lifts the background's darks with them (on the paintings at 0.65 against 0.5, the high-key sitter's shadowed skin 9.2 L* darker than the photo in the median against 10.6, and the warm-key sitter's dark background painted at L* 19.4 against 16.7).
   value_plan.steps:
     default: 3
     range: [1, 5]

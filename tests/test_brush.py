@@ -577,6 +577,22 @@ def test_the_steps_per_band_show_as_modelling_inside_the_masses(astronaut):
     assert follows(3) > follows(1) + 0.07
 
 
+def test_the_dark_centre_moves_the_painted_darks_and_nothing_else(astronaut):
+    """value_plan.dark_centre: the dark band's steps drawn together higher up the band paint
+    the darks lighter, on the PNG; the middle and light masses keep their values."""
+    cuts = kbpaint.annotate(astronaut).meta["value_plan"]["cuts"]
+    L, steps = {}, {}
+    for c in (0.2, 0.8):
+        painting = kbpaint.paint(astronaut, set={"value_plan.dark_centre": c})
+        steps[c] = painting.annotations.meta["value_plan"]["steps"]
+        band = np.digitize(painting.annotations.values["painted_value"], cuts)
+        L[c] = _lab(painting.image[..., :3].astype(np.float32) / 255)[..., 0]
+    assert all(a < b for a, b in zip(steps[0.2][:3], steps[0.8][:3])) and steps[0.2][3:] == steps[0.8][3:]
+    dark, light = band == 0, band == 2
+    assert np.median(L[0.8][dark]) > np.median(L[0.2][dark]) + 5
+    assert abs(np.median(L[0.8][light]) - np.median(L[0.2][light])) < 1
+
+
 def _one_mark(brush, **paint):
     """A single black horizontal stroke (radius 20 px on a 200 px canvas, its end node at x 120),
     as rendered without texture: the ink's darkness, 0..1."""

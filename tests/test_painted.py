@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from kbpaint.engine.painted import snap_to_steps, painted_value, shares, unequal_dominance
+from kbpaint.engine.painted import snap_to_steps, painted_value, shares, step_values, unequal_dominance
 
 T = (0.35, 0.65)
 
@@ -67,6 +67,23 @@ def test_steps_per_band():
         assert np.unique(s).size == 3 * n
         assert np.array_equal(np.digitize(s, T), np.digitize(v, T))
     assert np.array_equal(snap_to_steps(v, T, 0.4, per_band=3), snap_to_steps(v, T, 0.4))
+
+
+def test_the_dark_steps_are_drawn_together_around_the_chosen_point_of_their_band():
+    t1 = T[0]
+    spread = lambda st: st[2] - st[0]  # noqa: E731
+    for centre in (0.0, 0.5, 0.65, 1.0):
+        st = step_values(T, dark_range=0.4, dark_centre=centre)
+        assert st[3:] == step_values(T)[3:]  # only the dark band's steps move
+        assert spread(st) == pytest.approx(0.4 * spread(step_values(T)))
+        assert st[1] == pytest.approx(centre * t1 + 0.4 * (t1 / 2 - centre * t1))  # the middle step, drawn to the centre
+        assert all(0 <= v <= t1 for v in st[:3])
+    assert step_values(T, 0.4) == step_values(T, 0.4, dark_centre=0.5)
+    v = np.linspace(0, 1, 1000, dtype=np.float32)
+    low, high = snap_to_steps(v, T, 0.4, dark_centre=0.2), snap_to_steps(v, T, 0.4, dark_centre=0.8)
+    dark = v < t1
+    assert np.all(high[dark] > low[dark]) and np.array_equal(high[~dark], low[~dark])
+    assert np.array_equal(np.digitize(high, T), np.digitize(v, T))  # still inside the band
 
 
 def test_gradation_keeps_the_values_between_the_steps_inside_their_band():
