@@ -114,14 +114,18 @@ def test_an_unavailable_mesh_backend_is_a_clear_error(capsys):
 #: Least IoU (skin, hair, background) and most eye error (% of the inter-ocular distance) per
 #: photo and backend; measured values in docs/faces.md, these leave a margin of about 0.05.
 EXPECT = {
-    ("elderly-overcast-soft.jpg", "opencv"): (0.85, 0.23, 0.72, None),
+    ("elderly-overcast-soft.jpg", "opencv"): (0.85, 0.25, 0.67, None),
     ("side-lit-shadowed-cheek.jpg", "opencv"): (0.66, 0.5, 0.7, 8),
-    ("warm-key-light-dark-background.jpg", "opencv"): (0.77, 0.07, None, None),
-    ("profile-hat-directional-daylight.jpg", "opencv"): (0.65, 0.25, 0.57, None),
+    ("warm-key-light-dark-background.jpg", "opencv"): (0.77, 0.11, None, None),
+    ("profile-hat-directional-daylight.jpg", "opencv"): (0.65, 0.52, 0.75, None),
+    ("studio-official-portrait.jpg", "opencv"): (0.76, 0.34, 0.52, None),
+    ("frontal-flat-daylight-busy-background.jpg", "opencv"): (0.69, 0.42, 0.77, None),
     ("elderly-overcast-soft.jpg", "mesh"): (0.81, 0.3, 0.87, 8),
     ("side-lit-shadowed-cheek.jpg", "mesh"): (0.65, 0.6, 0.83, 8),
     ("warm-key-light-dark-background.jpg", "mesh"): (0.76, 0.49, 0.29, 25),
     ("profile-hat-directional-daylight.jpg", "mesh"): (0.65, 0.54, 0.88, None),
+    ("studio-official-portrait.jpg", "mesh"): (0.73, 0.45, 0.84, 8),
+    ("frontal-flat-daylight-busy-background.jpg", "mesh"): (0.65, 0.31, 0.86, 10),
 }
 
 

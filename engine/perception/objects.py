@@ -57,6 +57,8 @@ def _cascade(name: str) -> cv2.CascadeClassifier:
 DETECT_SIDE = 480  # faces are found on a copy this size (long side), then scaled back
 GRABCUT_SIDE = 200  # the figure is separated on a copy this size
 GROUND_APART = 10   # CIELAB distance below which hair and background colours cannot be told apart
+HAIR_APART = 40     # the farthest (8-bit CIELAB) a colour lies from the hair's and is still read as hair
+HAIR_SHARE = 0.25   # the least share of the band above the face a colour covers to be taken for the hair
 
 
 def detect_faces(grey: np.ndarray) -> list[Face]:
@@ -183,8 +185,9 @@ def _features(skin: np.ndarray, inside: np.ndarray, largest: float) -> np.ndarra
 def _hair(rgb8: np.ndarray, face: Face, skin: np.ndarray, figure: np.ndarray) -> np.ndarray:
     """Hair around a face found by colour, whether or not GrabCut took it into the figure
     (dark hair on a dark ground often is not): within a head-sized zone around the face,
-    the pixels that are not skin and are near in CIELAB to the hair seen just above the
-    face box; off the figure, only those nearer to that hair than to the background."""
+    the pixels that are not skin, are near in CIELAB to the hair seen just above the face
+    box (:func:`_hair_seen`) and are joined to it; off the figure, only those nearer to that
+    hair than to the background."""
     h, w = skin.shape
     x, y, fw, fh = face.box
     yy, xx = np.mgrid[0:h, 0:w]
@@ -194,17 +197,39 @@ def _hair(rgb8: np.ndarray, face: Face, skin: np.ndarray, figure: np.ndarray) ->
     if above.sum() < 20:
         return np.zeros(skin.shape, bool)
     lab = cv2.cvtColor(rgb8, cv2.COLOR_RGB2Lab).astype(np.float32)
+    above = _hair_seen(lab, above, face)
     ref = np.median(lab[above], axis=0)
     d = np.linalg.norm(lab - ref, axis=2)
     spread = float(np.median(d[above]))
-    near = d < max(14.0, 2.5 * spread)
+    near = d < max(14.0, min(2.5 * spread, HAIR_APART))
     ground = ~figure & ~zone
     if ground.sum() > 20:
         ground_ref = np.median(lab[ground], axis=0)
         if np.linalg.norm(ref - ground_ref) < GROUND_APART:  # hair the colour of the ground: only GrabCut's
             return zone & near & figure
         near &= figure | (d < np.linalg.norm(lab - ground_ref, axis=2))
-    return zone & near
+    n, pieces = cv2.connectedComponents((zone & near).astype(np.uint8), connectivity=8)
+    joined = np.unique(pieces[above & near])  # a grey girder behind a grey head is not its hair
+    return np.isin(pieces, joined[joined > 0])
+
+
+def _hair_seen(lab: np.ndarray, above: np.ndarray, face: Face) -> np.ndarray:
+    """The hair in the band ``above`` the face box: of its two main colours (k-means), the
+    one lying nearer the face (the hair grows from the head, the background lies beyond it)
+    among those covering at least :data:`HAIR_SHARE` of the band (not a few unmasked bits of
+    forehead)."""
+    x, y, fw, fh = face.box
+    pts = np.ascontiguousarray(lab[above])
+    cv2.setRNGSeed(0)
+    _, label, _ = cv2.kmeans(pts, 2, None, (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 20, 0.5), 3,
+                             cv2.KMEANS_PP_CENTERS)
+    label = label.ravel()
+    rows, cols = np.nonzero(above)
+    away = (y - rows) / fh + np.abs(cols - (x + fw / 2)) / fw  # how far from the face's top
+    nearness = [float(np.median(away[label == k])) if (label == k).mean() >= HAIR_SHARE else np.inf for k in (0, 1)]
+    out = np.zeros_like(above)
+    out[rows, cols] = label == int(np.argmin(nearness))
+    return out
 
 
 def _chin(face: Face) -> float:
