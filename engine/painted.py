@@ -13,7 +13,7 @@ import cv2
 import numpy as np
 
 from .annotations import IN_MASK
-from .perception.objects import CLOTHES
+from .perception.objects import CLOTHES, HAIR
 
 GROUPS = ("dark", "middle", "light")
 
@@ -125,14 +125,15 @@ def snap_to_steps(values: np.ndarray, thresholds: tuple[float, float], dark_rang
 def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[float, float], *,
                   dominance: float, weight: np.ndarray | None = None, key_bias: float = 0.0,
                   contrast: float = 0.0, reach: float | np.ndarray = 1.0, dark_range: float = 1.0,
-                  coherence: float = 0.0, background: np.ndarray | None = None,
+                  coherence: float = 0.0, background: np.ndarray | None = None, hair: np.ndarray | None = None,
                   painted_range: tuple[float, float] = (0.0, 1.0),
                   gradation: np.ndarray | float = 0.0, per_band: int = 3,
                   dark_centre: float = 0.5) -> tuple[np.ndarray, Dominance]:
     """The value to paint (0..1): the percept ``value`` times ``value_scale``, spread
     away from the middle of the halftone band by ``contrast`` (0 as seen, 0.3 a third
     wider, negative narrower), with one dominant group (:func:`unequal_dominance`, its reach
-    judged on the ``background`` (a mask) seen at ``coherence``, a fraction of the long side),
+    judged on the ``background`` and the ``hair`` (masks) each seen alone at ``coherence``, a
+    fraction of the long side),
     in ``per_band`` steps a band keeping ``gradation`` of the values within them, the dark
     ones drawn together around ``dark_centre`` of the way up their band
     (:func:`snap_to_steps`), on the plan's painted range."""
@@ -140,20 +141,21 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
     middle = (thresholds[0] + thresholds[1]) / 2
     v = np.clip(middle + (v - middle) * (1 + contrast), 0, 1).astype(np.float32)
     regions = None
-    if coherence > 0 and background is not None and np.any(background):  # the background is massed whole
-        regions = _background_seen(v, background, coherence * max(v.shape))
+    for whole in (background, hair):  # the background and the hair are massed whole
+        if coherence > 0 and whole is not None and np.any(whole):
+            regions = _seen_alone(v if regions is None else regions, whole, coherence * max(v.shape))
     v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band)
     lo, hi = painted_range
     stepped = snap_to_steps(v, thresholds, dark_range, gradation, per_band, dark_centre)
     return (lo + (hi - lo) * stepped).astype(np.float32), report
 
 
-def _background_seen(v: np.ndarray, background: np.ndarray, sigma: float) -> np.ndarray:
-    """``v``, with the ``background`` (a mask) seen at ``sigma`` pixels (a Gaussian of the
-    background's own values, the figure left out)."""
-    inside = background.astype(np.float32)
+def _seen_alone(v: np.ndarray, region: np.ndarray, sigma: float) -> np.ndarray:
+    """``v``, with the ``region`` (a mask) seen at ``sigma`` pixels (a Gaussian of the
+    region's own values, the rest left out)."""
+    inside = region.astype(np.float32)
     seen = cv2.GaussianBlur(v * inside, (0, 0), sigma) / np.maximum(cv2.GaussianBlur(inside, (0, 0), sigma), 1e-6)
-    return np.where(background, seen, v).astype(np.float32)
+    return np.where(region, seen, v).astype(np.float32)
 
 
 #: The photo's key as a direction on ``value_plan.key_bias``'s scale.
@@ -177,22 +179,27 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     group costs ``1 + value_plan.importance_cost x importance + value_plan.skin_cost x skin``
     times its distance: the centre of interest and the skin keep their modelling longest; a
     value moves at most ``value_plan.massing_reach`` (on the skin and where ``importance``
-    exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``; on the clothes at most
-    ``value_plan.clothes_reach``): the sitter's face, hair and clothes are not repainted in another key.
+    exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``; on the hair and the clothes
+    at most ``value_plan.hair_reach`` and ``value_plan.clothes_reach``): the sitter's face, hair
+    and clothes are not repainted in another key.
     The values are laid in ``value_plan.steps`` steps a band (the dark ones drawn together
     to ``value_plan.dark_range`` around ``value_plan.dark_centre``); on the features to be drawn
     (the percept ``feature``) they keep ``value_plan.drawn_gradation`` of their gradations
     within them.
-    On the background that reach is judged on the background's values seen at
-    ``value_plan.massing_coherence``: it is massed whole, not with its lightest (or darkest)
-    patches left behind as blobs; the figure's accents (a white collar) are judged alone."""
+    On the background and on the hair that reach is judged on their own values seen at
+    ``value_plan.massing_coherence``: each is massed whole, not with its lightest (or darkest)
+    patches left behind as blobs (black hair's sheen goes into a dark mass with it, black hair
+    is not painted into a light one); the figure's accents (a white collar) are judged alone."""
     vp = plan["value_plan"]
     kept = ((np.asarray(percepts.get("skin", 0.0)) > IN_MASK)
             | (np.asarray(percepts.get("importance", 0.0)) > parameters["value_plan.kept_importance"]))
     reach = np.where(kept, parameters["value_plan.skin_reach"], parameters["value_plan.massing_reach"])
-    if "object" in percepts:  # the clothes keep their value: the figure keeps its shape
-        clothes = np.round(np.asarray(percepts["object"])) == CLOTHES
-        reach = np.where(clothes, np.minimum(reach, parameters["value_plan.clothes_reach"]), reach)
+    hair = None
+    if "object" in percepts:  # the hair and the clothes keep their value: the figure keeps its shape
+        obj = np.round(np.asarray(percepts["object"]))
+        hair = obj == HAIR
+        for code, name in ((HAIR, "value_plan.hair_reach"), (CLOTHES, "value_plan.clothes_reach")):
+            reach = np.where(obj == code, np.minimum(reach, parameters[name]), reach)
     weight = (1 + parameters["value_plan.importance_cost"] * np.asarray(percepts.get("importance", 0.0))
               + parameters["value_plan.skin_cost"] * np.asarray(percepts.get("skin", 0.0)))
     return painted_value(percepts["value"], value_scale, tuple(vp["thresholds"]),
@@ -200,7 +207,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          key_bias=key_bias(vp.get("key", "middle"), parameters) * parameters["value_plan.key_reach"],
                          contrast=parameters["value_plan.contrast"], reach=reach,
                          background=np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None,
-                         coherence=parameters["value_plan.massing_coherence"],
+                         hair=hair, coherence=parameters["value_plan.massing_coherence"],
                          dark_range=parameters["value_plan.dark_range"],
                          dark_centre=parameters["value_plan.dark_centre"],
                          painted_range=tuple(vp.get("painted_range", (0.0, 1.0))),

@@ -29,12 +29,17 @@ parameters:
     default: 0.05
     range: [0, 0.3]
     unit: fraction of the long side
-    doc: On the background, whether massing may move a value into the dominant group is judged on the background's values around it seen at this scale (a Gaussian's sigma), so that the background is massed whole rather than with its lightest (or darkest) patches left behind as blobs; the figure's pixels are judged alone, its accents kept (§1, §8); 0 judges every pixel alone.
+    doc: On the background and on the hair, whether massing may move a value into the dominant group is judged on that region's own values around it seen at this scale (a Gaussian's sigma), so that each is massed whole rather than with its lightest (or darkest) patches left behind as blobs (black hair's sheen goes into the dark with it); the rest of the figure's pixels are judged alone, its accents kept (§1, §8); 0 judges every pixel alone.
   value_plan.skin_reach:
     default: 0.1
     range: [0, 1]
     unit: value (0..1)
-    doc: On the skin and around the centre of interest (importance above 0.5) massing moves a value only from this close to the dominant group; the face and the hair keep their light and their modelling (respect for the sitter).
+    doc: On the skin and around the centre of interest (importance above 0.5) massing moves a value only from this close to the dominant group; the face keeps its light and its modelling (respect for the sitter).
+  value_plan.hair_reach:
+    default: 0.2
+    range: [0, 1]
+    unit: value (0..1)
+    doc: On the hair (perception's object map) massing moves a value only from this close to the dominant group, judged on the hair seen whole (value_plan.massing_coherence); black hair is not painted into a light background, nor white hair into a dark one, and the head keeps its silhouette (§1, §8). At 1 the hair is massed like the rest of the figure (the frontal-flat sitter's black hair then painted a median 29 L* from the photo's, against 8.9 at 0.2).
   value_plan.clothes_reach:
     default: 1.0
     range: [0, 1]

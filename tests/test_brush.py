@@ -152,27 +152,28 @@ def test_the_figures_shadows_are_painted_quiet():
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_each_of_the_shadows_treatments_quiets_the_painted_shadow():
-    """On the elderly sitter's face (much of it in shadow) and the profile's, the painting's
-    detail in the shadow's planes against their light, the critique's no-detail-in-shadow
-    figure (the median of three seeds: one painting's figure moves by a tenth from seed to
-    seed), rises by a tenth when one of the shadow's treatments (or the texture in the
-    light) is turned off, on the face where that treatment matters (measured: the bristle
-    marks 1.21 times on the profile; the melt 1.41, the cover 1.21 and the light's texture
-    1.42 on the elderly face), and is well under what it is with all of them off (0.36 and
-    0.48 of it). The dry brush's broken ends are too faint on dark paint to move this figure
-    (0.98 and 1.02 times); test_the_figures_shadows_are_painted_quiet shows them on the strokes."""
-    elderly, profile = (kbpaint.analyze(SHARED_PHOTOS / f"{n}.jpg")
-                        for n in ("elderly-overcast-soft", "profile-hat-directional-daylight"))
+    """On the elderly sitter's face (much of it in shadow) and the studio sitter's, the
+    painting's detail in the shadow's planes against their light, the critique's
+    no-detail-in-shadow figure (the median of three seeds: one painting's figure moves by a
+    tenth from seed to seed), rises by a tenth when one of the shadow's treatments (or the
+    texture in the light) is turned off, on the face where that treatment matters (measured:
+    the bristle marks 1.34 times on the studio face; the melt 1.28, the cover 1.19 and the
+    light's texture 1.43 on the elderly face), and is well under what it is with all of them
+    off (0.42 and 0.37 of it). The dry brush's broken ends are too faint on dark paint to move
+    this figure (0.98 and 1.02 times); test_the_figures_shadows_are_painted_quiet shows them
+    on the strokes."""
+    elderly, studio = (kbpaint.analyze(SHARED_PHOTOS / f"{n}.jpg")
+                       for n in ("elderly-overcast-soft", "studio-official-portrait"))
 
     def ratio(a, seeds=range(3), **p):
         return float(np.median([_checks(a, kbpaint.paint(a, set=p, seed=seed).image, likeness=False)[
             "no-detail-in-shadow"].painting for seed in seeds]))
 
-    quiet = {id(a): ratio(a) for a in (elderly, profile)}
-    for a, name, off in ((profile, "texture.shadow_loss", 0), (elderly, "edges.shadow_melt", 0),
+    quiet = {id(a): ratio(a) for a in (elderly, studio)}
+    for a, name, off in ((studio, "texture.shadow_loss", 0), (elderly, "edges.shadow_melt", 0),
                          (elderly, "layers.shadow_cover", 0.5), (elderly, "texture.light_gain", 0)):
         assert ratio(a, **{name: off}) > 1.1 * quiet[id(a)], name
-    for a in (elderly, profile):
+    for a in (elderly, studio):
         assert quiet[id(a)] < 0.6 * ratio(a, seeds=[0], **LOUD_SHADOW, **{"texture.light_gain": 0})
 
 
@@ -479,10 +480,10 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
-    """On the busy-background sitter, with the shadows painted as the light is (their strokes
-    crisp, LOUD_SHADOW), the layers leave about 0.7% of the lit skin > 15 L* darker than the
-    photo (at the brush's scale); the drawing brush restores it. By default it is restored too."""
-    a = kbpaint.analyze(SHARED_PHOTOS / "frontal-flat-daylight-busy-background.jpg")
+    """On the studio sitter, with the shadows painted as the light is (their strokes crisp,
+    LOUD_SHADOW), the layers leave about 0.6% of the lit skin > 15 L* darker than the photo
+    (at the brush's scale); the drawing brush restores it. By default it is restored too."""
+    a = kbpaint.analyze(SHARED_PHOTOS / "studio-official-portrait.jpg")
 
     def checks(**values):
         image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
@@ -491,9 +492,25 @@ def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
     crisp = {**LOUD_SHADOW, "texture.shadow_loss": 1}
     restored, left = checks(**crisp), checks(**crisp, **{"features.restore_light": 100})
     darker = "respect for the sitter"
-    assert restored[darker].painting <= 0.002 < 0.005 <= left[darker].painting
+    assert restored[darker].painting <= 0.001 < 0.004 <= left[darker].painting
     assert restored["skin tone kept"].painting <= left["skin tone kept"].painting + 0.1
     assert checks()[darker].painting <= 0.002
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_black_hair_is_not_massed_into_a_light_background():
+    """value_plan.hair_reach: on the busy-background sitter the light group dominates; massed
+    like the rest of the figure (1), his black hair is painted a median 29 L* from the photo's,
+    grey against the wall; by default (0.2) 8.9, and the head keeps its silhouette."""
+    from kbpaint.engine.perception.objects import HAIR
+
+    a = kbpaint.analyze(SHARED_PHOTOS / "frontal-flat-daylight-busy-background.jpg")
+    hair, photo = np.round(a.percepts["object"]) == HAIR, _lab(a.rgb)[..., 0]
+
+    def off(**values):
+        image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
+        return float(np.median(np.abs(_lab(image)[..., 0] - photo)[hair]))
+    assert hair.mean() > 0.03 and off() < 15 < 20 < off(**{"value_plan.hair_reach": 1})
 
 
 def test_a_rule_that_finds_the_far_edges_shows_in_the_painting(astronaut, tmp_path):

@@ -160,3 +160,49 @@ def test_moved_values_join_the_outer_step_of_the_dominant_band():
         # each lands in the band's part nearest to where it came from: one step once snapped
         assert out[moved].min() >= T[0] and out[moved].max() < T[0] + (T[1] - T[0]) / n
         assert np.unique(snap_to_steps(out[moved], T, per_band=n)).size == 1
+
+
+def test_the_hair_keeps_its_value_when_a_light_background_dominates():
+    """A light background, a face and black hair: massing would paint the hair light to make
+    the light group dominate (value_plan.hair_reach 1); by default (0.2) it stays dark and the
+    head keeps its silhouette."""
+    from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
+    from kbpaint.engine.painted import painted_value_of
+    from kbpaint.engine.perception.objects import BACKGROUND, HAIR, SKIN
+
+    obj = np.full((100, 100), BACKGROUND, np.float32)
+    obj[10:50, 20:80], obj[50:90, 35:65] = HAIR, SKIN
+    value = np.where(obj == BACKGROUND, 0.85, np.where(obj == SKIN, 0.7, 0.3)).astype(np.float32)
+    percepts = {"value": value, "object": obj, "skin": (obj == SKIN).astype(np.float32),
+                "background": (obj == BACKGROUND).astype(np.float32), "importance": np.zeros_like(value)}
+    plan = {"value_plan": {"thresholds": [0.4, 0.6], "key": "middle"}}
+    params = shipped_parameters()
+    kept, _ = painted_value_of(percepts, np.ones_like(value), plan, params)
+    moved, _ = painted_value_of(percepts, np.ones_like(value), plan, {**params, "value_plan.hair_reach": 1})
+    hair = obj == HAIR
+    # the light group needs a sixth of the hair: by default none of it is painted light
+    assert kept[hair].max() < 0.4 and 0.1 < (moved[hair] > 0.6).mean() < 0.3
+
+
+def test_the_hair_is_massed_whole_its_sheen_with_it():
+    """Black hair with a light sheen on a dark ground: the dark group leads, and the hair, seen
+    whole (value_plan.massing_coherence), lies in it; its sheen is massed into the dark with it
+    rather than kept as a pale streak, though on its own it lies farther than
+    value_plan.hair_reach from the dark band."""
+    from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
+    from kbpaint.engine.painted import painted_value_of
+    from kbpaint.engine.perception.objects import BACKGROUND, HAIR, SKIN
+
+    obj = np.full((100, 100), BACKGROUND, np.float32)
+    obj[10:50, 20:80], obj[50:90, 35:65] = HAIR, SKIN
+    value = np.where(obj == BACKGROUND, 0.15, np.where(obj == SKIN, 0.7, 0.15)).astype(np.float32)
+    value[20:24, 25:75] = 0.7  # the sheen
+    percepts = {"value": value, "object": obj, "skin": (obj == SKIN).astype(np.float32),
+                "background": (obj == BACKGROUND).astype(np.float32), "importance": np.zeros_like(value)}
+    plan = {"value_plan": {"thresholds": [0.4, 0.6], "key": "middle"}}
+    params = {**shipped_parameters(), "value_plan.dominance": 0.9}  # the dark needs the sheen to reach it
+    whole, _ = painted_value_of(percepts, np.ones_like(value), plan, params)
+    alone, _ = painted_value_of(percepts, np.ones_like(value), plan, {**params, "value_plan.massing_coherence": 0})
+    sheen = np.zeros_like(obj, bool)
+    sheen[20:24, 25:75] = True
+    assert whole[sheen].max() < 0.4 and alone[sheen].min() > 0.6
