@@ -39,7 +39,7 @@ parameters:
     default: 0.2
     range: [0, 1]
     unit: value (0..1)
-    doc: On the hair (perception's object map) massing moves a value only from this close to the dominant group, judged on the hair seen whole (value_plan.massing_coherence); black hair is not painted into a light background, nor white hair into a dark one, and the head keeps its silhouette (§1, §8). At 1 the hair is massed like the rest of the figure (the frontal-flat sitter's black hair then painted a median 29 L* from the photo's, against 8.9 at 0.2).
+    doc: On the hair (perception's object map) massing moves a value only from this close to the dominant group, judged on the hair seen whole (value_plan.massing_coherence); black hair is not painted into a light background, nor white hair into a dark one, and the head keeps its silhouette (§1, §8). At 1 the hair is massed like the rest of the figure (the frontal-flat sitter's black hair then painted a median 35.9 L* from the photo's, against 8.8 at 0.2).
   value_plan.clothes_reach:
     default: 1.0
     range: [0, 1]

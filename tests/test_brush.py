@@ -500,8 +500,8 @@ def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_the_black_hair_is_not_massed_into_a_light_background():
     """value_plan.hair_reach: on the busy-background sitter the light group dominates; massed
-    like the rest of the figure (1), his black hair is painted a median 29 L* from the photo's,
-    grey against the wall; by default (0.2) 8.9, and the head keeps its silhouette."""
+    like the rest of the figure (1), his black hair is painted a median 36 L* from the photo's,
+    grey against the wall; by default (0.2) 8.8, and the head keeps its silhouette."""
     from kbpaint.engine.perception.objects import HAIR
 
     a = kbpaint.analyze(SHARED_PHOTOS / "frontal-flat-daylight-busy-background.jpg")
