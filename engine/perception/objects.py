@@ -209,7 +209,7 @@ def _hair(rgb8: np.ndarray, face: Face, skin: np.ndarray, figure: np.ndarray) ->
             return zone & near & figure
         near &= figure | (d < np.linalg.norm(lab - ground_ref, axis=2))
     n, pieces = cv2.connectedComponents((zone & near).astype(np.uint8), connectivity=8)
-    joined = np.unique(pieces[above & near])  # a grey girder behind a grey head is not its hair
+    joined = np.unique(pieces[above & near])  # a patch of the ground in the hair's colour, apart from it, is not hair
     return np.isin(pieces, joined[joined > 0])
 
 
