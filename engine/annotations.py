@@ -120,7 +120,7 @@ def annotate(analysis, inference, *, style: str | None = None) -> Annotations:
     Outputs of the shipped contract (``knowledge/annotations.yaml``) that this knowledge
     does not conclude take their documented default everywhere, and the meta says so.
     """
-    from .painted import painted_value_of, step_values, steps_per_band
+    from .painted import dark_centre, painted_value_of, step_values, steps_per_band
 
     kb = inference.knowledge_base
     params = kb.parameters
@@ -148,7 +148,7 @@ def annotate(analysis, inference, *, style: str | None = None) -> Annotations:
                               "cuts": [lo + (hi - lo) * t for t in vp["thresholds"]],
                               "steps": [lo + (hi - lo) * v for v in
                                         step_values(tuple(vp["thresholds"]), params["value_plan.dark_range"],
-                                                    steps_per_band(params), params["value_plan.dark_centre"])]}
+                                                    steps_per_band(params), dark_centre(vp.get("key", "middle"), params))]}
     return Annotations(analysis.rgb, values, percepts, dominant, palettes, borrowed_ab(analysis), params, meta)
 
 

@@ -183,6 +183,15 @@ def key_bias(photo_key: str, parameters: dict[str, float]) -> float:
     return max(-1.0, min(1.0, b))
 
 
+def dark_centre(photo_key: str, parameters: dict[str, float]) -> float:
+    """``value_plan.dark_centre`` moved up the dark band by ``value_plan.key_dark_shift`` for a
+    high-key photo and down by it for a low-key one (KNOWLEDGE §1: high, middle and low key
+    paintings use different parts of the scale; a high key's darks are light ones too);
+    within 0..1."""
+    c = parameters["value_plan.dark_centre"] + parameters["value_plan.key_dark_shift"] * KEY_SIGN.get(photo_key, 0.0)
+    return max(0.0, min(1.0, c))
+
+
 def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, plan: dict,
                      parameters: dict[str, float]) -> tuple[np.ndarray, Dominance]:
     """:func:`painted_value` of a perceived photo: the analysis plan's thresholds and painted
@@ -195,7 +204,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     at most ``value_plan.hair_reach`` and ``value_plan.clothes_reach``): the sitter's face, hair
     and clothes are not repainted in another key.
     The values are laid in ``value_plan.steps`` steps a band (the dark ones drawn together
-    to ``value_plan.dark_range`` around ``value_plan.dark_centre``); on the features to be drawn
+    to ``value_plan.dark_range`` around :func:`dark_centre` of the photo's key); on the features to be drawn
     (the percept ``feature``) they keep ``value_plan.drawn_gradation`` of their gradations
     within them.
     On the background and on the hair that reach is judged on their own values seen at
@@ -221,7 +230,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          background=np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None,
                          hair=hair, coherence=parameters["value_plan.massing_coherence"],
                          dark_range=parameters["value_plan.dark_range"],
-                         dark_centre=parameters["value_plan.dark_centre"],
+                         dark_centre=dark_centre(vp.get("key", "middle"), parameters),
                          painted_range=tuple(vp.get("painted_range", (0.0, 1.0))),
                          gradation=parameters["value_plan.drawn_gradation"]
                          * np.asarray(percepts.get("feature", 0.0), np.float32),

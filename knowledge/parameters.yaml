@@ -54,7 +54,12 @@ parameters:
     default: 0.5
     range: [0, 1]
     unit: share of the dark group's range
-    doc: Where the dark group's steps are drawn together (value_plan.dark_range), from its foot (0, the darkest dark) to its top (1, where shadow meets halftone); 0.5, its middle. Higher lightens the face's shadows, which lie in the group's upper part, and lifts the background's darks with them (on the paintings at 0.65 against 0.5, the high-key sitter's shadowed skin 9.2 L* darker than the photo in the median against 10.6, and the warm-key sitter's dark background painted at L* 19.4 against 16.7).
+    doc: Where the dark group's steps are drawn together (value_plan.dark_range), from its foot (0, the darkest dark) to its top (1, where shadow meets halftone); 0.5, its middle. Higher lightens the face's shadows, which lie in the group's upper part, and lifts the background's darks with them (on the paintings at 0.65 against 0.5, the warm-key sitter's dark background is painted at L* 19.4 against 16.7). value_plan.key_dark_shift moves it with the photo's key.
+  value_plan.key_dark_shift:
+    default: 0.25
+    range: [0, 0.5]
+    unit: share of the dark group's range
+    doc: For a high-key photo value_plan.dark_centre moves up the dark group by this, for a low-key one down by it (perception's key); high, middle and low key paintings use different parts of the scale, and a high key's darks are light ones too (§1). On the high-key sitter, 0.25 against 0 paints 3.1% of her skin more than 15 L* darker than the photo against 5.9%, and the face mesh finds her features 1.9% of the inter-ocular distance from the photo's against 2.6% (seeds 0-2, nearer on each).
   value_plan.steps:
     default: 3
     range: [1, 5]

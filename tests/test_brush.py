@@ -479,6 +479,26 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_a_high_key_paintings_darks_are_light_ones_too():
+    """value_plan.key_dark_shift: the high-key sitter's dark steps drawn together higher up
+    their band; her skin painted more than 15 L* darker than the photo (at the brush's
+    scale) falls from 5.9% to 3.1%, her shadowed skin's median from 9.9 to 5.6 L* under the
+    photo's."""
+    from kbpaint.engine.perception.objects import SKIN
+
+    a = kbpaint.analyze(SHARED_PHOTOS / "high-key-fair-skin.jpg")
+    assert a.plan["value_plan"]["key"] == "high"
+    skin = (np.round(a.percepts["object"]) == SKIN) & (a.percepts["feature"] < 0.5)
+    sigma = 0.006 * max(a.rgb.shape[:2])
+    photo = cv2.GaussianBlur(_lab(a.rgb)[..., 0], (0, 0), sigma)
+
+    def darker(shift):
+        image = kbpaint.paint(a, set={"value_plan.key_dark_shift": shift}).image[..., :3].astype(np.float32) / 255
+        return float(((photo - cv2.GaussianBlur(_lab(image)[..., 0], (0, 0), sigma))[skin] > 15).mean())
+    assert darker(0.25) < 0.04 < 0.05 < darker(0)
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
     """On the studio sitter, with the shadows painted as the light is (their strokes crisp,
     LOUD_SHADOW), the layers leave about 0.6% of the lit skin > 15 L* darker than the photo
