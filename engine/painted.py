@@ -150,8 +150,8 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
 
 
 #: A region seen whole is blurred on a copy shrunk until its sigma spans this many pixels:
-#: on the side-lit background at 1000 px, within 0.013 of the full-size blur on 99% of it
-#: (0.02 at most, at its edge) and forty times faster.
+#: on the side-lit background at 1000 px, within 1/75 of the value range of the full-size
+#: blur on 99% of it (1/50 at most, at its edge), and forty times faster.
 SEEN_SHRINK = 4
 
 

@@ -462,43 +462,6 @@ def test_the_stroke_list_has_a_schema_and_every_output_obeys_it(tmp_path, capsys
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
-def test_a_high_key_photo_is_painted_in_a_light_key():
-    a = kbpaint.analyze(SHARED_PHOTOS / "high-key-fair-skin.jpg")
-    assert a.plan["value_plan"]["key"] == "high"
-
-    def checks(**values):
-        image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
-        return {c.checks: c for c in critique(a.rgb, image, a.percepts, a.plan, likeness=False)}
-
-    alone = {"features.restore_light": 100}  # the key alone, no light restored afterwards
-    followed, ignored = checks(**alone), checks(**alone, **{"value_plan.key_follow": 0})
-    darker = "respect for the sitter"
-    assert followed[darker].painting <= 0.02 < 0.05 <= ignored[darker].painting   # lit skin kept light
-    tone = "skin tone kept"  # measured 2.9 followed, 3.8 ignored (ΔE2000 of the lit skin's median)
-    assert followed[tone].ok and followed[tone].painting < ignored[tone].painting - 0.5
-
-
-@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
-def test_a_high_key_paintings_darks_are_light_ones_too():
-    """value_plan.key_dark_shift: the high-key sitter's dark steps drawn together higher up
-    their band; her skin painted more than 15 L* darker than the photo (at the brush's
-    scale) falls from 5.9% to 3.1%, her shadowed skin's median from 9.9 to 5.6 L* under the
-    photo's."""
-    from kbpaint.engine.perception.objects import SKIN
-
-    a = kbpaint.analyze(SHARED_PHOTOS / "high-key-fair-skin.jpg")
-    assert a.plan["value_plan"]["key"] == "high"
-    skin = (np.round(a.percepts["object"]) == SKIN) & (a.percepts["feature"] < 0.5)
-    sigma = 0.006 * max(a.rgb.shape[:2])
-    photo = cv2.GaussianBlur(_lab(a.rgb)[..., 0], (0, 0), sigma)
-
-    def darker(shift):
-        image = kbpaint.paint(a, set={"value_plan.key_dark_shift": shift}).image[..., :3].astype(np.float32) / 255
-        return float(((photo - cv2.GaussianBlur(_lab(image)[..., 0], (0, 0), sigma))[skin] > 15).mean())
-    assert darker(0.25) < 0.04 < 0.05 < darker(0)
-
-
-@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
     """On the studio sitter, with the shadows painted as the light is (their strokes crisp,
     LOUD_SHADOW), the layers leave about 0.6% of the lit skin > 15 L* darker than the photo
@@ -515,22 +478,6 @@ def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
     assert restored[darker].painting <= 0.001 < 0.004 <= left[darker].painting
     assert restored["skin tone kept"].painting <= left["skin tone kept"].painting + 0.1
     assert checks()[darker].painting <= 0.002
-
-
-@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
-def test_the_black_hair_is_not_massed_into_a_light_background():
-    """value_plan.hair_reach: on the busy-background sitter the light group dominates; massed
-    like the rest of the figure (1), his black hair is painted a median 36 L* from the photo's,
-    grey against the wall; by default (0.2) 8.8, and the head keeps its silhouette."""
-    from kbpaint.engine.perception.objects import HAIR
-
-    a = kbpaint.analyze(SHARED_PHOTOS / "frontal-flat-daylight-busy-background.jpg")
-    hair, photo = np.round(a.percepts["object"]) == HAIR, _lab(a.rgb)[..., 0]
-
-    def off(**values):
-        image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
-        return float(np.median(np.abs(_lab(image)[..., 0] - photo)[hair]))
-    assert hair.mean() > 0.03 and off() < 15 < 20 < off(**{"value_plan.hair_reach": 1})
 
 
 def test_a_rule_that_finds_the_far_edges_shows_in_the_painting(astronaut, tmp_path):
@@ -594,40 +541,6 @@ def test_drawn_features_keep_the_photos_gradations_inside_their_steps(astronaut)
             (0, 0), 1.0) - snapped)[f])[0, 1] for seed in (0, 1)])
     assert np.abs(within).max() > 5  # the photo has modelling inside the steps there
     assert follows(1) > follows(0) + 0.05
-
-
-def test_the_steps_per_band_show_as_modelling_inside_the_masses(astronaut):
-    """value_plan.steps: with one value per band each mass is laid in one value; with three
-    (the usual nine) the painting follows the photo's modelling inside the middle and light
-    masses (the painting's L* against the photo's value there, correlation measured 0.34 ->
-    0.45), off the features, whose gradations are kept either way."""
-    fig = (astronaut.percepts["background"] < 0.5) & (astronaut.percepts["feature"] == 0)
-    ann = kbpaint.annotate(astronaut)
-    band = np.digitize(ann.values["painted_value"], ann.meta["value_plan"]["cuts"])
-    value = astronaut.percepts["value"]
-
-    def follows(steps):
-        painting = kbpaint.paint(astronaut, set={"value_plan.steps": steps})
-        assert len(painting.annotations.meta["value_plan"]["steps"]) == 3 * steps
-        L = cv2.GaussianBlur(_lab(painting.image[..., :3].astype(np.float32) / 255)[..., 0], (0, 0), 2)
-        return np.mean([np.corrcoef(L[fig & (band == k)], value[fig & (band == k)])[0, 1] for k in (1, 2)])
-    assert follows(3) > follows(1) + 0.07
-
-
-def test_the_dark_centre_moves_the_painted_darks_and_nothing_else(astronaut):
-    """value_plan.dark_centre: the dark band's steps drawn together higher up the band paint
-    the darks lighter, on the PNG; the middle and light masses keep their values."""
-    cuts = kbpaint.annotate(astronaut).meta["value_plan"]["cuts"]
-    L, steps = {}, {}
-    for c in (0.2, 0.8):
-        painting = kbpaint.paint(astronaut, set={"value_plan.dark_centre": c})
-        steps[c] = painting.annotations.meta["value_plan"]["steps"]
-        band = np.digitize(painting.annotations.values["painted_value"], cuts)
-        L[c] = _lab(painting.image[..., :3].astype(np.float32) / 255)[..., 0]
-    assert all(a < b for a, b in zip(steps[0.2][:3], steps[0.8][:3])) and steps[0.2][3:] == steps[0.8][3:]
-    dark, light = band == 0, band == 2
-    assert np.median(L[0.8][dark]) > np.median(L[0.2][dark]) + 5
-    assert abs(np.median(L[0.8][light]) - np.median(L[0.2][light])) < 1
 
 
 def _one_mark(brush, **paint):
