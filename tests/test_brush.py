@@ -17,6 +17,7 @@ from kbpaint.engine.annotations import Annotations
 from kbpaint.engine.critique import critique, detail, sharpness
 from kbpaint.engine.fuzzy.knowledge_base import shipped_knowledge, shipped_parameters
 from kbpaint.renderer.brush import GROUND, PARAMETERS, Brush
+from kbpaint.renderer.colours import to_lab as _lab
 from kbpaint.renderer.model import StrokeList
 from kbpaint.renderer.planner import plan_strokes
 from kbpaint.renderer.raster import render
@@ -24,10 +25,6 @@ from kbpaint.renderer.raster import render
 from conftest import SHARED_PHOTOS
 
 H = W = 160
-
-
-def _lab(rgb):
-    return cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
 
 
 def scene(colour=(0.75, 0.45, 0.35), edge=None):

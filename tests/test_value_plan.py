@@ -9,12 +9,9 @@ from skimage import data
 
 import kbpaint
 from kbpaint.engine.critique import critique
+from kbpaint.renderer.colours import to_lab as _lab
 
 from conftest import SHARED_PHOTOS
-
-
-def _lab(rgb):
-    return cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
 
 
 @pytest.fixture(scope="module")
