@@ -41,7 +41,8 @@ def shares(values: np.ndarray, thresholds: tuple[float, float]) -> dict[str, flo
 def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share: float,
                       weight: np.ndarray | None = None, key_bias: float = 0.0,
                       reach: float | np.ndarray = 1.0,
-                      regions: np.ndarray | None = None, per_band: int = 3) -> tuple[np.ndarray, Dominance]:
+                      regions: np.ndarray | None = None, per_band: int = 3,
+                      dark_reach: float | np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
     """Move values into the dominant group until it covers ``share`` of them.
 
     The dominant group is the one with the largest share plus ``key_bias`` for light and
@@ -56,7 +57,9 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     equal parts, :func:`snap_to_steps`) next to where it came from, nearer ones deeper in,
     so the order among moved values is kept. Whether a value lies
     within ``reach`` is judged on ``regions`` where given (the values seen around each one),
-    so that a region is moved or kept whole.
+    so that a region is moved or kept whole. Where the dark group dominates, ``dark_reach``
+    (where given) takes the place of ``reach``: what may be darkened to make the dark
+    dominate is not what may be lightened to make the light dominate.
     """
     if not 0.5 < share < 1:  # the other two together must cover less than half of the dominant one's
         raise ValueError("share must lie in (0.5, 1)")
@@ -71,7 +74,8 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     above = np.clip(values - hi, 0, None) if dom != "light" else np.zeros_like(values)
     dist = below + above
     cost = dist * (1.0 if weight is None else weight)
-    reach = np.broadcast_to(np.asarray(reach, np.float32), values.shape).ravel()
+    reach = np.broadcast_to(np.asarray(reach if dom != "dark" or dark_reach is None else dark_reach, np.float32),
+                            values.shape).ravel()
     judged = dist if regions is None else (np.clip(lo - regions, 0, None)
                                            + (np.clip(regions - hi, 0, None) if dom != "light" else 0))
     outside = np.flatnonzero((dist.ravel() > 0) & (judged.ravel() <= reach))  # a dark shirt is not painted light
@@ -128,12 +132,13 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
                   coherence: float = 0.0, background: np.ndarray | None = None, hair: np.ndarray | None = None,
                   painted_range: tuple[float, float] = (0.0, 1.0),
                   gradation: np.ndarray | float = 0.0, per_band: int = 3,
-                  dark_centre: float = 0.5) -> tuple[np.ndarray, Dominance]:
+                  dark_centre: float = 0.5,
+                  dark_reach: float | np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
     """The value to paint (0..1): the percept ``value`` times ``value_scale``, spread
     away from the middle of the halftone band by ``contrast`` (0 as seen, 0.3 a third
     wider, negative narrower), with one dominant group (:func:`unequal_dominance`, its reach
-    judged on the ``background`` and the ``hair`` (masks) each seen alone at ``coherence``, a
-    fraction of the long side), in ``per_band`` steps a band keeping ``gradation`` of the
+    (``dark_reach`` when the dark dominates) judged on the ``background`` and the ``hair``
+    (masks) each seen alone at ``coherence``, a fraction of the long side), in ``per_band`` steps a band keeping ``gradation`` of the
     values within them, the dark ones drawn together around ``dark_centre`` of the way up
     their band (:func:`snap_to_steps`), on the plan's painted range."""
     v = np.asarray(value, np.float32) * np.asarray(value_scale, np.float32)
@@ -143,7 +148,7 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
     for whole in (background, hair):  # the background and the hair are massed whole
         if coherence > 0 and whole is not None and np.any(whole):
             regions = _seen_alone(v if regions is None else regions, whole, coherence * max(v.shape))
-    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band)
+    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band, dark_reach)
     lo, hi = painted_range
     stepped = snap_to_steps(v, thresholds, dark_range, gradation, per_band, dark_centre)
     return (lo + (hi - lo) * stepped).astype(np.float32), report
@@ -202,7 +207,10 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     value moves at most ``value_plan.massing_reach`` (on the skin and where ``importance``
     exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``; on the hair and the clothes
     at most ``value_plan.hair_reach`` and ``value_plan.clothes_reach``): the sitter's face, hair
-    and clothes are not repainted in another key.
+    and clothes are not repainted in another key. Where the dark dominates, the skin moves at
+    most ``value_plan.skin_shadow_reach`` (0: not at all): light and shadow do not borrow
+    values from each other, and the face's halftones are not painted in the dark ground's
+    value (its silhouette, the jaw and the ear, kept).
     The values are laid in ``value_plan.steps`` steps a band (the dark ones drawn together
     to ``value_plan.dark_range`` around :func:`dark_centre` of the photo's key); on the features to be drawn
     (the percept ``feature``) they keep ``value_plan.drawn_gradation`` of their gradations
@@ -221,6 +229,8 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
         hair = obj == HAIR
         for code, name in ((HAIR, "value_plan.hair_reach"), (CLOTHES, "value_plan.clothes_reach")):
             reach = np.where(obj == code, np.minimum(reach, parameters[name]), reach)
+    dark_reach = np.where(np.asarray(percepts.get("skin", 0.0)) > IN_MASK,
+                          np.minimum(reach, parameters["value_plan.skin_shadow_reach"]), reach)
     weight = (1 + parameters["value_plan.importance_cost"] * np.asarray(percepts.get("importance", 0.0))
               + parameters["value_plan.skin_cost"] * np.asarray(percepts.get("skin", 0.0)))
     return painted_value(percepts["value"], value_scale, tuple(vp["thresholds"]),
@@ -234,7 +244,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          painted_range=tuple(vp.get("painted_range", (0.0, 1.0))),
                          gradation=parameters["value_plan.drawn_gradation"]
                          * np.asarray(percepts.get("feature", 0.0), np.float32),
-                         per_band=steps_per_band(parameters))
+                         per_band=steps_per_band(parameters), dark_reach=dark_reach)
 
 
 def steps_per_band(parameters: dict[str, float]) -> int:

@@ -206,3 +206,31 @@ def test_the_hair_is_massed_whole_its_sheen_with_it():
     sheen = np.zeros_like(obj, bool)
     sheen[20:24, 25:75] = True
     assert whole[sheen].max() < 0.4 and alone[sheen].min() > 0.6
+
+
+def test_the_skin_is_not_darkened_to_make_the_dark_dominate_but_is_lightened_for_the_light():
+    """A face whose edge (an ear, the jaw) lies just above the dark band: to make a dark
+    ground dominate, massing would paint that edge in the dark's value
+    (value_plan.skin_shadow_reach at value_plan.skin_reach); by default (0) the skin keeps
+    its halftones. The same face's light just under a dominant light band still joins it."""
+    from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
+    from kbpaint.engine.painted import painted_value_of
+    from kbpaint.engine.perception.objects import BACKGROUND, SKIN
+
+    obj = np.full((100, 100), BACKGROUND, np.float32)
+    obj[20:80, 30:70] = SKIN
+    edge = np.zeros_like(obj, bool)
+    edge[20:80, 30:36] = True
+    percepts = {"object": obj, "skin": (obj == SKIN).astype(np.float32),
+                "background": (obj == BACKGROUND).astype(np.float32), "importance": np.zeros_like(obj)}
+    plan = {"value_plan": {"thresholds": [0.4, 0.6], "key": "middle"}}
+    params = {**shipped_parameters(), "value_plan.dominance": 0.9}  # the ground alone is 76%: it needs the face
+    dark = np.where(obj == BACKGROUND, 0.15, np.where(edge, 0.43, 0.5)).astype(np.float32)
+    kept, report = painted_value_of({**percepts, "value": dark}, np.ones_like(dark), plan, params)
+    massed, _ = painted_value_of({**percepts, "value": dark}, np.ones_like(dark), plan,
+                                 {**params, "value_plan.skin_shadow_reach": params["value_plan.skin_reach"]})
+    assert report.dominant == "dark"
+    assert kept[edge].min() > 0.4 and (massed[edge] < 0.4).mean() > 0.9
+    light = np.where(obj == BACKGROUND, 0.85, np.where(edge, 0.57, 0.5)).astype(np.float32)
+    lit, report = painted_value_of({**percepts, "value": light}, np.ones_like(light), plan, params)
+    assert report.dominant == "light" and (lit[edge] > 0.6).mean() > 0.9

@@ -72,6 +72,29 @@ def test_the_black_hair_is_not_massed_into_a_light_background():
     assert hair.mean() > 0.03 and off() < 15 < 20 < off(**{"value_plan.hair_reach": 1})
 
 
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_skins_halftones_are_not_painted_into_a_dark_ground():
+    """value_plan.skin_shadow_reach: on the warm-key sitter the dark ground dominates and her
+    face fills a third of the picture; massed into the dark like any value
+    (value_plan.skin_reach), 3.9% of her skin whose value lies above the dark band is
+    painted more than 5 L* below that band's top (at the brush's scale), her shadowed cheek
+    and jaw lost into the ground; by default (0) 0.1%."""
+    from kbpaint.engine.perception.objects import SKIN
+
+    a = kbpaint.analyze(SHARED_PHOTOS / "warm-key-light-dark-background.jpg")
+    t1 = a.plan["value_plan"]["thresholds"][0]
+    lo, hi = a.plan["value_plan"].get("painted_range", (0.0, 1.0))
+    lit = (np.round(a.percepts["object"]) == SKIN) & (a.percepts["value"] > t1 + 0.02)
+    sigma = 0.006 * max(a.rgb.shape[:2])
+
+    def borrowed(**values):
+        image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
+        painted = cv2.GaussianBlur(_lab(image)[..., 0], (0, 0), sigma)
+        return float((painted[lit] < 100 * (lo + (hi - lo) * t1) - 5).mean())
+    reach = kbpaint.knowledge_base().parameters["value_plan.skin_reach"]
+    assert lit.mean() > 0.1 and borrowed() < 0.01 < 0.025 < borrowed(**{"value_plan.skin_shadow_reach": reach})
+
+
 def test_the_steps_per_band_show_as_modelling_inside_the_masses(astronaut):
     """value_plan.steps: with one value per band each mass is laid in one value; with three
     (the usual nine) the painting follows the photo's modelling inside the middle and light
