@@ -255,16 +255,15 @@ def test_drawn_features_bring_the_paintings_landmarks_nearer_the_photos():
 @needs_photos
 def test_keeping_the_skin_out_of_a_dark_mass_brings_the_landmarks_nearer():
     """value_plan.skin_shadow_reach: on the half-shadowed side-lit face the dark ground
-    dominates; massed into it like any value (value_plan.skin_reach), the shadowed cheek and
-    jaw are painted in the ground's value and the mesh finds the jaw and the shadowed eye
-    farther off. Kept (0, the default): the median of five seeds 4.4% -> 2.9% of the
-    inter-ocular distance (studio 2.5% -> 1.9%, warm-key 3.0% -> 2.1%)."""
+    dominates; massed into it like any value within 0.1, the shadowed cheek and jaw are
+    painted in the ground's value and the mesh finds the jaw and the shadowed eye farther
+    off. Kept (0, the default): the median of five seeds 4.4% -> 2.9% of the inter-ocular
+    distance (studio 2.5% -> 1.9%, warm-key 3.0% -> 2.1%)."""
     import kbpaint
 
     a = analyze(read_photo(SHARED_PHOTOS / "side-lit-shadowed-cheek.jpg"), options=Options(faces="mesh"))
     photo8 = np.round(np.clip(a.rgb, 0, 1) * 255).astype(np.uint8)
-    massed = kbpaint.knowledge_base().parameters["value_plan.skin_reach"]
-    error = {reach: float(np.median([face_mesh.likeness(photo8, np.ascontiguousarray(
-        kbpaint.paint(a, set={"value_plan.skin_shadow_reach": reach}, seed=seed).image[..., :3]))["median_error"]
-        for seed in range(5)])) for reach in (0, massed)}
-    assert error[0] < 0.8 * error[massed] and error[0] < 0.035, error
+    error = {reach: float(np.median([face_mesh.likeness(photo8, np.ascontiguousarray(kbpaint.paint(
+        a, set={"value_plan.skin_reach": 0.1, "value_plan.skin_shadow_reach": reach}, seed=seed).image[..., :3]))[
+        "median_error"] for seed in range(5)])) for reach in (0, 0.1)}
+    assert error[0] < 0.8 * error[0.1] and error[0] < 0.035, error

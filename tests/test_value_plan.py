@@ -75,10 +75,10 @@ def test_the_black_hair_is_not_massed_into_a_light_background():
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_the_skins_halftones_are_not_painted_into_a_dark_ground():
     """value_plan.skin_shadow_reach: on the warm-key sitter the dark ground dominates and her
-    face fills a third of the picture; massed into the dark like any value
-    (value_plan.skin_reach), 3.9% of her skin whose value lies above the dark band is
+    face fills a third of the picture; massed into the dark like any value within 0.1 (the
+    skin's reach either way), 3.9% of her skin whose value lies above the dark band is
     painted more than 5 L* below that band's top (at the brush's scale), her shadowed cheek
-    and jaw lost into the ground; by default (0) 0.1%."""
+    and jaw lost into the ground; kept (0, the default), 0.1%."""
     from kbpaint.engine.perception.objects import SKIN
 
     a = kbpaint.analyze(SHARED_PHOTOS / "warm-key-light-dark-background.jpg")
@@ -91,8 +91,8 @@ def test_the_skins_halftones_are_not_painted_into_a_dark_ground():
         image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
         painted = cv2.GaussianBlur(_lab(image)[..., 0], (0, 0), sigma)
         return float((painted[lit] < 100 * (lo + (hi - lo) * t1) - 5).mean())
-    reach = kbpaint.knowledge_base().parameters["value_plan.skin_reach"]
-    assert lit.mean() > 0.1 and borrowed() < 0.01 < 0.025 < borrowed(**{"value_plan.skin_shadow_reach": reach})
+    reach = {"value_plan.skin_reach": 0.1}
+    assert lit.mean() > 0.1 and borrowed(**reach) < 0.01 < 0.025 < borrowed(**reach, **{"value_plan.skin_shadow_reach": 0.1})
 
 
 def test_the_steps_per_band_show_as_modelling_inside_the_masses(astronaut):
