@@ -138,9 +138,10 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
     away from the middle of the halftone band by ``contrast`` (0 as seen, 0.3 a third
     wider, negative narrower), with one dominant group (:func:`unequal_dominance`, its reach
     (``dark_reach`` when the dark dominates) judged on the ``background`` and the ``hair``
-    (masks) each seen alone at ``coherence``, a fraction of the long side), in ``per_band`` steps a band keeping ``gradation`` of the
-    values within them, the dark ones drawn together around ``dark_centre`` of the way up
-    their band (:func:`snap_to_steps`), on the plan's painted range."""
+    (masks) each seen alone at ``coherence``, a fraction of the long side), in ``per_band``
+    steps a band keeping ``gradation`` of the values within them, the dark ones drawn
+    together around ``dark_centre`` of the way up their band (:func:`snap_to_steps`), on the
+    plan's painted range."""
     v = np.asarray(value, np.float32) * np.asarray(value_scale, np.float32)
     middle = (thresholds[0] + thresholds[1]) / 2
     v = np.clip(middle + (v - middle) * (1 + contrast), 0, 1).astype(np.float32)

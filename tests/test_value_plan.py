@@ -91,8 +91,8 @@ def test_the_skins_halftones_are_not_painted_into_a_dark_ground():
         image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
         painted = cv2.GaussianBlur(_lab(image)[..., 0], (0, 0), sigma)
         return float((painted[lit] < 100 * (lo + (hi - lo) * t1) - 5).mean())
-    reach = {"value_plan.skin_reach": 0.1}
-    assert lit.mean() > 0.1 and borrowed(**reach) < 0.01 < 0.025 < borrowed(**reach, **{"value_plan.skin_shadow_reach": 0.1})
+    kept, massed = {"value_plan.skin_reach": 0.1}, {"value_plan.skin_reach": 0.1, "value_plan.skin_shadow_reach": 0.1}
+    assert lit.mean() > 0.1 and borrowed(**kept) < 0.01 < 0.025 < borrowed(**massed)
 
 
 def test_the_steps_per_band_show_as_modelling_inside_the_masses(astronaut):
