@@ -208,11 +208,12 @@ def test_the_hair_is_massed_whole_its_sheen_with_it():
     assert whole[sheen].max() < 0.4 and alone[sheen].min() > 0.6
 
 
-def test_the_skin_is_not_darkened_to_make_the_dark_dominate_but_is_lightened_for_the_light():
+def test_the_skin_is_not_darkened_to_make_the_dark_dominate():
     """A face whose edge (an ear, the jaw) lies just above the dark band: to make a dark
     ground dominate, massing would paint that edge in the dark's value
     (value_plan.skin_shadow_reach at value_plan.skin_reach); by default (0) the skin keeps
-    its halftones. The same face's light just under a dominant light band still joins it."""
+    its halftones. Into a dominant light band the same face's edge is still massed, as far
+    as value_plan.skin_reach lets it: the parameter holds the dark alone."""
     from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
     from kbpaint.engine.painted import painted_value_of
     from kbpaint.engine.perception.objects import BACKGROUND, SKIN
