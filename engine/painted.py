@@ -220,9 +220,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     ``value_plan.massing_coherence``: each is massed whole, not with its lightest (or darkest)
     patches left behind as blobs (black hair's sheen goes into a dark mass with it, black hair
     is not painted into a light one); the figure's accents (a white collar) are judged alone."""
-    vp = plan["value_plan"]
-    kept = ((np.asarray(percepts.get("skin", 0.0)) > IN_MASK)
-            | (np.asarray(percepts.get("importance", 0.0)) > parameters["value_plan.kept_importance"]))
+    vp, key = plan["value_plan"], plan["value_plan"].get("key", "middle")
+    skin = np.asarray(percepts.get("skin", 0.0)) > IN_MASK
+    kept = skin | (np.asarray(percepts.get("importance", 0.0)) > parameters["value_plan.kept_importance"])
     reach = np.where(kept, parameters["value_plan.skin_reach"], parameters["value_plan.massing_reach"])
     hair = None
     if "object" in percepts:  # the hair and the clothes keep their value: the figure keeps its shape
@@ -230,18 +230,17 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
         hair = obj == HAIR
         for code, name in ((HAIR, "value_plan.hair_reach"), (CLOTHES, "value_plan.clothes_reach")):
             reach = np.where(obj == code, np.minimum(reach, parameters[name]), reach)
-    dark_reach = np.where(np.asarray(percepts.get("skin", 0.0)) > IN_MASK,
-                          np.minimum(reach, parameters["value_plan.skin_shadow_reach"]), reach)
+    dark_reach = np.where(skin, np.minimum(reach, parameters["value_plan.skin_shadow_reach"]), reach)
     weight = (1 + parameters["value_plan.importance_cost"] * np.asarray(percepts.get("importance", 0.0))
               + parameters["value_plan.skin_cost"] * np.asarray(percepts.get("skin", 0.0)))
     return painted_value(percepts["value"], value_scale, tuple(vp["thresholds"]),
                          dominance=parameters["value_plan.dominance"], weight=weight,
-                         key_bias=key_bias(vp.get("key", "middle"), parameters) * parameters["value_plan.key_reach"],
+                         key_bias=key_bias(key, parameters) * parameters["value_plan.key_reach"],
                          contrast=parameters["value_plan.contrast"], reach=reach,
                          background=np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None,
                          hair=hair, coherence=parameters["value_plan.massing_coherence"],
                          dark_range=parameters["value_plan.dark_range"],
-                         dark_centre=dark_centre(vp.get("key", "middle"), parameters),
+                         dark_centre=dark_centre(key, parameters),
                          painted_range=tuple(vp.get("painted_range", (0.0, 1.0))),
                          gradation=parameters["value_plan.drawn_gradation"]
                          * np.asarray(percepts.get("feature", 0.0), np.float32),
