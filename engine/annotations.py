@@ -121,6 +121,7 @@ def annotate(analysis, inference, *, style: str | None = None) -> Annotations:
     does not conclude take their documented default everywhere, and the meta says so.
     """
     from .painted import dark_centre, painted_value_of, step_values, steps_per_band
+    from .perception.tone import lightness
 
     kb = inference.knowledge_base
     params = kb.parameters
@@ -130,7 +131,8 @@ def annotate(analysis, inference, *, style: str | None = None) -> Annotations:
     _fill_defaults(values, analysis.rgb.shape[:2], notes, ranges)
     report = None
     if "value" in analysis.percepts:
-        painted, report = painted_value_of(analysis.percepts, values["value_scale"], analysis.plan, params)
+        painted, report = painted_value_of(analysis.percepts, values["value_scale"], analysis.plan, params,
+                                           photo_value=lightness(analysis.rgb))
         values["painted_value"] = painted
         ranges["painted_value"] = [0.0, 1.0]
     dominant = {k: (d.index, d.ids) for k, d in inference.dominant_rules().items()}

@@ -42,7 +42,8 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
                       weight: np.ndarray | None = None, key_bias: float = 0.0,
                       reach: float | np.ndarray = 1.0,
                       regions: np.ndarray | None = None, per_band: int = 3,
-                      dark_reach: float | np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
+                      dark_reach: float | np.ndarray | None = None,
+                      fallback: float = 0.0, lifted: np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
     """Move values into the dominant group until it covers ``share`` of them.
 
     The dominant group is the one with the largest share plus ``key_bias`` for light and
@@ -59,26 +60,45 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     within ``reach`` is judged on ``regions`` where given (the values seen around each one),
     so that a region is moved or kept whole. Where the dark group dominates, ``dark_reach``
     (where given) takes the place of ``reach``: what may be darkened to make the dark
-    dominate is not what may be lightened to make the light dominate.
+    dominate is not what may be lightened to make the light dominate. Where ``lifted`` is
+    given (not NaN), whether a value below the band may be moved up into it is judged on
+    ``lifted`` instead (the skin on its photographed lightness).
+
+    When the leader is dark or light and, within its reach, can cover less than
+    ``fallback`` of the picture, the other end of the scale dominates instead if it can
+    cover more (a dark key when the light could only dominate by repainting the sitter).
     """
     if not 0.5 < share < 1:  # the other two together must cover less than half of the dominant one's
         raise ValueError("share must lie in (0.5, 1)")
     t1, t2 = thresholds
     before = shares(values, thresholds)
     dom = max(GROUPS, key=lambda g: before[g] + key_bias * {"dark": -1, "middle": 0, "light": 1}[g])
+    bands = {"dark": (0.0, t1), "middle": (t1, t2), "light": (t2, 1.0)}
+
+    def movable(group):
+        """The values outside ``group``'s band within its reach (a dark shirt is not painted light), and their distance."""
+        lo, hi = bands[group]
+        dist = np.clip(lo - values, 0, None) + (np.clip(values - hi, 0, None) if group != "light" else 0)
+        seen = values if regions is None else regions
+        up = seen if lifted is None else np.where(np.isnan(lifted), seen, lifted)
+        judged = np.clip(lo - up, 0, None) + (np.clip(seen - hi, 0, None) if group != "light" else 0)
+        r = dark_reach if group == "dark" and dark_reach is not None else reach
+        return (dist > 0) & (judged <= np.asarray(r, np.float32)), dist
+
+    if dom != "middle" and fallback > 0:
+        other = "dark" if dom == "light" else "light"
+        covers = {g: before[g] + float(np.mean(movable(g)[0])) for g in (dom, other)}
+        if covers[dom] < fallback and covers[other] > covers[dom]:
+            dom = other
     need = int(np.ceil(share * values.size - before[dom] * values.size))
     if need <= 0:
         return values, Dominance(dom, before, before)
-    lo, hi = {"dark": (0.0, t1), "middle": (t1, t2), "light": (t2, 1.0)}[dom]
+    lo, hi = bands[dom]
+    within, dist = movable(dom)
     below = np.clip(lo - values, 0, None)
-    above = np.clip(values - hi, 0, None) if dom != "light" else np.zeros_like(values)
-    dist = below + above
+    above = dist - below
     cost = dist * (1.0 if weight is None else weight)
-    reach = np.broadcast_to(np.asarray(reach if dom != "dark" or dark_reach is None else dark_reach, np.float32),
-                            values.shape).ravel()
-    judged = dist if regions is None else (np.clip(lo - regions, 0, None)
-                                           + (np.clip(regions - hi, 0, None) if dom != "light" else 0))
-    outside = np.flatnonzero((dist.ravel() > 0) & (judged.ravel() <= reach))  # a dark shirt is not painted light
+    outside = np.flatnonzero(within.ravel())
     order = outside[np.argsort(cost.ravel()[outside], kind="stable")[:need]]
     moved = np.zeros(values.size, bool)
     moved[order] = True
@@ -132,13 +152,14 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
                   coherence: float = 0.0, background: np.ndarray | None = None, hair: np.ndarray | None = None,
                   painted_range: tuple[float, float] = (0.0, 1.0),
                   gradation: np.ndarray | float = 0.0, per_band: int = 3,
-                  dark_centre: float = 0.5,
-                  dark_reach: float | np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
+                  dark_centre: float = 0.5, dark_reach: float | np.ndarray | None = None,
+                  lifted: np.ndarray | None = None, fallback: float = 0.0) -> tuple[np.ndarray, Dominance]:
     """The value to paint (0..1): the percept ``value`` times ``value_scale``, spread
     away from the middle of the halftone band by ``contrast`` (0 as seen, 0.3 a third
     wider, negative narrower), with one dominant group (:func:`unequal_dominance`, its reach
-    (``dark_reach`` when the dark dominates) judged on the ``background`` and the ``hair``
-    (masks) each seen alone at ``coherence``, a fraction of the long side), in ``per_band``
+    (``dark_reach`` when the dark dominates; the other end of the scale below ``fallback``)
+    judged on the ``background`` and the ``hair`` (masks) each seen alone at ``coherence``, a
+    fraction of the long side; a lightening move on ``lifted`` where it is given), in ``per_band``
     steps a band keeping ``gradation`` of the values within them, the dark ones drawn
     together around ``dark_centre`` of the way up their band (:func:`snap_to_steps`), on the
     plan's painted range."""
@@ -149,7 +170,8 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
     for whole in (background, hair):  # the background and the hair are massed whole
         if coherence > 0 and whole is not None and np.any(whole):
             regions = _seen_alone(v if regions is None else regions, whole, coherence * max(v.shape))
-    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band, dark_reach)
+    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band, dark_reach,
+                                  fallback, lifted)
     lo, hi = painted_range
     stepped = snap_to_steps(v, thresholds, dark_range, gradation, per_band, dark_centre)
     return (lo + (hi - lo) * stepped).astype(np.float32), report
@@ -199,7 +221,7 @@ def dark_centre(photo_key: str, parameters: dict[str, float]) -> float:
 
 
 def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, plan: dict,
-                     parameters: dict[str, float]) -> tuple[np.ndarray, Dominance]:
+                     parameters: dict[str, float], photo_value: np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
     """:func:`painted_value` of a perceived photo: the analysis plan's thresholds and painted
     range, the knowledge's ``value_plan.*`` parameters (``contrast``, ``dominance``, ``key_bias`` with
     ``key_follow`` of the photo's key: :func:`key_bias`). Moving a value into the dominant
@@ -211,7 +233,13 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     and clothes are not repainted in another key. Where the dark dominates, the skin moves at
     most ``value_plan.skin_shadow_reach`` (0: not at all): light and shadow do not borrow
     values from each other, and the face's halftones are not painted in the dark ground's
-    value (its silhouette, the jaw and the ear, kept).
+    value (its silhouette, the jaw and the ear, kept). Whether the skin may be lightened into
+    the dominant group is judged on the photo's own lightness (``photo_value``, CIE L*/100,
+    where given) rather than on the value as corrected and scaled: massing may bring the skin
+    up towards the value photographed, but a dark-skinned sitter is not painted lighter to
+    make a light wall dominate. When the leading
+    end of the scale can then cover less than ``value_plan.key_fallback`` of the picture and
+    the other end more, the other end dominates (:func:`unequal_dominance`).
     The values are laid in ``value_plan.steps`` steps a band (the dark ones drawn together
     to ``value_plan.dark_range`` around :func:`dark_centre` of the photo's key); on the features to be drawn
     (the percept ``feature``) they keep ``value_plan.drawn_gradation`` of their gradations
@@ -244,7 +272,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          painted_range=tuple(vp.get("painted_range", (0.0, 1.0))),
                          gradation=parameters["value_plan.drawn_gradation"]
                          * np.asarray(percepts.get("feature", 0.0), np.float32),
-                         per_band=steps_per_band(parameters), dark_reach=dark_reach)
+                         per_band=steps_per_band(parameters), dark_reach=dark_reach,
+                         lifted=None if photo_value is None else np.where(skin, photo_value, np.nan),
+                         fallback=parameters["value_plan.key_fallback"])
 
 
 def steps_per_band(parameters: dict[str, float]) -> int:

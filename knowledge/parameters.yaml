@@ -40,16 +40,21 @@ parameters:
     range: [0, 1]
     unit: value (0..1)
     doc: Where the dark group dominates, massing moves a value of the skin into it only from this close (and no farther than value_plan.skin_reach); light and shadow do not borrow values from each other (§1), so at 0 the face's light and halftones are not painted in its shadows' values and the head keeps its silhouette against a dark ground. At value_plan.skin_reach (0.1) the skin is massed into a dark dominant as into a light one, and the side-lit sitter's shadowed cheek and jaw then go into the dark ground (the mesh's landmarks 2.9% -> 4.4% of the inter-ocular distance).
+  value_plan.key_fallback:
+    default: 0.7
+    range: [0, 0.9]
+    unit: share of the picture
+    doc: When the leading end of the scale (the light, or the dark) can cover less than this share of the picture within the reaches above (the sitter's skin, hair and clothes kept), and the other end can cover more, the other end dominates; a sitter in a black suit before a middle-valued background is painted in a low key rather than having his suit painted light (§1, unequal dominant value). 0 never changes the leader.
   value_plan.hair_reach:
     default: 0.2
     range: [0, 1]
     unit: value (0..1)
     doc: On the hair (perception's object map) massing moves a value only from this close to the dominant group, judged on the hair seen whole (value_plan.massing_coherence); black hair is not painted into a light background, nor white hair into a dark one, and the head keeps its silhouette (§1, §8). At 1 the hair is massed like the rest of the figure (the frontal-flat sitter's black hair then painted a median 35.9 L* from the photo's, against 8.8 at 0.2).
   value_plan.clothes_reach:
-    default: 1.0
+    default: 0.3
     range: [0, 1]
     unit: value (0..1)
-    doc: On the clothes (perception's object map) massing moves a value only from this close to the dominant group; a dark coat or a white collar keeps its value and the figure its shape, rather than melting into a light (or dark) background to make one value dominate (§1). At 1 (the default) the clothes are massed like the rest of the figure; kept, they leave the dominant share to be taken from the skin's edges, which costs the face its modelling (the side-lit sitter's likeness 3.4% -> 4.3% at 0.2).
+    doc: On the clothes (perception's object map) massing moves a value only from this close to the dominant group; a dark coat or a white collar keeps its value and the figure its shape, rather than melting into a light (or dark) background to make one value dominate (§1). At 1 the clothes are massed like the rest of the figure, and the glasses sitter's black suit (photo L* 17) is painted at L* 66 to make the background's light dominate; at 0.3 it keeps its value and the dark dominates (value_plan.key_fallback).
   value_plan.dark_range:
     default: 0.4
     range: [0, 1]

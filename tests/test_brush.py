@@ -154,8 +154,8 @@ def test_each_of_the_shadows_treatments_quiets_the_painted_shadow():
     no-detail-in-shadow figure (the median of three seeds: one painting's figure moves by a
     tenth from seed to seed), rises by a tenth when one of the shadow's treatments (or the
     texture in the light) is turned off, on the face where that treatment matters (measured:
-    the bristle marks 1.34 times on the studio face; the melt 1.28, the cover 1.19 and the
-    light's texture 1.43 on the elderly face), and is well under what it is with all of them
+    the bristle marks 1.26 times and the melt 1.38 on the studio face; the cover 1.19 and the
+    light's texture 1.44 on the elderly face), and is well under what it is with all of them
     off (0.42 and 0.37 of it). The dry brush's broken ends are too faint on dark paint to move
     this figure (0.98 and 1.02 times); test_the_figures_shadows_are_painted_quiet shows them
     on the strokes."""
@@ -167,7 +167,7 @@ def test_each_of_the_shadows_treatments_quiets_the_painted_shadow():
             "no-detail-in-shadow"].painting for seed in seeds]))
 
     quiet = {id(a): ratio(a) for a in (elderly, studio)}
-    for a, name, off in ((studio, "texture.shadow_loss", 0), (elderly, "edges.shadow_melt", 0),
+    for a, name, off in ((studio, "texture.shadow_loss", 0), (studio, "edges.shadow_melt", 0),
                          (elderly, "layers.shadow_cover", 0.5), (elderly, "texture.light_gain", 0)):
         assert ratio(a, **{name: off}) > 1.1 * quiet[id(a)], name
     for a in (elderly, studio):

@@ -235,3 +235,46 @@ def test_the_skin_is_not_darkened_to_make_the_dark_dominate():
     light = np.where(obj == BACKGROUND, 0.85, np.where(edge, 0.57, 0.5)).astype(np.float32)
     lit, report = painted_value_of({**percepts, "value": light}, np.ones_like(light), plan, params)
     assert report.dominant == "light" and (lit[edge] > 0.6).mean() > 0.9
+
+
+def test_the_other_end_of_the_scale_dominates_when_the_leader_would_repaint_the_sitter():
+    """A light background and face lead (41%), but a dark suit (32%) may not be painted light
+    (reach 0 there): the light can cover only 68% of the picture. Below value_plan.key_fallback
+    (0.7) the dark, which can cover 89% by darkening the background, dominates instead; at 0
+    the light leads and falls short. The suit keeps its value either way."""
+    v = np.r_[np.full(3000, 0.8), np.full(1100, 0.9), np.full(3200, 0.1), np.full(2700, 0.5)].astype(np.float32)
+    reach = np.r_[np.ones(3000), np.zeros(1100), np.zeros(3200), np.full(2700, 0.2)].astype(np.float32)
+    suit = slice(4100, 7300)
+    low, rep = unequal_dominance(v, T, 0.8, reach=reach, fallback=0.7)
+    assert rep.dominant == "dark" and rep.after["dark"] >= 0.8 and np.array_equal(low[suit], v[suit])
+    light, rep = unequal_dominance(v, T, 0.8, reach=reach)
+    assert rep.dominant == "light" and rep.after["light"] == pytest.approx(0.68) and np.array_equal(light[suit], v[suit])
+    kept, rep = unequal_dominance(v, T, 0.8, reach=reach, fallback=0.6)  # the light covers enough
+    assert rep.dominant == "light"
+
+
+def test_the_skin_is_lightened_only_towards_its_photographed_value():
+    """Two faces whose values (as corrected and scaled) lie 0.05 under the light band, before
+    a light wall that leads: one photographed that light, one a dark-skinned sitter
+    photographed at 0.35, whose value the clumping correction lifted. Judged on the photo's
+    lightness, only the first is massed into the light; judged on its value, the second
+    face too, as far as the light's share asks."""
+    from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
+    from kbpaint.engine.painted import painted_value_of
+    from kbpaint.engine.perception.objects import BACKGROUND, SKIN
+
+    obj = np.full((100, 100), BACKGROUND, np.float32)
+    obj[20:80, 10:40] = obj[20:80, 60:90] = SKIN
+    left, right = np.zeros_like(obj, bool), np.zeros_like(obj, bool)
+    left[20:80, 10:40], right[20:80, 60:90] = True, True
+    value = np.where(obj == BACKGROUND, 0.85, 0.55).astype(np.float32)
+    photo = np.where(left, 0.57, np.where(right, 0.35, 0.85)).astype(np.float32)
+    percepts = {"value": value, "object": obj, "skin": (obj == SKIN).astype(np.float32),
+                "background": (obj == BACKGROUND).astype(np.float32), "importance": np.zeros_like(obj)}
+    plan = {"value_plan": {"thresholds": [0.4, 0.6], "key": "middle"}}
+    params = {**shipped_parameters(), "value_plan.dominance": 0.9}  # the wall alone is 64%: it needs both faces
+    judged, report = painted_value_of(percepts, np.ones_like(value), plan, params, photo_value=photo)
+    assert report.dominant == "light"
+    assert (judged[left] > 0.6).all() and (judged[right] < 0.6).all()
+    seen, _ = painted_value_of(percepts, np.ones_like(value), plan, params)
+    assert (seen[left] > 0.6).mean() > 0.4 and (seen[right] > 0.6).mean() > 0.4

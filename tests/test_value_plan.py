@@ -127,3 +127,26 @@ def test_the_dark_centre_moves_the_painted_darks_and_nothing_else(astronaut):
     dark, light = band == 0, band == 2
     assert np.median(L[0.8][dark]) > np.median(L[0.2][dark]) + 5
     assert abs(np.median(L[0.8][light]) - np.median(L[0.2][light])) < 1
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_sitters_own_values_are_kept_before_a_light_ground():
+    """The glasses sitter's black suit (photo L* 17) was painted at L* 66 to make a light
+    background dominate; kept (value_plan.clothes_reach 0.3), the light cannot cover 70% of
+    the picture, and the dark dominates instead (value_plan.key_fallback): the suit is painted
+    a median of L* 22. The busy-background sitter's skin, which the clumping correction and
+    massing into the light wall painted 14.3 L* lighter than the photo, is lightened only
+    where the photo shows it near the light (8.3 L*)."""
+    from kbpaint.engine.perception.objects import CLOTHES, SKIN
+
+    a = kbpaint.analyze(SHARED_PHOTOS / "frontal-glasses-even-light.jpg")
+    p = kbpaint.paint(a)
+    suit = (np.round(a.percepts["object"]) == CLOTHES) & (_lab(a.rgb)[..., 0] < 25)
+    assert suit.mean() > 0.05 and p.annotations.meta["value_plan"]["dominant"] == "dark"
+    assert np.median(_lab(p.image[..., :3].astype(np.float32) / 255)[..., 0][suit]) < 30
+    a = kbpaint.analyze(SHARED_PHOTOS / "frontal-flat-daylight-busy-background.jpg")
+    skin = np.round(a.percepts["object"]) == SKIN
+    lighter = lambda image: float(np.median(_lab(image[..., :3].astype(np.float32) / 255)[..., 0][skin]  # noqa: E731
+                                            - _lab(a.rgb)[..., 0][skin]))
+    p = kbpaint.paint(a)
+    assert p.annotations.meta["value_plan"]["dominant"] == "light" and lighter(p.image) < 10
