@@ -85,16 +85,18 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
         r = dark_reach if group == "dark" and dark_reach is not None else reach
         return (dist > 0) & (judged <= np.asarray(r, np.float32)), dist
 
+    found = {dom: movable(dom)}
     if dom != "middle" and fallback > 0:
         other = "dark" if dom == "light" else "light"
-        covers = {g: before[g] + float(np.mean(movable(g)[0])) for g in (dom, other)}
+        found[other] = movable(other)
+        covers = {g: before[g] + float(np.mean(found[g][0])) for g in found}
         if covers[dom] < fallback and covers[other] > covers[dom]:
             dom = other
     need = int(np.ceil(share * values.size - before[dom] * values.size))
     if need <= 0:
         return values, Dominance(dom, before, before)
     lo, hi = bands[dom]
-    within, dist = movable(dom)
+    within, dist = found[dom]
     below = np.clip(lo - values, 0, None)
     above = dist - below
     cost = dist * (1.0 if weight is None else weight)
