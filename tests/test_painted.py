@@ -129,16 +129,16 @@ def test_the_background_is_massed_whole_not_with_its_lightest_patches_left_as_bl
 
 
 def test_the_clothes_keep_their_value_when_a_light_background_dominates():
-    """A light background, a face and a dark coat: the light group leads, and massing paints
-    part of the coat light to make it dominate (the default); value_plan.clothes_reach 0.2
-    keeps it dark."""
+    """A light background, a face and a coat 0.25 under the light band: the light group
+    leads, and massing paints part of the coat light to make it dominate (within the default
+    value_plan.clothes_reach 0.3); at 0.2 the coat keeps its value."""
     from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
     from kbpaint.engine.painted import painted_value_of
     from kbpaint.engine.perception.objects import BACKGROUND, CLOTHES, SKIN
 
     obj = np.full((100, 100), BACKGROUND, np.float32)
     obj[20:60, 35:65], obj[60:, 20:80] = SKIN, CLOTHES
-    value = np.where(obj == BACKGROUND, 0.85, np.where(obj == SKIN, 0.7, 0.3)).astype(np.float32)
+    value = np.where(obj == BACKGROUND, 0.85, np.where(obj == SKIN, 0.7, 0.35)).astype(np.float32)
     percepts = {"value": value, "object": obj, "skin": (obj == SKIN).astype(np.float32),
                 "background": (obj == BACKGROUND).astype(np.float32), "importance": np.zeros_like(value)}
     plan = {"value_plan": {"thresholds": [0.4, 0.6], "key": "middle"}}
