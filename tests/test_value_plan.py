@@ -133,8 +133,8 @@ def test_the_dark_centre_moves_the_painted_darks_and_nothing_else(astronaut):
 def test_the_sitters_own_values_are_kept_before_a_light_ground():
     """The glasses sitter's black suit (photo L* 17) was painted at L* 66 to make a light
     background dominate; kept (value_plan.clothes_reach 0.3), the light cannot cover 70% of
-    the picture, and the dark dominates instead (value_plan.key_fallback): the suit is painted
-    a median of L* 22. The busy-background sitter's skin, which the clumping correction and
+    the picture, and the dark dominates instead (value_plan.key_fallback): its dark clothes
+    (photo L* 14 at the median) are painted at L* 19. The busy-background sitter's skin, which the clumping correction and
     massing into the light wall painted 14.3 L* lighter than the photo, is lightened only
     where the photo shows it near the light (8.3 L*)."""
     from kbpaint.engine.perception.objects import CLOTHES, SKIN
