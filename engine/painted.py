@@ -74,13 +74,13 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     before = shares(values, thresholds)
     dom = max(GROUPS, key=lambda g: before[g] + key_bias * {"dark": -1, "middle": 0, "light": 1}[g])
     bands = {"dark": (0.0, t1), "middle": (t1, t2), "light": (t2, 1.0)}
+    seen = values if regions is None else regions
+    up = seen if lifted is None else np.where(np.isnan(lifted), seen, lifted)  # what a move up is judged on
 
     def movable(group):
         """The values outside ``group``'s band within its reach (a dark shirt is not painted light), and their distance."""
         lo, hi = bands[group]
         dist = np.clip(lo - values, 0, None) + (np.clip(values - hi, 0, None) if group != "light" else 0)
-        seen = values if regions is None else regions
-        up = seen if lifted is None else np.where(np.isnan(lifted), seen, lifted)
         judged = np.clip(lo - up, 0, None) + (np.clip(seen - hi, 0, None) if group != "light" else 0)
         r = dark_reach if group == "dark" and dark_reach is not None else reach
         return (dist > 0) & (judged <= np.asarray(r, np.float32)), dist
@@ -239,9 +239,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     the dominant group is judged on the photo's own lightness (``photo_value``, CIE L*/100,
     where given) rather than on the value as corrected and scaled: massing may bring the skin
     up towards the value photographed, but a dark-skinned sitter is not painted lighter to
-    make a light wall dominate. When the leading
-    end of the scale can then cover less than ``value_plan.key_fallback`` of the picture and
-    the other end more, the other end dominates (:func:`unequal_dominance`).
+    make a light wall dominate. When the leading end of the scale can then cover less than
+    ``value_plan.key_fallback`` of the picture and the other end more, the other end
+    dominates (:func:`unequal_dominance`).
     The values are laid in ``value_plan.steps`` steps a band (the dark ones drawn together
     to ``value_plan.dark_range`` around :func:`dark_centre` of the photo's key); on the features to be drawn
     (the percept ``feature``) they keep ``value_plan.drawn_gradation`` of their gradations
