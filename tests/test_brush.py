@@ -22,7 +22,7 @@ from kbpaint.renderer.model import StrokeList
 from kbpaint.renderer.planner import plan_strokes
 from kbpaint.renderer.raster import render
 
-from conftest import SHARED_PHOTOS
+from conftest import SHARED_PHOTOS, default_painting, shared_analysis
 
 H = W = 160
 
@@ -147,31 +147,37 @@ def test_the_figures_shadows_are_painted_quiet():
     assert dry(shadow, **{"brush.shadow_dry": 0}) == 0 and dry(shadow, **{"brush.shadow_dry": 1}) == lit_dry
 
 
+def _shadow_detail(analysis, seeds=range(3), **brush):
+    """The critique's no-detail-in-shadow figure of the painting, the median of three seeds
+    (one painting's figure moves by a tenth from seed to seed)."""
+    return float(np.median([_checks(analysis, default_painting(analysis, seed, **brush).image, likeness=False)[
+        "no-detail-in-shadow"].painting for seed in seeds]))
+
+
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
-def test_each_of_the_shadows_treatments_quiets_the_painted_shadow():
+@pytest.mark.parametrize("name, treatment, off", [
+    ("studio-official-portrait", "texture.shadow_loss", 0), ("studio-official-portrait", "edges.shadow_melt", 0),
+    ("elderly-overcast-soft", "layers.shadow_cover", 0.5), ("elderly-overcast-soft", "texture.light_gain", 0)])
+def test_each_of_the_shadows_treatments_quiets_the_painted_shadow(name, treatment, off):
     """On the elderly sitter's face (much of it in shadow) and the studio sitter's, the
-    painting's detail in the shadow's planes against their light, the critique's
-    no-detail-in-shadow figure (the median of three seeds: one painting's figure moves by a
-    tenth from seed to seed), rises by a tenth when one of the shadow's treatments (or the
-    texture in the light) is turned off, on the face where that treatment matters (measured:
-    the bristle marks 1.26 times and the melt 1.38 on the studio face; the cover 1.19 and the
-    light's texture 1.44 on the elderly face), and is well under what it is with all of them
-    off (0.42 and 0.37 of it). The dry brush's broken ends are too faint on dark paint to move
+    painting's detail in the shadow's planes against their light (:func:`_shadow_detail`)
+    rises by a tenth when one of the shadow's treatments (or the texture in the light) is
+    turned off, on the face where that treatment matters (measured: the bristle marks 1.26
+    times and the melt 1.38 on the studio face; the cover 1.19 and the light's texture 1.44
+    on the elderly face). The dry brush's broken ends are too faint on dark paint to move
     this figure (0.98 and 1.02 times); test_the_figures_shadows_are_painted_quiet shows them
     on the strokes."""
-    elderly, studio = (kbpaint.analyze(SHARED_PHOTOS / f"{n}.jpg")
-                       for n in ("elderly-overcast-soft", "studio-official-portrait"))
+    a = shared_analysis(name)
+    assert _shadow_detail(a, **{treatment: off}) > 1.1 * _shadow_detail(a)
 
-    def ratio(a, seeds=range(3), **p):
-        return float(np.median([_checks(a, kbpaint.paint(a, set=p, seed=seed).image, likeness=False)[
-            "no-detail-in-shadow"].painting for seed in seeds]))
 
-    quiet = {id(a): ratio(a) for a in (elderly, studio)}
-    for a, name, off in ((studio, "texture.shadow_loss", 0), (studio, "edges.shadow_melt", 0),
-                         (elderly, "layers.shadow_cover", 0.5), (elderly, "texture.light_gain", 0)):
-        assert ratio(a, **{name: off}) > 1.1 * quiet[id(a)], name
-    for a in (elderly, studio):
-        assert quiet[id(a)] < 0.6 * ratio(a, seeds=[0], **LOUD_SHADOW, **{"texture.light_gain": 0})
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+@pytest.mark.parametrize("name", ["elderly-overcast-soft", "studio-official-portrait"])
+def test_the_shadows_treatments_together_quiet_the_painted_shadow(name):
+    """With all of them off, the same figure is more than half as large again (measured:
+    the default's is 0.42 of it on the elderly face and 0.37 on the studio face)."""
+    a = shared_analysis(name)
+    assert _shadow_detail(a) < 0.6 * _shadow_detail(a, seeds=[0], **LOUD_SHADOW, **{"texture.light_gain": 0})
 
 
 def test_the_cool_shift_cools_a_greyed_colour_without_greying_it_through():
@@ -198,7 +204,7 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
     measured C* 3.4 and 4.4 against 2.5 and 3.3, hue 27 and 34 degrees against 19 and 25
     (the photo's 43 and 49)."""
     for name in ("elderly-overcast-soft", "frontal-flat-daylight-busy-background"):
-        a = kbpaint.analyze(SHARED_PHOTOS / f"{name}.jpg")
+        a = shared_analysis(name)
         shade = (a.percepts["skin"] > 0.5) & (a.percepts["tone_shadow"] > 0.5)
 
         def colour(rgb):
@@ -206,8 +212,8 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
             return float(np.hypot(*ab)), float(np.degrees(np.arctan2(ab[1], ab[0])))
 
         photo_hue = colour(a.rgb)[1]
-        (c, h), (c_free, h_free) = (colour(kbpaint.paint(a, set=p).image[..., :3].astype(np.float32) / 255)
-                                    for p in ({}, {"colour.shift_reach": 10}))
+        (c, h), (c_free, h_free) = (colour(p.image[..., :3].astype(np.float32) / 255)
+                                    for p in (default_painting(a), kbpaint.paint(a, set={"colour.shift_reach": 10})))
         assert c > 1.2 * c_free and abs(h - photo_hue) < abs(h_free - photo_hue) - 5, (name, c, h, c_free, h_free)
 
 
@@ -283,7 +289,7 @@ def test_a_small_change_to_the_knowledge_changes_the_painting_only_where_it_appl
     def lightness(p):
         return _lab(p.image[..., :3].astype(np.float32) / 255)[..., 0]
 
-    base = lightness(kbpaint.paint(astronaut))
+    base = lightness(default_painting(astronaut))
     for change in ({"edges.shadow_melt": 0.6}, {"colour.temperature_shift": 9.5}, {"layers.economy": 9}):
         moved = np.abs(lightness(kbpaint.paint(astronaut, set=change)) - base) > 5
         assert 0 < moved.mean() < 0.04, (change, moved.mean())
@@ -342,8 +348,8 @@ def test_looseness_and_finish_show_in_the_painting(astronaut):
 def test_found_edges_are_crisper_than_lost_ones_at_equal_photo_contrast(name):
     """The painting's contrast across the photo's edges (L* range in 5 px) where edge_hardness
     is in its top third against its bottom third, among edges of one photo contrast (15..35 L*)."""
-    a = kbpaint.analyze(SHARED_PHOTOS / f"{name}.jpg")
-    p = kbpaint.paint(a)
+    a = shared_analysis(name)
+    p = default_painting(a)
     k = np.ones((5, 5), np.uint8)
     span = lambda L: cv2.dilate(L, k) - cv2.erode(L, k)  # noqa: E731
     photo, painting = span(_lab(a.rgb)[..., 0]), span(_lab(p.image[..., :3].astype(np.float32) / 255)[..., 0])
@@ -373,7 +379,7 @@ def _obeys(analysis, image):
     rel = lambda k: checks[k].painting / checks[k].photo  # noqa: E731
     assert rel("detail-at-centre") >= 1.5 * MARGIN, checks["detail-at-centre"]
     if "no-detail-in-shadow" in checks:  # at most 0.7 of the photo's ratio
-        others = [_checks(analysis, kbpaint.paint(analysis, seed=seed).image, likeness=False)["no-detail-in-shadow"]
+        others = [_checks(analysis, default_painting(analysis, seed).image, likeness=False)["no-detail-in-shadow"]
                   for seed in (1, 2)]
         shadow = np.median([c.painting / c.photo for c in (checks["no-detail-in-shadow"], *others)])
         assert shadow <= 0.7, (checks["no-detail-in-shadow"], others)
@@ -385,7 +391,7 @@ def _obeys(analysis, image):
 
 
 def test_the_default_painting_of_the_astronaut_obeys_the_knowledge(astronaut):
-    _obeys(astronaut, kbpaint.paint(astronaut).image)
+    _obeys(astronaut, default_painting(astronaut).image)
 
 
 SHARED = ["side-lit-shadowed-cheek", "warm-key-light-dark-background", "elderly-overcast-soft",
@@ -397,8 +403,8 @@ SHARED = ["side-lit-shadowed-cheek", "warm-key-light-dark-background", "elderly-
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 @pytest.mark.parametrize("name", SHARED)
 def test_default_paintings_of_the_shared_photos_obey_the_knowledge(name):
-    a = kbpaint.analyze(SHARED_PHOTOS / f"{name}.jpg")
-    _obeys(a, kbpaint.paint(a).image)
+    a = shared_analysis(name)
+    _obeys(a, default_painting(a).image)
 
 
 def test_critique_command_prints_the_table_and_json(tmp_path, capsys):
@@ -463,10 +469,10 @@ def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
     """On the studio sitter, with the shadows painted as the light is (their strokes crisp,
     LOUD_SHADOW), the layers leave about 0.6% of the lit skin > 15 L* darker than the photo
     (at the brush's scale); the drawing brush restores it. By default it is restored too."""
-    a = kbpaint.analyze(SHARED_PHOTOS / "studio-official-portrait.jpg")
+    a = shared_analysis("studio-official-portrait")
 
     def checks(**values):
-        image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
+        image = (kbpaint.paint(a, set=values) if values else default_painting(a)).image[..., :3].astype(np.float32) / 255
         return {c.checks: c for c in critique(a.rgb, image, a.percepts, a.plan, likeness=False)}
 
     crisp = {**LOUD_SHADOW, "texture.shadow_loss": 1}
@@ -493,7 +499,7 @@ def test_a_rule_that_finds_the_far_edges_shows_in_the_painting(astronaut, tmp_pa
     def contrast(p):
         return span(_lab(p.image[..., :3].astype(np.float32) / 255)[..., 0])[far].mean()
 
-    soft, hard = kbpaint.paint(astronaut), kbpaint.paint(astronaut, extend=[overlay])
+    soft, hard = default_painting(astronaut), kbpaint.paint(astronaut, extend=[overlay])
     assert hard.annotations.values["edge_hardness"][far].mean() > soft.annotations.values["edge_hardness"][far].mean() + 0.15
     assert contrast(hard) > 1.2 * contrast(soft)
 
@@ -565,7 +571,7 @@ def test_flat_filbert_and_round_brushes_leave_their_own_ends():
 
 def test_the_layers_use_flat_then_filbert_then_round_brushes(astronaut):
     kinds = {}
-    for s in kbpaint.paint(astronaut).strokes.strokes:
+    for s in default_painting(astronaut).strokes.strokes:
         kinds.setdefault(s.layer, set()).add(s.brush)
     assert kinds[0] == {"flat"} and kinds[2] == {"filbert"} and "round" in kinds[4]
 
@@ -601,7 +607,7 @@ def test_each_level_paints_inside_the_masses_of_its_own_squint(astronaut):
     from kbpaint.renderer.planner import level_masses
     from kbpaint.renderer.stats import stroke_stats
 
-    p = kbpaint.paint(astronaut)
+    p = default_painting(astronaut)
     levels = level_masses(p.annotations)
     own = stroke_stats(p.strokes, astronaut.percepts, levels)[:len(levels)]
     photo = stroke_stats(p.strokes, astronaut.percepts)

@@ -11,7 +11,7 @@ import kbpaint
 from kbpaint.engine.critique import critique
 from kbpaint.renderer.colours import to_lab as _lab
 
-from conftest import SHARED_PHOTOS
+from conftest import SHARED_PHOTOS, default_painting, shared_analysis
 
 
 @pytest.fixture(scope="module")
@@ -21,7 +21,7 @@ def astronaut():
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_a_high_key_photo_is_painted_in_a_light_key():
-    a = kbpaint.analyze(SHARED_PHOTOS / "high-key-fair-skin.jpg")
+    a = shared_analysis("high-key-fair-skin")
     assert a.plan["value_plan"]["key"] == "high"
 
     def checks(**values):
@@ -44,7 +44,7 @@ def test_a_high_key_paintings_darks_are_light_ones_too():
     photo's."""
     from kbpaint.engine.perception.objects import SKIN
 
-    a = kbpaint.analyze(SHARED_PHOTOS / "high-key-fair-skin.jpg")
+    a = shared_analysis("high-key-fair-skin")
     assert a.plan["value_plan"]["key"] == "high"
     skin = (np.round(a.percepts["object"]) == SKIN) & (a.percepts["feature"] < 0.5)
     sigma = 0.006 * max(a.rgb.shape[:2])
@@ -63,7 +63,7 @@ def test_the_black_hair_is_not_massed_into_a_light_background():
     grey against the wall; by default (0.2) 8.8, and the head keeps its silhouette."""
     from kbpaint.engine.perception.objects import HAIR
 
-    a = kbpaint.analyze(SHARED_PHOTOS / "frontal-flat-daylight-busy-background.jpg")
+    a = shared_analysis("frontal-flat-daylight-busy-background")
     hair, photo = np.round(a.percepts["object"]) == HAIR, _lab(a.rgb)[..., 0]
 
     def off(**values):
@@ -81,7 +81,7 @@ def test_the_skins_halftones_are_not_painted_into_a_dark_ground():
     and jaw lost into the ground; kept (0, the default), 0.1%."""
     from kbpaint.engine.perception.objects import SKIN
 
-    a = kbpaint.analyze(SHARED_PHOTOS / "warm-key-light-dark-background.jpg")
+    a = shared_analysis("warm-key-light-dark-background")
     t1 = a.plan["value_plan"]["thresholds"][0]
     lo, hi = a.plan["value_plan"].get("painted_range", (0.0, 1.0))
     lit = (np.round(a.percepts["object"]) == SKIN) & (a.percepts["value"] > t1 + 0.02)
@@ -139,14 +139,14 @@ def test_the_sitters_own_values_are_kept_before_a_light_ground():
     where the photo shows it near the light (8.3 L*)."""
     from kbpaint.engine.perception.objects import CLOTHES, SKIN
 
-    a = kbpaint.analyze(SHARED_PHOTOS / "frontal-glasses-even-light.jpg")
-    p = kbpaint.paint(a)
+    a = shared_analysis("frontal-glasses-even-light")
+    p = default_painting(a)
     suit = (np.round(a.percepts["object"]) == CLOTHES) & (_lab(a.rgb)[..., 0] < 25)
     assert suit.mean() > 0.05 and p.annotations.meta["value_plan"]["dominant"] == "dark"
     assert np.median(_lab(p.image[..., :3].astype(np.float32) / 255)[..., 0][suit]) < 30
-    a = kbpaint.analyze(SHARED_PHOTOS / "frontal-flat-daylight-busy-background.jpg")
+    a = shared_analysis("frontal-flat-daylight-busy-background")
     skin = np.round(a.percepts["object"]) == SKIN
     lighter = lambda image: float(np.median(_lab(image[..., :3].astype(np.float32) / 255)[..., 0][skin]  # noqa: E731
                                             - _lab(a.rgb)[..., 0][skin]))
-    p = kbpaint.paint(a)
+    p = default_painting(a)
     assert p.annotations.meta["value_plan"]["dominant"] == "light" and lighter(p.image) < 10
