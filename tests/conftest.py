@@ -27,7 +27,7 @@ def shared_analysis(name: str):
     return a
 
 
-_ANNOTATIONS: dict[int, tuple] = {}   # id(analysis) -> (analysis, its default annotations, {seed: painting})
+_ANNOTATIONS: dict[int, tuple] = {}  # id(analysis) -> (analysis, its default annotations, {(seed, brush): painting})
 
 
 def default_painting(analysis, seed: int = 0, **brush: float):
