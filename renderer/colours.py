@@ -1,7 +1,7 @@
 """A stroke's colour: the photo seen at the brush's size, adjusted by the annotations
 (:class:`Targets`), what a receding background merges into (:func:`broad_colours`), a
-palette's pull (:func:`palette_colour`) and the greying that keeps a colour inside sRGB
-(:func:`in_gamut`). Pure functions of arrays and the brush's parameters (:mod:`.brush`),
+palette's pull (:func:`palette_colours`) and the greying that keeps a colour inside sRGB
+(:func:`gamut_colours`). Pure functions of arrays and the brush's parameters (:mod:`.brush`),
 shared by the layers (:mod:`.planner`) and the drawing (:mod:`.drawing`).
 """
 from __future__ import annotations
@@ -22,20 +22,34 @@ def to_lab(rgb):
 
 
 def in_gamut(lab: np.ndarray) -> tuple[float, float, float]:
-    """The sRGB colour of CIELAB ``lab`` with its value and hue kept: a colour outside sRGB
-    (a dark, vivid orange, say) loses chroma until it fits, the way a painter greys a
-    colour to darken it, rather than having its channels clipped, which would change its value."""
-    lab = np.asarray(lab, np.float32).reshape(1, 1, 3)
-    lo, hi = 0.0, 1.0
-    full = cv2.cvtColor(lab, cv2.COLOR_Lab2RGB)
-    if full.min() >= 0 and full.max() <= 1:
-        return tuple(float(c) for c in full.ravel())
-    for _ in range(12):  # bisection on the chroma's share
-        mid = (lo + hi) / 2
-        rgb = cv2.cvtColor(lab * np.array([1, mid, mid], np.float32), cv2.COLOR_Lab2RGB)
-        lo, hi = (mid, hi) if rgb.min() >= -1e-4 and rgb.max() <= 1 + 1e-4 else (lo, mid)
-    rgb = cv2.cvtColor(lab * np.array([1, lo, lo], np.float32), cv2.COLOR_Lab2RGB)
-    return tuple(float(c) for c in np.clip(rgb, 0, 1).ravel())
+    """The sRGB colour of CIELAB ``lab`` with its value and hue kept (:func:`gamut_colours`)."""
+    return tuple(float(c) for c in gamut_colours(np.asarray(lab).reshape(1, 3))[0])
+
+
+def gamut_colours(lab: np.ndarray) -> np.ndarray:
+    """The sRGB colours (n, 3) of CIELAB colours ``lab`` (n, 3) with their value and hue kept:
+    a colour outside sRGB (a dark, vivid orange, say) loses chroma until it fits, the way a
+    painter greys a colour to darken it, rather than having its channels clipped, which
+    would change its value."""
+    lab = np.ascontiguousarray(lab, np.float32).reshape(-1, 1, 3)
+    out = cv2.cvtColor(lab, cv2.COLOR_Lab2RGB).reshape(-1, 3)
+    out_of = (out.min(axis=1) < 0) | (out.max(axis=1) > 1)
+    if out_of.any():
+        far = lab[out_of]
+        lo, hi = np.zeros(len(far)), np.ones(len(far))
+
+        def greyed(share):  # the colours with this share of their chroma
+            scale = np.ones(far.shape, np.float32)
+            scale[..., 1:] = share[:, None, None]
+            return cv2.cvtColor(far * scale, cv2.COLOR_Lab2RGB).reshape(-1, 3)
+
+        for _ in range(12):  # bisection on the chroma's share
+            mid = (lo + hi) / 2
+            rgb = greyed(mid)
+            fits = (rgb.min(axis=1) >= -1e-4) & (rgb.max(axis=1) <= 1 + 1e-4)
+            lo, hi = np.where(fits, mid, lo), np.where(fits, hi, mid)
+        out[out_of] = np.clip(greyed(lo), 0, 1)
+    return out
 
 
 class Targets:
@@ -104,22 +118,24 @@ def broad_colours(rgb: np.ndarray, b: Brush) -> np.ndarray:
     return to_lab(cv2.GaussianBlur(rgb, (0, 0), s))[..., 1:] * b.broad_chroma
 
 
-def palette_colour(lab: np.ndarray, choices: np.ndarray, pull: float, window: float,
-                   reach: float) -> tuple[np.ndarray, int]:
-    """A stroke's colour from a palette, value first: among the palette colours within
-    ``window`` L* of the wanted value (else all), the one nearest in hue and chroma; the
-    stroke keeps its value and moves towards that colour's a*, b* by ``pull`` times
-    exp(-(distance / reach)^2), so that a palette colour far from what the photo shows (a
-    purple for a grey) barely pulls. Returns the colour and its index."""
+def palette_colours(lab: np.ndarray, choices: np.ndarray, pull: float, window: float,
+                    reach: float) -> tuple[np.ndarray, np.ndarray]:
+    """Strokes' colours (n, 3, CIELAB) from a palette (``choices``), value first: for each,
+    among the palette colours within ``window`` L* of its value (else all), the one nearest in
+    hue and chroma; the stroke keeps its value and moves towards that colour's a*, b* by
+    ``pull`` times exp(-(distance / reach)^2), so that a palette colour far from what the
+    photo shows (a purple for a grey) barely pulls. Returns the colours and the indices of
+    the palette colours chosen (-1 for an empty palette)."""
+    out = np.array(lab, np.float32).reshape(-1, 3)
     if len(choices) == 0:
-        return lab, -1
-    near = np.abs(choices[:, 0] - lab[0]) <= window
-    pool = np.flatnonzero(near) if near.any() else np.arange(len(choices))
-    dist = np.linalg.norm(choices[pool, 1:] - lab[1:], axis=1)
-    k = int(pool[np.argmin(dist)])
-    w = pull * float(np.exp(-(dist.min() / reach) ** 2))
-    out = lab.copy()
-    out[1:] = (1 - w) * lab[1:] + w * choices[k, 1:]
+        return out, np.full(len(out), -1)
+    near = np.abs(choices[None, :, 0] - out[:, None, 0]) <= window
+    pool = near | ~near.any(axis=1, keepdims=True)
+    dist = np.where(pool, np.linalg.norm(choices[None, :, 1:] - out[:, None, 1:], axis=2), np.inf)
+    k = np.argmin(dist, axis=1)
+    nearest = dist[np.arange(len(k)), k]
+    w = pull * np.exp(-(nearest / reach) ** 2).astype(np.float64)
+    out[:, 1:] = (1 - w).astype(np.float32)[:, None] * out[:, 1:] + w.astype(np.float32)[:, None] * choices[k, 1:]
     return out, k
 
 

@@ -39,7 +39,7 @@ from kbpaint.engine.annotations import IN_MASK, Annotations
 from kbpaint.engine.masses import gross_masses, squint
 
 from .brush import Brush
-from .colours import Targets, broad_colours, in_gamut, palette_colour, palette_lab, to_lab
+from .colours import Targets, broad_colours, gamut_colours, in_gamut, palette_colours, palette_lab, to_lab
 from .drawing import Drawing, feature_strokes
 from .model import Stroke, StrokeList
 from .raster import Canvas
@@ -90,12 +90,13 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     value = np.asarray(ann["painted_value"], np.float32) * 100
     plan = annotations.meta.get("value_plan", {})
     cuts, steps = plan.get("cuts"), np.asarray(plan.get("steps", []), np.float32) * 100
-    per_band = len(steps) // 3  # the plan's steps, as many in each of the dark, middle and light bands
     pal_lab = palette_lab(annotations.palettes.get("overall"))
     mass_lab = {m: palette_lab(annotations.palettes.get(name)) for m, name in enumerate(MASSES)}
     gross = percepts.get("gross_tone")
     masses = gross if gross is not None else np.zeros(shape, np.float32)
 
+    corner = np.array([w - 1, h - 1])  # the last pixel
+    along = _Spacing()
     strokes: list[Stroke] = []
     sent = 0  # strokes handed to the sink
     # the painting so far, on a transparent canvas: its alpha says how much of the ground is covered
@@ -147,49 +148,48 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         guide = targets.at(r * b.stops_at)
         paths, alive_len, grew = trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b, drawn)
         laid = np.full((int(h // step) + 1, int(w // step) + 1, 3), np.nan, np.float32)  # this layer's colours
+        sx0, sy0 = paths[:, 0, 0].astype(int), paths[:, 0, 1].astype(int)
+        labs = _colours(target[sy0, sx0], bands[sy0, sx0], None if gross is None else gross[sy0, sx0],
+                        steps, mass_lab, pal_lab, b)
+        colours = gamut_colours(labs)
+        index = (np.argmin(np.linalg.norm(pal_lab[None] - labs[:, None], axis=2), axis=1) if len(pal_lab)
+                 else np.full(xs.size, -1))
         for k in range(xs.size):
             if layer and not grew[k] and not bare[k] and detail[int(ys[k]), int(xs[k])] < b.admits(b.layers - 1):
                 continue  # a dab is a drawn accent (a catchlight, a nostril) or nothing: no confetti on the planes
             n = alive_len[k]
             pts = paths[k, :n]
             sx, sy = int(pts[0, 0]), int(pts[0, 1])
-            ex, ey = int(np.clip(pts[-1, 0], 0, w - 1)), int(np.clip(pts[-1, 1], 0, h - 1))
+            ex, ey = int(min(max(float(pts[-1, 0]), 0), w - 1)), int(min(max(float(pts[-1, 1]), 0), h - 1))
             lift = float(lift_off[ey, ex])
             p0 = float(ann["start_pressure"][sy, sx])
             p1 = b.end_pressure - b.lift_depth * lift
-            t = np.linspace(0, 1, n)
+            t = along(n)
             press = (b.start_floor + (1 - b.start_floor) * p0) * (1 - t) + p1 * t
             widths = 2 * r * (b.width_floor + (1 - b.width_floor) * press)
             # the brush fits the value mass it paints: no wider than the band is around each node
-            pi = np.clip(pts.astype(int), 0, [w - 1, h - 1])
+            pi = np.minimum(np.maximum(pts.astype(int), 0), corner)
             room = reach[bands[sy, sx]][pi[:, 1], pi[:, 0]] + b.band_overlap * r
             if to_found is not None:
                 room = np.minimum(room, to_found[pi[:, 1], pi[:, 0]] + b.found_overlap * r)
             widths = np.maximum(np.minimum(widths, 2 * room), 2 * b.radius(b.layers - 1, long)) / long
-            lab = target[sy, sx].copy()
-            if len(steps):  # a value first: the step of its level mass nearest to what this brush sees
-                own = steps[per_band * bands[sy, sx]:per_band * (bands[sy, sx] + 1)]
-                lab[0] = own[np.argmin(np.abs(own - lab[0]))]
-            if gross is not None:
-                lab, _ = palette_colour(lab, mass_lab.get(int(gross[sy, sx]), pal_lab), b.palette_pull,
-                                        b.palette_window, b.palette_reach)
+            lab = labs[k]
             if layer and b.economy and not bare[k]:  # a stroke already laid here in this colour: not laid again
                 here = laid[int(sy // step), int(sx // step)]
                 if not np.isnan(here[0]) and np.linalg.norm(here - lab) < b.economy:
                     continue
                 _lay(laid, pts, widths * long / 2, lab, step)
-            colour = in_gamut(lab)
-            idx = int(np.argmin(np.linalg.norm(pal_lab - lab, axis=1))) if len(pal_lab) else -1
+            colour = tuple(float(c) for c in colours[k])
             opacity = b.background_opacity if background[sy, sx] > IN_MASK else b.opacity
             soft = 1 - float(hardness[pi[:, 1], pi[:, 0]].min())  # its edges melt as much as its softest node asks
             rules = rules_at(drivers, sy, sx)
             # the bristle marks show where detail is asked for; a receding background and the shadows are calm
             in_shadow = float(shadow[sy, sx])
-            marks = float(np.clip(detail[sy, sx] * (1 + b.light_gain * lit[sy, sx]), 0, 1))
+            marks = min(max(float(detail[sy, sx] * (1 + b.light_gain * lit[sy, sx])), 0.0), 1.0)
             texture = ((b.texture_floor + (1 - b.texture_floor) * marks)
                        * (1 - b.texture_loss * float(ann["background_treatment"][sy, sx])) * (1 - b.shadow_loss * in_shadow))
             strokes.append(Stroke(len(strokes), layer, len(strokes), b.shape(layer),
-                                  pts / long, widths, press, colour, idx, opacity, rules,
+                                  pts / long, widths, press, colour, int(index[k]), opacity, rules,
                                   softness=(b.melt * soft + b.background_melt * float(ann["background_treatment"][sy, sx])
                                             + b.cut_in_melt * laying[k] + b.shadow_melt * float(quiet[sy, sx]) * soft),
                                   dryness=b.dry_end * lift * soft * (1 - (1 - b.shadow_dry) * float(quiet[sy, sx])), texture=texture))
@@ -208,6 +208,34 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     if sink:
         sink(strokes[sent:])
     return StrokeList(w, h, b.ground, strokes, {"seed": seed, "layers": b.layers}, paint=b.marks())
+
+
+def _colours(lab, band, mass, steps, mass_lab, pal_lab, b: Brush) -> np.ndarray:
+    """The CIELAB colours of strokes seeing ``lab`` where they start, in their level mass
+    ``band`` and gross mass ``mass`` (None: no masses): the value first, the step of the
+    level mass nearest to what the brush sees, then the hue and chroma pulled towards the
+    gross mass's palette (``mass_lab``; the overall ``pal_lab`` for any other)."""
+    lab = np.array(lab, np.float32)
+    if len(steps):
+        per_band = len(steps) // 3  # the plan's steps, as many in each of the dark, middle and light bands
+        own = steps[:3 * per_band].reshape(3, per_band)[band]
+        lab[:, 0] = own[np.arange(len(own)), np.argmin(np.abs(own - lab[:, :1]), axis=1)]
+    if mass is not None:
+        mass = mass.astype(int)
+        for m in np.unique(mass):
+            at = mass == m
+            lab[at] = palette_colours(lab[at], mass_lab.get(int(m), pal_lab), b.palette_pull,
+                                      b.palette_window, b.palette_reach)[0]
+    return lab
+
+
+class _Spacing(dict):
+    """``n`` evenly spaced fractions from 0 to 1 (``self(n)``), made once for each ``n``."""
+
+    def __call__(self, n: int) -> np.ndarray:
+        if n not in self:
+            self[n] = np.linspace(0, 1, n)
+        return self[n]
 
 
 def _lay(laid: np.ndarray, pts: np.ndarray, half: np.ndarray, lab: np.ndarray, step: float) -> None:

@@ -150,16 +150,28 @@ def test_timelapse_and_xml(tmp_path):
     assert len(root.find("stroke").findall("node")) == len(s.strokes[0].nodes)
 
 
-def test_palette_colour_keeps_the_value_and_pulls_the_hue():
-    from kbpaint.renderer.colours import palette_colour
+def test_palette_colours_keep_the_value_and_pull_the_hue():
+    from kbpaint.renderer.colours import palette_colours
 
-    choices = np.array([[50.0, 40.0, 10.0], [52.0, -20.0, -20.0], [90.0, 0.0, 0.0]])
-    lab = np.array([55.0, 30.0, 20.0])
-    out, k = palette_colour(lab, choices, 0.5, 15, 25)
+    choices = np.array([[50.0, 40.0, 10.0], [52.0, -20.0, -20.0], [90.0, 0.0, 0.0]], np.float32)
+    lab = np.array([[55.0, 30.0, 20.0], [50.0, 0.0, 0.0], [88.0, -20.0, -20.0]])
+    out, k = palette_colours(lab, choices, 0.5, 15, 25)
     w = 0.5 * np.exp(-(np.hypot(10, 10) / 25) ** 2)
-    assert k == 0 and out[0] == 55.0 and np.allclose(out[1:], [30 + 10 * w, 20 - 10 * w])  # value first
-    far, _ = palette_colour(np.array([50.0, 0.0, 0.0]), np.array([[50.0, 60.0, -40.0]]), 0.5, 15, 25)
-    assert np.abs(far[1:]).max() < 0.1  # a grey is barely pulled towards a far-off purple
-    out, k = palette_colour(np.array([88.0, -20.0, -20.0]), choices, 1.0, 15, 25)
-    assert k == 2  # the blue is nearer in hue, but only the light colour is near in value
-    assert palette_colour(lab, np.zeros((0, 3)), 0.5, 15, 25)[1] == -1
+    assert k[0] == 0 and out[0, 0] == 55.0 and np.allclose(out[0, 1:], [30 + 10 * w, 20 - 10 * w])  # value first
+    assert k[2] == 2  # the blue is nearer in hue, but only the light colour is near in value
+    for row in range(3):  # each stroke's colour is its own: the same alone as among others
+        alone, kk = palette_colours(lab[row:row + 1], choices, 0.5, 15, 25)
+        assert kk[0] == k[row] and np.array_equal(alone[0], out[row])
+    far, _ = palette_colours(np.array([[50.0, 0.0, 0.0]]), np.array([[50.0, 60.0, -40.0]], np.float32), 0.5, 15, 25)
+    assert np.abs(far[0, 1:]).max() < 0.1  # a grey is barely pulled towards a far-off purple
+    out, k = palette_colours(lab, np.zeros((0, 3), np.float32), 0.5, 15, 25)
+    assert list(k) == [-1] * 3 and np.array_equal(out, lab.astype(np.float32))
+
+
+def test_gamut_colours_are_each_colours_own():
+    from kbpaint.renderer.colours import gamut_colours, in_gamut
+
+    lab = np.array([[30.0, 45.0, 60.0], [60.0, 10.0, 20.0], [20.0, 70.0, -90.0]], np.float32)
+    rgb = gamut_colours(lab)
+    assert np.array_equal(rgb[1], cv2.cvtColor(lab[1].reshape(1, 1, 3), cv2.COLOR_Lab2RGB).ravel())  # in sRGB: as it is
+    assert all(in_gamut(lab[i]) == tuple(float(c) for c in rgb[i]) for i in range(3))  # one at a time, the same
