@@ -33,7 +33,7 @@ def gamut_colours(lab: np.ndarray) -> np.ndarray:
     would change its value."""
     lab = np.ascontiguousarray(lab, np.float32).reshape(-1, 1, 3)
     out = cv2.cvtColor(lab, cv2.COLOR_Lab2RGB).reshape(-1, 3)
-    out_of = (out.min(axis=1) < 0) | (out.max(axis=1) > 1)
+    out_of = ~_fits(lab)
     if out_of.any():
         far = lab[out_of]
         lo, hi = np.zeros(len(far)), np.ones(len(far))
@@ -41,15 +41,28 @@ def gamut_colours(lab: np.ndarray) -> np.ndarray:
         def greyed(share):  # the colours with this share of their chroma
             scale = np.ones(far.shape, np.float32)
             scale[..., 1:] = share[:, None, None]
-            return cv2.cvtColor(far * scale, cv2.COLOR_Lab2RGB).reshape(-1, 3)
+            return far * scale
 
         for _ in range(12):  # bisection on the chroma's share
             mid = (lo + hi) / 2
-            rgb = greyed(mid)
-            fits = (rgb.min(axis=1) >= -1e-4) & (rgb.max(axis=1) <= 1 + 1e-4)
+            fits = _fits(greyed(mid))
             lo, hi = np.where(fits, mid, lo), np.where(fits, hi, mid)
-        out[out_of] = np.clip(greyed(lo), 0, 1)
+        out[out_of] = cv2.cvtColor(greyed(lo), cv2.COLOR_Lab2RGB).reshape(-1, 3)
     return out
+
+
+_WHITE = cv2.cvtColor(np.ones((1, 1, 3), np.float32), cv2.COLOR_RGB2XYZ).ravel()  # sRGB's white, CIE XYZ
+
+
+def _fits(lab: np.ndarray) -> np.ndarray:
+    """Whether each CIELAB colour of ``lab`` (n, 1, 3) lies inside sRGB. Judged on its linear
+    RGB, unclipped: OpenCV's CIELAB to RGB conversion clips each channel to 0..1."""
+    fy = (lab[..., 0] + 16) / 116
+    f = np.stack([fy + lab[..., 1] / 500, fy, fy - lab[..., 2] / 200], axis=-1)
+    edge = 6 / 29  # CIELAB's cube root gives way to a line below this
+    xyz = np.where(f > edge, f ** 3, 3 * edge ** 2 * (f - 4 / 29)) * _WHITE
+    rgb = cv2.cvtColor(xyz.astype(np.float32), cv2.COLOR_XYZ2RGB).reshape(-1, 3)
+    return (rgb.min(axis=1) >= -1e-4) & (rgb.max(axis=1) <= 1 + 1e-4)
 
 
 class Targets:

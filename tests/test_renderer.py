@@ -168,10 +168,17 @@ def test_palette_colours_keep_the_value_and_pull_the_hue():
     assert list(k) == [-1] * 3 and np.array_equal(out, lab.astype(np.float32))
 
 
-def test_gamut_colours_are_each_colours_own():
-    from kbpaint.renderer.colours import gamut_colours, in_gamut
+def test_gamut_colours_grey_a_colour_outside_srgb_and_keep_its_value():
+    from kbpaint.renderer.colours import gamut_colours, in_gamut, to_lab
 
-    lab = np.array([[30.0, 45.0, 60.0], [60.0, 10.0, 20.0], [20.0, 70.0, -90.0]], np.float32)
+    # a dark vivid orange, a flesh tone, a deep violet, white, black
+    lab = np.array([[30.0, 45.0, 60.0], [60.0, 10.0, 20.0], [20.0, 70.0, -90.0], [100, 0, 0], [0, 0, 0]], np.float32)
     rgb = gamut_colours(lab)
     assert np.array_equal(rgb[1], cv2.cvtColor(lab[1].reshape(1, 1, 3), cv2.COLOR_Lab2RGB).ravel())  # in sRGB: as it is
-    assert all(in_gamut(lab[i]) == tuple(float(c) for c in rgb[i]) for i in range(3))  # one at a time, the same
+    assert rgb.min() >= 0 and rgb.max() <= 1
+    back = to_lab(rgb.reshape(-1, 1, 3)).reshape(-1, 3)
+    assert np.abs(back[:, 0] - lab[:, 0]).max() < 0.5  # the value kept (clipping the channels moves the violet's 2.4)
+    chroma = np.hypot(back[:, 1], back[:, 2])
+    assert chroma[0] < np.hypot(45, 60) - 5 and chroma[2] < np.hypot(70, 90) - 5  # greyed to fit
+    assert chroma[0] > 20 and chroma[2] > 20  # no more than it takes: still an orange, still a violet
+    assert all(in_gamut(lab[i]) == tuple(float(c) for c in rgb[i]) for i in range(len(lab)))  # one at a time, the same
