@@ -86,7 +86,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     # the lit skin, where the paint's texture goes
     lit = (np.clip(percepts.get("tone_light", np.zeros(shape, np.float32)), 0, 1)
            * (np.asarray(percepts.get("skin", np.zeros(shape, np.float32))) > IN_MASK))
-    detail, hardness, lift_off = ann["detail"], ann["edge_hardness"], ann["lift_off"]
+    detail, hardness = ann["detail"], ann["edge_hardness"]
     value = np.asarray(ann["painted_value"], np.float32) * 100
     plan = annotations.meta.get("value_plan", {})
     cuts, steps = plan.get("cuts"), np.asarray(plan.get("steps", []), np.float32) * 100
@@ -95,8 +95,6 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     gross = percepts.get("gross_tone")
     masses = gross if gross is not None else np.zeros(shape, np.float32)
 
-    corner = np.array([w - 1, h - 1])  # the last pixel
-    along = _Spacing()
     strokes: list[Stroke] = []
     sent = 0  # strokes handed to the sink
     # the painting so far, on a transparent canvas: its alpha says how much of the ground is covered
@@ -154,45 +152,30 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         colours = gamut_colours(labs)
         index = (np.argmin(np.linalg.norm(pal_lab[None] - labs[:, None], axis=2), axis=1) if len(pal_lab)
                  else np.full(xs.size, -1))
+        press, widths, lift, soft = _bodies(paths, alive_len, sx0, sy0, r, long, ann, bands, reach, to_found, b)
+        bt, q = ann["background_treatment"][sy0, sx0].astype(np.float64), quiet[sy0, sx0].astype(np.float64)
+        opacity = np.where(background[sy0, sx0] > IN_MASK, b.background_opacity, b.opacity)
+        # the bristle marks show where detail is asked for; a receding background and the shadows are calm
+        marks = np.minimum(np.maximum((detail[sy0, sx0] * (1 + b.light_gain * lit[sy0, sx0])).astype(np.float64), 0.0), 1.0)
+        texture = ((b.texture_floor + (1 - b.texture_floor) * marks)
+                   * (1 - b.texture_loss * bt) * (1 - b.shadow_loss * shadow[sy0, sx0].astype(np.float64)))
+        softness = b.melt * soft + b.background_melt * bt + b.cut_in_melt * laying + b.shadow_melt * q * soft
+        dryness = b.dry_end * lift * soft * (1 - (1 - b.shadow_dry) * q)
         for k in range(xs.size):
             if layer and not grew[k] and not bare[k] and detail[int(ys[k]), int(xs[k])] < b.admits(b.layers - 1):
                 continue  # a dab is a drawn accent (a catchlight, a nostril) or nothing: no confetti on the planes
             n = alive_len[k]
             pts = paths[k, :n]
-            sx, sy = int(pts[0, 0]), int(pts[0, 1])
-            ex, ey = int(min(max(float(pts[-1, 0]), 0), w - 1)), int(min(max(float(pts[-1, 1]), 0), h - 1))
-            lift = float(lift_off[ey, ex])
-            p0 = float(ann["start_pressure"][sy, sx])
-            p1 = b.end_pressure - b.lift_depth * lift
-            t = along(n)
-            press = (b.start_floor + (1 - b.start_floor) * p0) * (1 - t) + p1 * t
-            widths = 2 * r * (b.width_floor + (1 - b.width_floor) * press)
-            # the brush fits the value mass it paints: no wider than the band is around each node
-            pi = np.minimum(np.maximum(pts.astype(int), 0), corner)
-            room = reach[bands[sy, sx]][pi[:, 1], pi[:, 0]] + b.band_overlap * r
-            if to_found is not None:
-                room = np.minimum(room, to_found[pi[:, 1], pi[:, 0]] + b.found_overlap * r)
-            widths = np.maximum(np.minimum(widths, 2 * room), 2 * b.radius(b.layers - 1, long)) / long
-            lab = labs[k]
+            sx, sy = sx0[k], sy0[k]
             if layer and b.economy and not bare[k]:  # a stroke already laid here in this colour: not laid again
                 here = laid[int(sy // step), int(sx // step)]
-                if not np.isnan(here[0]) and np.linalg.norm(here - lab) < b.economy:
+                if not np.isnan(here[0]) and np.linalg.norm(here - labs[k]) < b.economy:
                     continue
-                _lay(laid, pts, widths * long / 2, lab, step)
-            colour = tuple(float(c) for c in colours[k])
-            opacity = b.background_opacity if background[sy, sx] > IN_MASK else b.opacity
-            soft = 1 - float(hardness[pi[:, 1], pi[:, 0]].min())  # its edges melt as much as its softest node asks
-            rules = rules_at(drivers, sy, sx)
-            # the bristle marks show where detail is asked for; a receding background and the shadows are calm
-            in_shadow = float(shadow[sy, sx])
-            marks = min(max(float(detail[sy, sx] * (1 + b.light_gain * lit[sy, sx])), 0.0), 1.0)
-            texture = ((b.texture_floor + (1 - b.texture_floor) * marks)
-                       * (1 - b.texture_loss * float(ann["background_treatment"][sy, sx])) * (1 - b.shadow_loss * in_shadow))
-            strokes.append(Stroke(len(strokes), layer, len(strokes), b.shape(layer),
-                                  pts / long, widths, press, colour, int(index[k]), opacity, rules,
-                                  softness=(b.melt * soft + b.background_melt * float(ann["background_treatment"][sy, sx])
-                                            + b.cut_in_melt * laying[k] + b.shadow_melt * float(quiet[sy, sx]) * soft),
-                                  dryness=b.dry_end * lift * soft * (1 - (1 - b.shadow_dry) * float(quiet[sy, sx])), texture=texture))
+                _lay(laid, pts, widths[k, :n] * long / 2, labs[k], step)
+            strokes.append(Stroke(len(strokes), layer, len(strokes), b.shape(layer), pts / long, widths[k, :n],
+                                  press[k, :n], tuple(float(c) for c in colours[k]), int(index[k]), float(opacity[k]),
+                                  rules_at(drivers, sy, sx), softness=float(softness[k]), dryness=float(dryness[k]),
+                                  texture=float(texture[k])))
         if progress:
             progress(layer, b.layers, xs.size)
         if sink:
@@ -229,23 +212,45 @@ def _colours(lab, band, mass, steps, mass_lab, pal_lab, b: Brush) -> np.ndarray:
     return lab
 
 
-class _Spacing(dict):
-    """``n`` evenly spaced fractions from 0 to 1 (``self(n)``), made once for each ``n``."""
-
-    def __call__(self, n: int) -> np.ndarray:
-        if n not in self:
-            self[n] = np.linspace(0, 1, n)
-        return self[n]
+def _bodies(paths, counts, sx, sy, r, long, ann, bands, reach, to_found, b: Brush):
+    """A layer's strokes through ``paths`` (``counts`` nodes each, starting at pixel ``sx``,
+    ``sy``; brush radius ``r`` pixels, ``long`` the long side): the pressure and the width
+    (fraction of the long side) at each node, padded past its count; how much it lifts off
+    where it ends, and how soft its softest node is (1 - ``edge_hardness``).
+    It starts with ``start_pressure`` and ends as ``lift_off`` says. The brush fits the
+    value mass it paints: no wider than the mass reaches around each node (``reach``, the
+    distance to another level mass, one map per mass) nor than its distance to a found edge
+    (``to_found``, None for none), each allowed its overlap, never thinner than the finest brush."""
+    h, w = bands.shape
+    n, most = paths.shape[:2]
+    last = paths[np.arange(n), counts - 1].astype(np.float64)
+    ex, ey = np.minimum(np.maximum(last[:, 0], 0), w - 1).astype(int), np.minimum(np.maximum(last[:, 1], 0), h - 1).astype(int)
+    lift = ann["lift_off"][ey, ex].astype(np.float64)
+    start = b.start_floor + (1 - b.start_floor) * ann["start_pressure"][sy, sx].astype(np.float64)
+    t = np.zeros((n, most))
+    for c in np.unique(counts):
+        t[counts == c, :c] = np.linspace(0, 1, c)
+    press = start[:, None] * (1 - t) + (b.end_pressure - b.lift_depth * lift)[:, None] * t
+    widths = 2 * r * (b.width_floor + (1 - b.width_floor) * press)
+    pi = np.minimum(np.maximum(paths.astype(int), 0), [w - 1, h - 1])
+    px, py = pi[..., 0], pi[..., 1]
+    room = np.stack(reach)[bands[sy, sx][:, None], py, px] + b.band_overlap * r
+    if to_found is not None:
+        room = np.minimum(room, to_found[py, px] + b.found_overlap * r)
+    widths = np.maximum(np.minimum(widths, 2 * room), 2 * b.radius(b.layers - 1, long)) / long
+    hard = np.where(np.arange(most) < counts[:, None], ann["edge_hardness"][py, px], np.inf)
+    return press, widths, lift, 1 - hard.min(axis=1).astype(np.float64)
 
 
 def _lay(laid: np.ndarray, pts: np.ndarray, half: np.ndarray, lab: np.ndarray, step: float) -> None:
     """Mark on ``laid`` (a grid of cells ``step`` pixels wide) the cells a stroke through ``pts``,
     ``half`` its half-widths, covers, with its colour ``lab``."""
     h, w = laid.shape[0] * step, laid.shape[1] * step
-    for (x, y), r in zip(pts, half):
-        x0, x1 = int(max(0.0, x - r) // step), int(min(w - 1, x + r) // step)
-        y0, y1 = int(max(0.0, y - r) // step), int(min(h - 1, y + r) // step)
-        laid[y0:y1 + 1, x0:x1 + 1] = lab
+    x, y = pts[:, 0].astype(np.float64), pts[:, 1].astype(np.float64)
+    x0, x1 = (np.maximum(0.0, x - half) // step).astype(int), (np.minimum(w - 1, x + half) // step).astype(int)
+    y0, y1 = (np.maximum(0.0, y - half) // step).astype(int), (np.minimum(h - 1, y + half) // step).astype(int)
+    for i in range(len(pts)):
+        laid[y0[i]:y1[i] + 1, x0[i]:x1[i] + 1] = lab
 
 
 def _looked(view: Canvas, ground) -> tuple[np.ndarray, np.ndarray]:
