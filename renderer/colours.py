@@ -21,17 +21,14 @@ def to_lab(rgb):
     return cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
 
 
-def in_gamut(lab: np.ndarray) -> tuple[float, float, float]:
-    """The sRGB colour of CIELAB ``lab`` with its value and hue kept (:func:`gamut_colours`)."""
-    return tuple(float(c) for c in gamut_colours(np.asarray(lab).reshape(1, 3))[0])
-
-
 def gamut_colours(lab: np.ndarray) -> np.ndarray:
     """The sRGB colours (n, 3) of CIELAB colours ``lab`` (n, 3) with their value and hue kept:
     a colour outside sRGB (a dark, vivid orange, say) loses chroma until it fits, the way a
     painter greys a colour to darken it, rather than having its channels clipped, which
     would change its value."""
     lab = np.ascontiguousarray(lab, np.float32).reshape(-1, 1, 3)
+    if len(lab) == 0:
+        return np.zeros((0, 3), np.float32)
     out = cv2.cvtColor(lab, cv2.COLOR_Lab2RGB).reshape(-1, 3)
     out_of = ~_fits(lab)
     if out_of.any():

@@ -30,7 +30,7 @@ from kbpaint.engine.annotations import IN_MASK
 
 from .brush import Brush
 from .model import Stroke
-from .colours import Targets, in_gamut
+from .colours import Targets, gamut_colours
 from .tracing import draws, rules_at, trace
 
 #: Field -> knowledge parameter.
@@ -103,14 +103,15 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
     drawn = replace(b, segments=d.segments)
     paths, counts, _ = trace(xs, ys, r, lab, lab, percepts["orientation"], percepts["edge_strength"],
                              ann["edge_hardness"], np.zeros((h, w), np.uint8), along, drawn, chance)
+    sx, sy = paths[:, 0, 0].astype(int), paths[:, 0, 1].astype(int)
+    colours = gamut_colours(lab[sy, sx])
     out = []
     for k in range(xs.size):
         pts = paths[k, :counts[k]]
-        sx, sy = int(pts[0, 0]), int(pts[0, 1])
         t = np.linspace(0, 1, len(pts))
-        press = (b.start_floor + (1 - b.start_floor) * float(ann["start_pressure"][sy, sx])) * (1 - t) + b.end_pressure * t
+        press = (b.start_floor + (1 - b.start_floor) * float(ann["start_pressure"][sy[k], sx[k]])) * (1 - t) + b.end_pressure * t
         widths = 2 * r * (b.width_floor + (1 - b.width_floor) * press) / long
         out.append(Stroke(first_id + len(out), b.layers, first_id + len(out), "round", pts / long, widths, press,
-                          in_gamut(lab[sy, sx]), -1, d.opacity, rules_at(drivers, sy, sx)))
+                          tuple(float(c) for c in colours[k]), -1, d.opacity, rules_at(drivers, sy[k], sx[k])))
     return out
 

@@ -39,7 +39,7 @@ from kbpaint.engine.annotations import IN_MASK, Annotations
 from kbpaint.engine.masses import gross_masses, squint
 
 from .brush import Brush
-from .colours import Targets, broad_colours, gamut_colours, in_gamut, palette_colours, palette_lab, to_lab
+from .colours import Targets, broad_colours, gamut_colours, palette_colours, palette_lab, to_lab
 from .drawing import Drawing, feature_strokes
 from .model import Stroke, StrokeList
 from .raster import Canvas
@@ -292,16 +292,16 @@ def _highlights(ann, b: Brush, long, first_id, drivers, rng, targets: Targets) -
         top = np.argsort(-hl[ys, xs], kind="stable")[:b.highlight_count]
         ys, xs = ys[top], xs[top]
     target = targets.at(b.highlight_sees, borrowing=False)
+    lab = target[ys, xs]
+    lab[:, 0] = np.minimum(100.0, lab[:, 0] + b.highlight_lift)
+    colours = gamut_colours(lab)
     out = []
-    for y, x in zip(ys, xs):
-        lab = target[y, x].copy()
-        lab[0] = min(100.0, lab[0] + b.highlight_lift)
-        colour = in_gamut(lab)
+    for y, x, colour in zip(ys, xs, colours):
         a = rng.uniform(0, np.pi)
         d = np.array([np.cos(a), np.sin(a)]) * r / 2
         nodes = np.array([[x - d[0], y - d[1]], [x + d[0], y + d[1]]], np.float32) / long
         out.append(Stroke(first_id + len(out), b.layers, first_id + len(out), "highlight", nodes,
                           np.array([r, r * b.highlight_taper]) / long,
                           np.array([b.highlight_pressure, b.highlight_end_pressure]),
-                          colour, -1, b.opacity, rules_at(drivers, y, x)))
+                          tuple(float(c) for c in colour), -1, b.opacity, rules_at(drivers, y, x)))
     return out

@@ -169,7 +169,7 @@ def test_palette_colours_keep_the_value_and_pull_the_hue():
 
 
 def test_gamut_colours_grey_a_colour_outside_srgb_and_keep_its_value():
-    from kbpaint.renderer.colours import gamut_colours, in_gamut, to_lab
+    from kbpaint.renderer.colours import gamut_colours, to_lab
 
     # a dark vivid orange, a flesh tone, a deep violet, white, black
     lab = np.array([[30.0, 45.0, 60.0], [60.0, 10.0, 20.0], [20.0, 70.0, -90.0], [100, 0, 0], [0, 0, 0]], np.float32)
@@ -181,4 +181,5 @@ def test_gamut_colours_grey_a_colour_outside_srgb_and_keep_its_value():
     chroma = np.hypot(back[:, 1], back[:, 2])
     assert chroma[0] < np.hypot(45, 60) - 5 and chroma[2] < np.hypot(70, 90) - 5  # greyed to fit
     assert chroma[0] > 20 and chroma[2] > 20  # no more than it takes: still an orange, still a violet
-    assert all(in_gamut(lab[i]) == tuple(float(c) for c in rgb[i]) for i in range(len(lab)))  # one at a time, the same
+    assert all(np.array_equal(gamut_colours(lab[i:i + 1])[0], rgb[i]) for i in range(len(lab)))  # one at a time, the same
+    assert gamut_colours(lab[:0]).shape == (0, 3)
