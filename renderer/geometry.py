@@ -43,13 +43,17 @@ def directions(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def smooth(pts: np.ndarray) -> list[tuple]:
     """Through ``pts`` (after the first): quadratic segments through the midpoints, the nodes as controls."""
-    if len(pts) == 2:
-        return [("L", pts[1])]
-    out = []
-    for i in range(1, len(pts) - 1):
-        mid = (pts[i] + pts[i + 1]) / 2
-        out.append(("Q", pts[i], mid if i < len(pts) - 2 else pts[i + 1]))
-    return out
+    return smooth_all(pts[None])[0]
+
+
+def smooth_all(lines: np.ndarray) -> list[list[tuple]]:
+    """:func:`smooth` of each of ``lines`` (m, n, 2), polylines of as many points."""
+    if lines.shape[1] == 2:
+        return [[("L", line[1])] for line in lines.tolist()]
+    ends = (lines[:, 1:-1] + lines[:, 2:]) / 2
+    ends[:, -1] = lines[:, -1]
+    return [[("Q", control, end) for control, end in zip(controls, line_ends)]
+            for controls, line_ends in zip(lines[:, 1:-1].tolist(), ends.tolist())]
 
 
 def outline(pts: np.ndarray, widths: np.ndarray, tangents=None, brush: str = "round", end: float = 1.0) -> list[tuple]:
@@ -94,7 +98,8 @@ def marks(s, scale: float, paint: dict, *, texture: bool = True) -> Marks:
     widths = np.maximum(s.widths * scale, MIN_PX)
     tangents = directions(pts)
     nrm = tangents[1]
-    sigma = s.softness * float(widths.mean()) / 2
+    across = float(widths.mean())
+    sigma = s.softness * across / 2
     fade = None
     if s.dryness > 0 and float(np.linalg.norm(pts[-1] - pts[0])) > 1:
         fade = (tuple(pts[0]), tuple(pts[-1]), s.opacity * (1 - s.dryness), paint["dry_from"])
@@ -104,13 +109,13 @@ def marks(s, scale: float, paint: dict, *, texture: bool = True) -> Marks:
         spread, tint = paint["bristle_spread"], paint["bristle_shade"]
         # the same streaks for the same stroke, at any size, whatever strokes were left out before it
         rng = random.Random(f"{s.layer} {s.nodes[0, 0]:.5f} {s.nodes[0, 1]:.5f}")
-        for _ in range(count):
-            off = rng.uniform(-spread, spread)
-            shade = rng.uniform(-tint, tint)
-            thickness = rng.uniform(paint["bristle_thinnest"], 1.0) * paint["bristle_width"]
-            line = pts + nrm * (off * widths[:, None])
+        draws = [(rng.uniform(-spread, spread), rng.uniform(-tint, tint), rng.uniform(paint["bristle_thinnest"], 1.0))
+                 for _ in range(count)]  # each bristle's offset across the stroke, shade and thickness
+        lines = pts + nrm * (np.array([off for off, _, _ in draws])[:, None, None] * widths[:, None])
+        alpha = paint["bristle_opacity"] * s.texture * s.opacity
+        for (_, shade, thickness), line, path in zip(draws, lines, smooth_all(lines)):
             colour = tuple(min(1.0, max(0.0, float(c) * (1 + shade))) for c in s.colour)
-            streaks.append(([("M", line[0])] + smooth(line), float(max(MIN_PX, widths.mean() * thickness)), colour,
-                            paint["bristle_opacity"] * s.texture * s.opacity))
+            streaks.append(([("M", line[0].tolist())] + path, max(MIN_PX, across * (thickness * paint["bristle_width"])),
+                            colour, alpha))
     end = paint.get(f"{s.brush}_end", 1.0)  # how far a flat or filbert brush's end reaches
     return Marks(outline(pts, widths, tangents, s.brush, end), s.colour, s.opacity, sigma if sigma >= MIN_BLUR_PX else 0.0, fade, streaks)

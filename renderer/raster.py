@@ -26,8 +26,9 @@ CONIC = 0.7071067811865476  # the weight of a conic that is a quarter circle
 
 
 def _colour(rgb, alpha: float) -> skia.Color4f:
-    r, g, b = (min(1.0, max(0.0, float(c))) for c in rgb)
-    return skia.Color4f(r, g, b, float(alpha))
+    r, g, b = rgb
+    return skia.Color4f(min(1.0, max(0.0, float(r))), min(1.0, max(0.0, float(g))), min(1.0, max(0.0, float(b))),
+                        float(alpha))
 
 
 def _path(commands) -> skia.Path:
@@ -151,9 +152,11 @@ def _draw(c: skia.Canvas, m, paths=None) -> None:
     else:
         body.setColor4f(_colour(m.colour, m.opacity))
     c.drawPath(body_path, body)
+    if not m.streaks:
+        return
+    streak = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style, StrokeCap=skia.Paint.kRound_Cap)
     for path, (_, width, colour, alpha) in zip(streak_paths, m.streaks):
-        streak = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style, StrokeCap=skia.Paint.kRound_Cap,
-                            StrokeWidth=width)
+        streak.setStrokeWidth(width)
         streak.setColor4f(_colour(colour, alpha))
         c.drawPath(path, streak)
 
