@@ -100,11 +100,12 @@ class Targets:
         s = max(0.5, sigma)
         lab = to_lab(cv2.GaussianBlur(self.rgb, (0, 0), s))
         lab[..., 0] = cv2.GaussianBlur(self.value, (0, 0), s) * 100
-        ab = lab[..., 1:] * self.chroma
-        ab += self.shift
-        if borrowing and self.borrow is not None:
-            ab = self.borrow[0] * ab + self.borrow[1]
-        lab[..., 1:] = self.merge[0] * ab + self.merge[1]
+        for c in (1, 2):  # a* and b* one at a time: numpy runs a long row much faster than pairs
+            ab = lab[..., c] * self.chroma[..., 0]
+            ab += self.shift[..., c - 1]
+            if borrowing and self.borrow is not None:
+                ab = self.borrow[0][..., 0] * ab + self.borrow[1][..., c - 1]
+            lab[..., c] = self.merge[0][..., 0] * ab + self.merge[1][..., c - 1]
         return lab
 
 
