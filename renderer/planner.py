@@ -104,7 +104,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         target = targets.at(r * b.sees)
         # the masses seen at this level's squint: strokes stay in them and fit them
         bands = level_masses_at(ann["painted_value"], cuts, r, long, b) if cuts else np.zeros(shape, np.uint8)
-        reach = [np.minimum(cv2.distanceTransform((bands == k).astype(np.uint8), cv2.DIST_L2, 3), long) for k in range(3)]
+        reach = np.stack([np.minimum(cv2.distanceTransform((bands == k).astype(np.uint8), cv2.DIST_L2, 3), long)
+                          for k in range(3)])
         # and no wider than its distance to a found edge: it is laid against the edge, not across it
         found = (hardness > b.found_hardness) & (edge > b.found_strength)
         to_found = cv2.distanceTransform((~found).astype(np.uint8), cv2.DIST_L2, 3) if found.any() else None
@@ -219,7 +220,7 @@ def _bodies(paths, counts, sx, sy, r, long, ann, bands, reach, to_found, b: Brus
     where it ends, and how soft its softest node is (1 - ``edge_hardness``).
     It starts with ``start_pressure`` and ends as ``lift_off`` says. The brush fits the
     value mass it paints: no wider than the mass reaches around each node (``reach``, the
-    distance to another level mass, one map per mass) nor than its distance to a found edge
+    distance to another level mass, (3, h, w): one map per mass) nor than its distance to a found edge
     (``to_found``, None for none), each allowed its overlap, never thinner than the finest brush."""
     h, w = bands.shape
     n, most = paths.shape[:2]
@@ -234,7 +235,7 @@ def _bodies(paths, counts, sx, sy, r, long, ann, bands, reach, to_found, b: Brus
     widths = 2 * r * (b.width_floor + (1 - b.width_floor) * press)
     pi = np.minimum(np.maximum(paths.astype(int), 0), [w - 1, h - 1])
     px, py = pi[..., 0], pi[..., 1]
-    room = np.stack(reach)[bands[sy, sx][:, None], py, px] + b.band_overlap * r
+    room = reach[bands[sy, sx][:, None], py, px] + b.band_overlap * r
     if to_found is not None:
         room = np.minimum(room, to_found[py, px] + b.found_overlap * r)
     widths = np.maximum(np.minimum(widths, 2 * room), 2 * b.radius(b.layers - 1, long)) / long
