@@ -12,6 +12,7 @@ import cv2
 import numpy as np
 
 from kbpaint.engine.colour import WARM_AXIS
+from kbpaint.engine.perception.filters import blur
 
 from .brush import Brush
 
@@ -96,10 +97,11 @@ class Targets:
 
     def at(self, sigma: float, *, borrowing: bool = True) -> np.ndarray:
         """CIELAB of the colours to paint with a brush that sees the photo blurred by ``sigma``
-        pixels; ``borrowing`` False leaves out the colour borrowed from below (drawn features, highlights)."""
+        pixels (a wide blur taken on a reduced copy, so that its cost stays linear in pixels:
+        :func:`~kbpaint.engine.perception.filters.blur`); ``borrowing`` False leaves out the colour borrowed from below (drawn features, highlights)."""
         s = max(0.5, sigma)
-        lab = to_lab(cv2.GaussianBlur(self.rgb, (0, 0), s))
-        lab[..., 0] = cv2.GaussianBlur(self.value, (0, 0), s) * 100
+        lab = to_lab(blur(self.rgb, s))
+        lab[..., 0] = blur(self.value, s) * 100
         for c in (1, 2):  # a* and b* one at a time: numpy runs a long row much faster than pairs
             ab = lab[..., c] * self.chroma[..., 0]
             ab += self.shift[..., c - 1]
@@ -126,7 +128,7 @@ def broad_colours(rgb: np.ndarray, b: Brush) -> np.ndarray:
     the largest brush, the chroma reduced to ``background.broad_chroma``: what a receding background merges into. Its
     value stays the plan's: the background greys and simplifies, the one dominant value holds."""
     s = max(0.5, b.radius(0, max(rgb.shape[:2])) * b.merge_sees)
-    return to_lab(cv2.GaussianBlur(rgb, (0, 0), s))[..., 1:] * b.broad_chroma
+    return to_lab(blur(rgb, s))[..., 1:] * b.broad_chroma
 
 
 def palette_colours(lab: np.ndarray, choices: np.ndarray, pull: float, window: float,
