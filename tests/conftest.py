@@ -1,5 +1,11 @@
 from __future__ import annotations
 
+import fcntl
+import hashlib
+import os
+import pickle
+import shutil
+import tempfile
 from functools import lru_cache
 from pathlib import Path
 
@@ -8,6 +14,41 @@ import pytest
 
 FIXTURES = Path(__file__).parent / "fixtures"
 SHARED_PHOTOS = Path(__file__).resolve().parents[1].parent / "shared" / "photos"
+#: The environment variable naming a folder that the test processes of one run share
+#: (pytest-xdist's workers inherit it from the process that starts them), so that a
+#: shared photo's analysis and default paintings are made once per run, not once per process.
+SHARE = "KBPAINT_TEST_SHARE"
+
+
+def pytest_configure(config):
+    if not os.environ.get(SHARE):
+        config.kbpaint_share = tempfile.mkdtemp(prefix="kbpaint-tests-")
+        os.environ[SHARE] = config.kbpaint_share
+
+
+def pytest_unconfigure(config):
+    share = getattr(config, "kbpaint_share", None)
+    if share:
+        shutil.rmtree(share, ignore_errors=True)
+        os.environ.pop(SHARE, None)
+
+
+def _made_once(key: str, make):
+    """``make()``, or what a test process of this run already made under ``key`` (the
+    first to ask makes it, the others wait for it)."""
+    share = os.environ.get(SHARE)
+    if not share or not Path(share).is_dir():
+        return make()
+    path = Path(share) / key
+    with open(path.with_name(key + ".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if path.exists():
+            return pickle.loads(path.read_bytes())
+        value = make()
+        part = path.with_name(key + ".part")
+        part.write_bytes(pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL))
+        os.replace(part, path)
+        return value
 
 
 def _frozen(arrays) -> None:
@@ -16,14 +57,19 @@ def _frozen(arrays) -> None:
             a.flags.writeable = False
 
 
+_SHARED_NAMES: dict[int, str] = {}  # id(shared_analysis(name)) -> name
+
+
 @lru_cache(maxsize=None)
 def shared_analysis(name: str):
     """The analysis of ``../shared/photos/NAME.jpg`` with the embedded defaults, made once per
-    test process; its arrays are read-only, so a test (or the code) that writes into them fails."""
+    run (:func:`_made_once`); its arrays are read-only, so a test (or the code) that writes
+    into them fails."""
     import kbpaint
 
-    a = kbpaint.analyze(SHARED_PHOTOS / f"{name}.jpg")
+    a = _made_once(f"analysis-{name}", lambda: kbpaint.analyze(SHARED_PHOTOS / f"{name}.jpg"))
     _frozen([a.rgb, *a.percepts.values()])
+    _SHARED_NAMES[id(a)] = name
     return a
 
 
@@ -32,15 +78,18 @@ _ANNOTATIONS: dict[int, tuple] = {}  # id(analysis) -> (analysis, its default an
 
 def default_painting(analysis, seed: int = 0, **brush: float):
     """``kbpaint.paint(analysis, seed=seed, set=brush)``, made once per test process for an
-    analysis nothing changes (such as :func:`shared_analysis`'s). The rules run once per
-    analysis with the embedded defaults: ``brush`` may only name the renderer's own
-    parameters (``renderer.brush.PARAMETERS``), which the rules do not read."""
+    analysis nothing changes, and once per run for :func:`shared_analysis`'s. The rules run
+    once per analysis and process with the embedded defaults: ``brush`` may only name the renderer's own
+    parameters (``renderer.brush.PARAMETERS``, ``renderer.drawing.PARAMETERS``), which the
+    rules do not read."""
     from dataclasses import replace
 
     import kbpaint
     from kbpaint.renderer.brush import PARAMETERS
+    from kbpaint.renderer.drawing import PARAMETERS as DRAWING
 
-    assert set(brush) <= set(PARAMETERS.values()), f"not the renderer's own: {set(brush) - set(PARAMETERS.values())}"
+    own = {*PARAMETERS.values(), *DRAWING.values()}
+    assert set(brush) <= own, f"not the renderer's own: {set(brush) - own}"
     if id(analysis) not in _ANNOTATIONS:
         ann = kbpaint.annotate(analysis)
         _frozen(ann.values.values())
@@ -48,7 +97,14 @@ def default_painting(analysis, seed: int = 0, **brush: float):
     _, ann, paintings = _ANNOTATIONS[id(analysis)]
     key = (seed, tuple(sorted(brush.items())))
     if key not in paintings:
-        paintings[key] = kbpaint.render(replace(ann, parameters={**ann.parameters, **brush}), seed=seed)
+        def make():
+            p = kbpaint.render(replace(ann, parameters={**ann.parameters, **brush}), seed=seed)
+            return p.image, p.strokes
+
+        name = _SHARED_NAMES.get(id(analysis))
+        digest = hashlib.sha256(repr(key).encode()).hexdigest()[:16]
+        image, strokes = make() if name is None else _made_once(f"painting-{name}-{digest}", make)
+        paintings[key] = kbpaint.Painting(image, strokes, replace(ann, parameters={**ann.parameters, **brush}))
     return paintings[key]
 
 

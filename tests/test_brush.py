@@ -213,7 +213,7 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
 
         photo_hue = colour(a.rgb)[1]
         (c, h), (c_free, h_free) = (colour(p.image[..., :3].astype(np.float32) / 255)
-                                    for p in (default_painting(a), kbpaint.paint(a, set={"colour.shift_reach": 10})))
+                                    for p in (default_painting(a), default_painting(a, **{"colour.shift_reach": 10})))
         assert c > 1.2 * c_free and abs(h - photo_hue) < abs(h_free - photo_hue) - 5, (name, c, h, c_free, h_free)
 
 
@@ -296,13 +296,13 @@ def test_a_small_change_to_the_knowledge_changes_the_painting_only_where_it_appl
 
 
 def test_impasto_and_canvas_show_as_relief_and_can_be_turned_off(astronaut):
-    flat = kbpaint.paint(astronaut, set={"texture.impasto": 0, "texture.canvas": 0}).image[..., :3] / 255
-    relief = kbpaint.paint(astronaut, set={"texture.impasto": 1, "texture.canvas": 0}).image[..., :3] / 255
+    flat = default_painting(astronaut, **{"texture.impasto": 0, "texture.canvas": 0}).image[..., :3] / 255
+    relief = default_painting(astronaut, **{"texture.impasto": 1, "texture.canvas": 0}).image[..., :3] / 255
     assert np.abs(relief - flat).mean() > 0.002
     assert detail(_lab(relief.astype(np.float32))[..., 0]).mean() > 1.05 * detail(_lab(flat.astype(np.float32))[..., 0]).mean()
     sparse = {"layers.count": 1, "layers.spacing": 2, "texture.impasto": 0}  # bare ground between the strokes
-    bare = kbpaint.paint(astronaut, set={**sparse, "texture.canvas": 0}).image[..., :3] / 255
-    woven = kbpaint.paint(astronaut, set={**sparse, "texture.canvas": 1}).image[..., :3] / 255
+    bare = default_painting(astronaut, **sparse, **{"texture.canvas": 0}).image[..., :3] / 255
+    woven = default_painting(astronaut, **sparse, **{"texture.canvas": 1}).image[..., :3] / 255
     assert np.abs(woven - bare).mean() > 0.002
 
 
@@ -472,7 +472,7 @@ def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
     a = shared_analysis("studio-official-portrait")
 
     def checks(**values):
-        image = (kbpaint.paint(a, set=values) if values else default_painting(a)).image[..., :3].astype(np.float32) / 255
+        image = default_painting(a, **values).image[..., :3].astype(np.float32) / 255
         return {c.checks: c for c in critique(a.rgb, image, a.percepts, a.plan, likeness=False)}
 
     crisp = {**LOUD_SHADOW, "texture.shadow_loss": 1}
@@ -515,8 +515,8 @@ def test_features_are_drawn_where_the_feature_percept_and_detail_ask(astronaut):
     """Drawn features keep the photo's own modelling: inside the features the painting comes
     nearer the photo (its lids, irises, nostrils, the line of the lips); away from them
     nothing changes."""
-    drawn = kbpaint.paint(astronaut, set={"features.restore_light": 100})  # the features alone, no light restored
-    left = kbpaint.paint(astronaut, set={"features.draw": 0})
+    drawn = default_painting(astronaut, **{"features.restore_light": 100})  # the features alone, no light restored
+    left = default_painting(astronaut, **{"features.draw": 0})
     f = astronaut.percepts["feature"]
     inside, far = f > 0.5, cv2.dilate((f > 0.01).astype(np.uint8), np.ones((25, 25), np.uint8)) == 0
     assert inside.mean() > 0.005  # the astronaut's eyes, brows, nose and mouth
@@ -592,7 +592,7 @@ def test_a_finer_layer_does_not_lay_the_same_stroke_twice(astronaut):
     """layers.economy: fewer strokes on the face's planes (measured 499 -> 395 per 10,000 px²)."""
     from kbpaint.renderer.stats import stroke_stats
 
-    every, economic = (stroke_stats(kbpaint.paint(astronaut, set={"layers.economy": e}).strokes, astronaut.percepts)[-1]
+    every, economic = (stroke_stats(default_painting(astronaut, **{"layers.economy": e}).strokes, astronaut.percepts)[-1]
                        for e in (0, 8))
     assert economic["plane_density"] < 0.9 * every["plane_density"]
     assert economic["strokes"] < 0.9 * every["strokes"]
