@@ -12,7 +12,7 @@ import cv2
 import numpy as np
 
 from kbpaint.engine.colour import WARM_AXIS
-from kbpaint.engine.perception.filters import blur
+from kbpaint.engine.filters import blur
 
 from .brush import Brush
 
@@ -98,7 +98,7 @@ class Targets:
     def at(self, sigma: float, *, borrowing: bool = True) -> np.ndarray:
         """CIELAB of the colours to paint with a brush that sees the photo blurred by ``sigma``
         pixels (a wide blur taken on a reduced copy, so that its cost stays linear in pixels:
-        :func:`~kbpaint.engine.perception.filters.blur`); ``borrowing`` False leaves out the colour borrowed from below (drawn features, highlights)."""
+        :func:`~kbpaint.engine.filters.blur`); ``borrowing`` False leaves out the colour borrowed from below (drawn features, highlights)."""
         s = max(0.5, sigma)
         lab = to_lab(blur(self.rgb, s))
         lab[..., 0] = blur(self.value, s) * 100

@@ -8,7 +8,7 @@ import cv2
 import numpy as np
 
 from ..colour import WARM_HUE
-from .filters import blur
+from ..filters import blur
 
 
 def _sigma(shape, fraction: float) -> float:

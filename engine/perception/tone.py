@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from .filters import blur
+from ..filters import blur
 from .settings import Perception
 
 SHADOW, HALFTONE, LIGHT = 0, 1, 2
