@@ -79,9 +79,9 @@ _ANNOTATIONS: dict[int, tuple] = {}  # id(analysis) -> (analysis, its default an
 def default_painting(analysis, seed: int = 0, **brush: float):
     """``kbpaint.paint(analysis, seed=seed, set=brush)``, made once per test process for an
     analysis nothing changes, and once per run for :func:`shared_analysis`'s. The rules run
-    once per analysis and process with the embedded defaults: ``brush`` may only name the renderer's own
-    parameters (``renderer.brush.PARAMETERS``, ``renderer.drawing.PARAMETERS``), which the
-    rules do not read."""
+    once per analysis and process with the embedded defaults: ``brush`` may only name the
+    renderer's own parameters (``renderer.brush.PARAMETERS``, ``renderer.drawing.PARAMETERS``),
+    which the rules do not read."""
     from dataclasses import replace
 
     import kbpaint
@@ -97,14 +97,16 @@ def default_painting(analysis, seed: int = 0, **brush: float):
     _, ann, paintings = _ANNOTATIONS[id(analysis)]
     key = (seed, tuple(sorted(brush.items())))
     if key not in paintings:
+        asked = replace(ann, parameters={**ann.parameters, **brush})
+
         def make():
-            p = kbpaint.render(replace(ann, parameters={**ann.parameters, **brush}), seed=seed)
+            p = kbpaint.render(asked, seed=seed)
             return p.image, p.strokes
 
         name = _SHARED_NAMES.get(id(analysis))
         digest = hashlib.sha256(repr(key).encode()).hexdigest()[:16]
         image, strokes = make() if name is None else _made_once(f"painting-{name}-{digest}", make)
-        paintings[key] = kbpaint.Painting(image, strokes, replace(ann, parameters={**ann.parameters, **brush}))
+        paintings[key] = kbpaint.Painting(image, strokes, asked)
     return paintings[key]
 
 
