@@ -97,8 +97,9 @@ class Targets:
 
     def at(self, sigma: float, *, borrowing: bool = True) -> np.ndarray:
         """CIELAB of the colours to paint with a brush that sees the photo blurred by ``sigma``
-        pixels (a wide blur taken on a reduced copy, so that its cost stays linear in pixels:
-        :func:`~kbpaint.engine.filters.blur`); ``borrowing`` False leaves out the colour borrowed from below (drawn features, highlights)."""
+        pixels (:func:`~kbpaint.engine.filters.blur`: a wide blur is taken on a reduced copy, so
+        its cost stays linear in pixels); ``borrowing`` False leaves out the colour borrowed
+        from below (drawn features, highlights)."""
         s = max(0.5, sigma)
         lab = to_lab(blur(self.rgb, s))
         lab[..., 0] = blur(self.value, s) * 100
