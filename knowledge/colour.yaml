@@ -58,6 +58,12 @@ blocks:
         weight: colour.shadow_greying
         source: docs/painter-knowledge.md §3
         why: No strong colour in the shadows; they are darkened with the complement, not with black.
+      - id: quiet-shadow-colour-kept
+        if: tone_shadow is high and value is deep and not chroma is vivid
+        then: chroma_scale is natural
+        weight: colour.shadow_colour_kept
+        source: docs/painter-knowledge.md §5
+        why: In the deepest shadow a quiet colour (the brown of dark skin, of hair, in shadow) is greyed already; greyed again it turns to black, so it keeps part of its colour against grey-the-shadows and the shadow reads as flesh, hair or cloth rather than one dark grey - more subtle colour in the darks than the photo shows.
       - id: strongest-colour-in-the-core
         if: tone_halftone is high and skin is present and form_turn is gradual
         then: chroma_scale is intense

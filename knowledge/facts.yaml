@@ -39,7 +39,7 @@ facts:
   - {id: edge-plan, section: §4, fact: "An edge plan tells the story: the nose's hard cast shadow against the soft bridge and cheek.", rules: [cast-shadows-are-hard, soft-shadow-edges, sharp-turns-of-the-planes-found]}
   # §5 Working from photographs
   - {id: depth-of-field, section: §5, fact: "Everything is in focus in a photo: there is no centre of interest.", rules: [detail-at-centre, less-detail-far-away]}
-  - {id: value-clumping, section: §5, fact: "The camera crushes darks and lights; painters stretch the middle and find detail in the darks, never in both.", rules: [lift-crushed-darks-near-centre]}
+  - {id: value-clumping, section: §5, fact: "The camera crushes darks and lights; painters stretch the middle and find subtle colour and detail in the darks, never in both.", rules: [lift-crushed-darks-near-centre, quiet-shadow-colour-kept]}
   - {id: distortion, section: §5, fact: "Photographs distort colour and perspective.", not_encoded: "Handled before the rules: perception's pre-crop and pre-distortion options."}
   - {id: create-centre, section: §5, fact: "The painter must create the centre of interest.", rules: [detail-at-centre, sharp-at-centre]}
   # §6 Centre of interest

@@ -130,6 +130,11 @@ parameters:
     range: [0, 1]
     unit: rule weight
     doc: Weight of the rule that greys the shadows with their complement.
+  colour.shadow_colour_kept:
+    default: 1
+    range: [0, 1]
+    unit: rule weight
+    doc: Weight of the rule that keeps part of a quiet colour (chroma not vivid) in the deepest shadow (value deep) against the greying (colour.shadow_greying); 0 greys it like every shadow.
   colour.intensity:
     default: 0.3
     range: [0, 1]

@@ -6,6 +6,7 @@ variables:
     doc: Lightness of the region after the value-clumping correction, 0 black .. 1 white.
     terms:
       dark:  {trapmf: [0, 0, 0.25, 0.45]}
+      deep:  {trapmf: [0, 0, 0.25, 0.38]}
       mid:   {trimf: [0.25, 0.5, 0.75]}
       light: {trapmf: [0.55, 0.75, 1, 1]}
   tone_light:

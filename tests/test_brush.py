@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import io
 import json
+from dataclasses import replace
 
 import cv2
 import numpy as np
@@ -199,10 +200,12 @@ def test_the_cool_shift_cools_a_greyed_colour_without_greying_it_through():
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
     """On the elderly and the frontal-flat sitters' shadowed skin (percepts skin and
-    tone_shadow) the painting's median colour keeps more of its chroma and a hue nearer
-    the photo's with the cool shift bounded (colour.shift_reach 0.5) than with it free (10):
-    measured C* 3.4 and 4.4 against 2.5 and 3.3, hue 27 and 34 degrees against 19 and 25
-    (the photo's 43 and 49)."""
+    tone_shadow) the painting's median colour keeps its flesh: with the dark shadow's quiet
+    colour kept (the rule quiet-shadow-colour-kept) it has more chroma and a hue nearer the
+    photo's than with that rule off (colour.shadow_colour_kept 0); and, with it off, the cool
+    shift bounded (colour.shift_reach 0.5) keeps more than the shift left free (10).
+    Measured: C* 7.0 and 5.5 kept, 3.8 and 4.3 with the rule off, 2.6 and 3.3 with the
+    shift free too; hue 38 and 16 degrees, 28 and 12, 19 and -11 (the photo's 43 and 47)."""
     for name in ("elderly-overcast-soft", "frontal-flat-daylight-busy-background"):
         a = shared_analysis(name)
         shade = (a.percepts["skin"] > 0.5) & (a.percepts["tone_shadow"] > 0.5)
@@ -212,9 +215,14 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
             return float(np.hypot(*ab)), float(np.degrees(np.arctan2(ab[1], ab[0])))
 
         photo_hue = colour(a.rgb)[1]
-        (c, h), (c_free, h_free) = (colour(p.image[..., :3].astype(np.float32) / 255)
-                                    for p in (default_painting(a), default_painting(a, **{"colour.shift_reach": 10})))
-        assert c > 1.2 * c_free and abs(h - photo_hue) < abs(h_free - photo_hue) - 5, (name, c, h, c_free, h_free)
+        greyed = kbpaint.annotate(a, set={"colour.shadow_colour_kept": 0})
+        (c, h), (c_grey, h_grey), (c_free, h_free) = (
+            colour(p.image[..., :3].astype(np.float32) / 255)
+            for p in (default_painting(a), kbpaint.render(greyed),
+                      kbpaint.render(replace(greyed, parameters={**greyed.parameters, "colour.shift_reach": 10}))))
+        assert c > 1.2 * c_grey and abs(h - photo_hue) < abs(h_grey - photo_hue) - 2, (name, c, h, c_grey, h_grey)
+        assert c_grey > 1.2 * c_free and abs(h_grey - photo_hue) < abs(h_free - photo_hue) - 5, \
+            (name, c_grey, h_grey, c_free, h_free)
 
 
 def test_the_paints_texture_goes_in_the_light():
