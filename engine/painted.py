@@ -235,7 +235,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     and clothes are not repainted in another key. Where the dark dominates, the skin moves at
     most ``value_plan.skin_shadow_reach`` (0: not at all): light and shadow do not borrow
     values from each other, and the face's halftones are not painted in the dark ground's
-    value (its silhouette, the jaw and the ear, kept). Whether the skin may be lightened into
+    value (its silhouette, the jaw and the ear, kept); the background moves into it from at
+    most ``value_plan.ground_dark_reach``: a light ground shows the shape of a dark figure,
+    darkened it merges with the figure's dark tones. Whether the skin may be lightened into
     the dominant group is judged on the photo's own lightness (``photo_value``, CIE L*/100,
     where given) rather than on the value as corrected and scaled: massing may bring the skin
     up towards the value photographed, but a dark-skinned sitter is not painted lighter to
@@ -261,13 +263,16 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
         for code, name in ((HAIR, "value_plan.hair_reach"), (CLOTHES, "value_plan.clothes_reach")):
             reach = np.where(obj == code, np.minimum(reach, parameters[name]), reach)
     dark_reach = np.where(skin, np.minimum(reach, parameters["value_plan.skin_shadow_reach"]), reach)
+    ground = np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None
+    if ground is not None:  # a light ground shows the shape of a dark figure; darkened, it merges with it
+        dark_reach = np.where(ground, np.minimum(dark_reach, parameters["value_plan.ground_dark_reach"]), dark_reach)
     weight = (1 + parameters["value_plan.importance_cost"] * np.asarray(percepts.get("importance", 0.0))
               + parameters["value_plan.skin_cost"] * np.asarray(percepts.get("skin", 0.0)))
     return painted_value(percepts["value"], value_scale, tuple(vp["thresholds"]),
                          dominance=parameters["value_plan.dominance"], weight=weight,
                          key_bias=key_bias(key, parameters) * parameters["value_plan.key_reach"],
                          contrast=parameters["value_plan.contrast"], reach=reach,
-                         background=np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None,
+                         background=ground,
                          hair=hair, coherence=parameters["value_plan.massing_coherence"],
                          dark_range=parameters["value_plan.dark_range"],
                          dark_centre=dark_centre(key, parameters),

@@ -40,6 +40,11 @@ parameters:
     range: [0, 1]
     unit: value (0..1)
     doc: Where the dark group dominates, massing moves a value of the skin into it only from this close (and no farther than value_plan.skin_reach); light and shadow do not borrow values from each other (§1), so at 0 the face's light and halftones are not painted in its shadows' values and the head keeps its silhouette against a dark ground. At value_plan.skin_reach (0.1) the skin is massed into a dark dominant as into a light one, and the side-lit sitter's shadowed cheek and jaw then go into the dark ground (the mesh's landmarks 2.9% -> 4.4% of the inter-ocular distance).
+  value_plan.ground_dark_reach:
+    default: 0.25
+    range: [0, 1]
+    unit: value (0..1)
+    doc: Where the dark group dominates, massing moves the background into it only from this close (judged on the background seen whole, value_plan.massing_coherence); a light ground shows the shape of a dark figure, while darkened it merges with the figure's dark tones, its hair and clothes lost in it (§8). At 1 the glasses sitter's light background (photo value 0.78) is painted dark (0.16) to make the dark dominate; at 0.25 it keeps its light, and the light dominates (value_plan.key_fallback). A middle-valued ground, near the darks, is still darkened (the studio sitter's).
   value_plan.key_fallback:
     default: 0.7
     range: [0, 0.9]

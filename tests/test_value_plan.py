@@ -133,17 +133,23 @@ def test_the_dark_centre_moves_the_painted_darks_and_nothing_else(astronaut):
 def test_the_sitters_own_values_are_kept_before_a_light_ground():
     """The glasses sitter's black suit (photo L* 17) was painted at L* 66 to make a light
     background dominate; kept (value_plan.clothes_reach 0.3), the light cannot cover 70% of
-    the picture, and the dark dominates instead (value_plan.key_fallback): its dark clothes
-    (photo L* 14 at the median) are painted at L* 19. The busy-background sitter's skin, which the clumping correction and
+    the picture with it. Nor is the light ground darkened to make the dark dominate
+    (value_plan.ground_dark_reach 0.25): it shows the dark figure's shape. Measured: the
+    light dominates (69%), the ground painted at L* 70.1 (photo 71.7; 21.3 at reach 1, the
+    dark dominating), the dark clothes (photo L* 14) at 19.9, the hair (12.0) at 19.6.
+    The busy-background sitter's skin, which the clumping correction and
     massing into the light wall painted 14.3 L* lighter than the photo, is lightened only
     where the photo shows it near the light (8.3 L*)."""
-    from kbpaint.engine.perception.objects import CLOTHES, SKIN
+    from kbpaint.engine.perception.objects import CLOTHES, HAIR, SKIN
 
     a = shared_analysis("frontal-glasses-even-light")
     p = default_painting(a)
-    suit = (np.round(a.percepts["object"]) == CLOTHES) & (_lab(a.rgb)[..., 0] < 25)
-    assert suit.mean() > 0.05 and p.annotations.meta["value_plan"]["dominant"] == "dark"
-    assert np.median(_lab(p.image[..., :3].astype(np.float32) / 255)[..., 0][suit]) < 30
+    painted, photo = _lab(p.image[..., :3].astype(np.float32) / 255)[..., 0], _lab(a.rgb)[..., 0]
+    suit = (np.round(a.percepts["object"]) == CLOTHES) & (photo < 25)
+    ground, hair = a.percepts["background"] > 0.5, np.round(a.percepts["object"]) == HAIR
+    assert suit.mean() > 0.05 and p.annotations.meta["value_plan"]["dominant"] == "light"
+    assert np.median(painted[suit]) < 30 and np.median(painted[hair]) < 30
+    assert abs(np.median(painted[ground]) - np.median(photo[ground])) < 8
     a = shared_analysis("frontal-flat-daylight-busy-background")
     skin = np.round(a.percepts["object"]) == SKIN
     lighter = lambda image: float(np.median(_lab(image[..., :3].astype(np.float32) / 255)[..., 0][skin]  # noqa: E731
