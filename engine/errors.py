@@ -113,3 +113,14 @@ def did_you_mean(word: str, choices: Iterable[str]) -> str | None:
     if len(choices) <= 12:
         return "expected one of: " + ", ".join(choices)
     return None
+
+
+def require_parameters(values, names: Iterable[str], *, reader: str, keep: str) -> None:
+    """A :class:`KbpaintError` naming those of the parameters ``names`` that a knowledge base's
+    ``values`` do not define (a knowledge tree of its own, or an older one): ``reader`` reads
+    them, ``keep`` is the shipped file that defines them."""
+    missing = [p for p in names if p not in values]
+    if missing:
+        more = f" and {len(missing) - 4} more" if len(missing) > 4 else ""
+        raise KbpaintError(f"the knowledge defines no parameter(s) {', '.join(missing[:4])}{more}",
+                           hint=f"{reader} reads them: keep {keep} among the knowledge")

@@ -13,9 +13,16 @@ import cv2
 import numpy as np
 
 from .annotations import IN_MASK
+from .errors import require_parameters
 from .perception.objects import CLOTHES, HAIR
 
 GROUPS = ("dark", "middle", "light")
+
+#: The knowledge's parameters the value plan reads (:func:`painted_value_of`).
+PARAMETERS = tuple(f"value_plan.{name}" for name in (
+    "clothes_reach", "contrast", "dark_centre", "dark_range", "dominance", "drawn_gradation", "ground_dark_reach",
+    "hair_reach", "importance_cost", "kept_importance", "key_bias", "key_dark_shift", "key_fallback", "key_follow",
+    "key_reach", "massing_coherence", "massing_reach", "skin_cost", "skin_reach", "skin_shadow_reach", "steps"))
 
 
 @dataclass(frozen=True)
@@ -252,6 +259,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     ``value_plan.massing_coherence``: each is massed whole, not with its lightest (or darkest)
     patches left behind as blobs (black hair's sheen goes into a dark mass with it, black hair
     is not painted into a light one); the figure's accents (a white collar) are judged alone."""
+    require_parameters(parameters, PARAMETERS, reader="the value plan", keep="knowledge/parameters.yaml")
     vp, key = plan["value_plan"], plan["value_plan"].get("key", "middle")
     skin = np.asarray(percepts.get("skin", 0.0)) > IN_MASK
     kept = skin | (np.asarray(percepts.get("importance", 0.0)) > parameters["value_plan.kept_importance"])

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, fields, replace
 from typing import Mapping
 
-from kbpaint.engine.errors import KbpaintError
+from kbpaint.engine.errors import require_parameters
 
 #: Field -> knowledge parameter.
 PARAMETERS = {
@@ -152,11 +152,7 @@ class Brush:
     def from_parameters(cls, values: Mapping[str, float], **overrides) -> "Brush":
         """The brush of a knowledge base's parameter values; ``overrides`` replace fields
         (``ground``, ``follow_planes``: the paint command's own options)."""
-        missing = [p for p in (*PARAMETERS.values(), *GROUND) if p not in values]
-        if missing:
-            raise KbpaintError(f"the knowledge defines no parameter(s) {', '.join(missing[:4])}"
-                               + (f" and {len(missing) - 4} more" if len(missing) > 4 else ""),
-                               hint="the renderer reads them: keep knowledge/brush.yaml among the knowledge")
+        require_parameters(values, (*PARAMETERS.values(), *GROUND), reader="the renderer", keep="knowledge/brush.yaml")
         kinds = {f.name: f.type for f in fields(cls)}
         args = {}
         for name, param in PARAMETERS.items():

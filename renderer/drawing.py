@@ -27,6 +27,7 @@ import cv2
 import numpy as np
 
 from kbpaint.engine.annotations import IN_MASK
+from kbpaint.engine.errors import require_parameters
 
 from .brush import Brush
 from .model import Stroke
@@ -56,6 +57,7 @@ class Drawing:
 
     @classmethod
     def from_parameters(cls, values: Mapping[str, float]) -> "Drawing":
+        require_parameters(values, PARAMETERS.values(), reader="the drawing of the features", keep="knowledge/brush.yaml")
         v = {k: float(values[p]) for k, p in PARAMETERS.items()}
         return cls(**{**v, "draw": v["draw"] >= 0.5, "segments": int(round(v["segments"]))})
 

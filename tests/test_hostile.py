@@ -352,3 +352,42 @@ def test_a_huge_photo_is_reduced_on_reading_and_says_so(tmp_path):
     h, w = photo.rgb.shape[:2]
     assert h * w <= DECODE_BUDGET and abs(w / h - 1.25) < 0.01
     assert "80 megapixels were reduced" in photo.notes[0]
+
+
+@pytest.mark.parametrize("missing,reader", [("value_plan.ground_dark_reach", "the value plan"),
+                                            ("features.delta_e", "the drawing of the features"),
+                                            ("brush.end_pressure", "the renderer")])
+def test_a_knowledge_tree_without_a_parameter_the_code_reads_is_a_clear_error(tmp_path, capsys, missing, reader):
+    """A knowledge tree of one's own (--knowledge), or one written before a parameter was
+    added, that lacks a parameter the value plan or the renderer reads: exit 2 naming it,
+    and no painting."""
+    import shutil
+
+    import yaml
+
+    from kbpaint.engine.fuzzy.knowledge_base import shipped_knowledge
+
+    tree = tmp_path / "knowledge"
+    shutil.copytree(shipped_knowledge(), tree, ignore=shutil.ignore_patterns("__pycache__", "*.py"))
+    for path in tree.glob("*.yaml"):
+        doc = yaml.safe_load(path.read_text())
+        if missing in (doc.get("parameters") or {}):
+            del doc["parameters"][missing]
+            path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    assert main(["paint", "--demo", "--long-side", "128", "--knowledge", str(tree), "-o", str(tmp_path / "p.png")]) == 2
+    err = capsys.readouterr().err
+    assert f"the knowledge defines no parameter(s) {missing}" in err and reader in err, err
+    assert not (tmp_path / "p.png").exists()
+
+
+def test_the_value_plan_lists_every_parameter_it_reads():
+    """engine/painted.py's PARAMETERS (checked before the value plan runs) names each
+    value_plan.* parameter its code reads, and each is a shipped parameter."""
+    import inspect
+    import re
+
+    from kbpaint.engine import painted
+    from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
+
+    read = set(re.findall(r'"(value_plan\.[a-z_]+)"', inspect.getsource(painted)))
+    assert read and read <= set(painted.PARAMETERS) <= set(shipped_parameters())

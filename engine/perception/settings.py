@@ -41,12 +41,10 @@ class Perception:
     @classmethod
     def from_parameters(cls, values: Mapping[str, float]) -> "Perception":
         """The ``perception.*`` entries of a knowledge base's parameter values."""
-        missing = [PREFIX + f.name for f in fields(cls) if PREFIX + f.name not in values]
-        if missing:
-            from ..errors import KbpaintError
+        from ..errors import require_parameters
 
-            raise KbpaintError(f"the knowledge defines no parameter(s) {', '.join(missing)}",
-                               hint="perception reads them: keep knowledge/perception.yaml among the knowledge")
+        require_parameters(values, [PREFIX + f.name for f in fields(cls)], reader="perception",
+                           keep="knowledge/perception.yaml")
         return cls(**{f.name: float(values[PREFIX + f.name]) for f in fields(cls)})
 
     @property
