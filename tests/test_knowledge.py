@@ -41,8 +41,8 @@ def lit(kb, **over):
     return kb.infer(percepts(kb, tone_light=1.0, value=0.8, **over)).outputs
 
 
-def shadowed(kb, **over):
-    return kb.infer(percepts(kb, tone_shadow=1.0, value=0.2, **over)).outputs
+def shadowed(kb, value=0.2, **over):
+    return kb.infer(percepts(kb, tone_shadow=1.0, value=value, **over)).outputs
 
 
 @pytest.mark.parametrize("light,sign", [(1.0, 1), (-1.0, -1)])
@@ -113,7 +113,7 @@ def test_planes_turned_from_the_light_are_darker_and_down_planes_borrow_colour(k
 
 
 def test_shadows_get_less_detail_and_chroma_than_the_light(kb):
-    a, b = lit(kb, coi_distance=0.5), kb.infer(percepts(kb, tone_shadow=1.0, value=0.4, coi_distance=0.5)).outputs
+    a, b = lit(kb, coi_distance=0.5), shadowed(kb, value=0.4, coi_distance=0.5)
     assert b["detail"].mean() < a["detail"].mean()
     assert b["chroma_scale"].mean() < 0.6 < a["chroma_scale"].mean()
 
@@ -122,10 +122,8 @@ def test_the_deepest_shadow_keeps_part_of_its_quiet_colour(kb):
     """Greyed again, a dark quiet colour turns to black: in the deepest shadow (value deep)
     a colour that is not vivid keeps more chroma (measured x0.61) than a vivid one there or
     a quiet one in a shadow that is not deep (x0.37 both); still less than in the light."""
-    def scale(value, chroma):
-        return kb.infer(percepts(kb, tone_shadow=1.0, value=value, chroma=chroma)).outputs["chroma_scale"].mean()
-
-    deep_quiet, deep_vivid, mid_quiet = scale(0.2, 0.1), scale(0.2, 0.45), scale(0.4, 0.1)
+    deep_quiet, deep_vivid, mid_quiet = (shadowed(kb, value=v, chroma=c)["chroma_scale"].mean()
+                                         for v, c in ((0.2, 0.1), (0.2, 0.45), (0.4, 0.1)))
     assert deep_vivid < 0.45 and mid_quiet < 0.45 and deep_quiet > 0.55, (deep_quiet, deep_vivid, mid_quiet)
     assert deep_quiet < lit(kb, chroma=0.1)["chroma_scale"].mean()
 
