@@ -77,6 +77,11 @@ parameters:
     range: [0, 7]
     unit: layers
     doc: Up to this layer a mass the brush can hold that is still painted in another mass's value is laid in, whatever the detail there (a shadow shape is a value, not a detail, §1).
+  layers.step_cut_in:
+    default: 2
+    range: [0, 7]
+    unit: layers
+    doc: Up to this layer a place where the brush sees the dark group, painted in another of its steps (value_plan.steps) than the one the brush sees there, is laid in when that step lies nearer the photo there than the paint does, whatever the detail there. The dark steps lie drawn together (value_plan.dark_range) closer than layers.repaint_delta_e, so once a broad brush has averaged a black beard with the shadowed skin around it the finer layers would never restore it; the finer gradations inside a mass are values too (§1). In the middle and light groups the steps lie farther apart than the repaint criterion, which finds them. 0 lays in the masses only (layers.cut_in).
   layers.cut_in_melt:
     default: 0.4
     range: [0, 2]

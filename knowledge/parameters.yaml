@@ -61,20 +61,20 @@ parameters:
     unit: value (0..1)
     doc: On the clothes (perception's object map) massing moves a value only from this close to the dominant group; a dark coat or a white collar keeps its value and the figure its shape, rather than melting into a light (or dark) background to make one value dominate (§1). At 1 the clothes are massed like the rest of the figure, and the glasses sitter's black suit (photo L* 17) is painted at L* 66 to make the background's light dominate; at 0.3 it keeps its value and the dark dominates (value_plan.key_fallback).
   value_plan.dark_range:
-    default: 0.4
+    default: 0.7
     range: [0, 1]
     unit: share of the dark steps' spread
-    doc: The dark group, where the shadows lie, is painted in this share of its steps' spread (value_plan.steps), drawn together around value_plan.dark_centre; the shadows' narrower range of values (§3).
+    doc: The dark group, where the shadows lie, is painted in this share of its steps' spread (value_plan.steps), drawn together around value_plan.dark_centre; the shadows' narrower range of values (§3). The dark group also holds the darks that are not shadows, a black beard or hair, and on a dark-skinned sitter much of the face's modelling; drawn together too far they merge (at 0.4 the three dark steps lie 4 L* apart, and the frontal-flat sitter's black beard is painted in the same dark as the shadowed skin around it). At 0.7 with layers.step_cut_in, against 0.4 without, the face mesh finds the landmarks nearer the photo's on 7 of the 9 shared photos where it finds a face (median of seeds 0-3; frontal-flat 3.0 -> 2.2% of the inter-ocular distance, its face oval 6.1 -> 4.0%).
   value_plan.dark_centre:
     default: 0.5
     range: [0, 1]
     unit: share of the dark group's range
-    doc: Where the dark group's steps are drawn together (value_plan.dark_range), from its foot (0, the darkest dark) to its top (1, where shadow meets halftone); 0.5, its middle. Higher lightens the face's shadows, which lie in the group's upper part, and lifts the background's darks with them (on the paintings at 0.65 against 0.5, the warm-key sitter's dark background is painted at L* 19.4 against 16.7). value_plan.key_dark_shift moves it with the photo's key.
+    doc: Where the dark group's steps are drawn together (value_plan.dark_range), from its foot (0, the darkest dark) to its top (1, where shadow meets halftone); 0.5, its middle. Higher lightens the face's shadows, which lie in the group's upper part, and lifts the background's darks with them (on the paintings at 0.65 against 0.5, the warm-key sitter's dark background is painted at L* 12.9 against 11.7). value_plan.key_dark_shift moves it with the photo's key.
   value_plan.key_dark_shift:
     default: 0.25
     range: [0, 0.5]
     unit: share of the dark group's range
-    doc: For a high-key photo value_plan.dark_centre moves up the dark group by this, for a low-key one down by it (perception's key); high, middle and low key paintings use different parts of the scale, and a high key's darks are light ones too (§1). On the high-key sitter, 0.25 against 0 paints 3.1% of her skin more than 15 L* darker than the photo against 5.9%, and the face mesh finds her features 1.9% of the inter-ocular distance from the photo's against 2.6% (seeds 0-2, nearer on each).
+    doc: For a high-key photo value_plan.dark_centre moves up the dark group by this, for a low-key one down by it (perception's key); high, middle and low key paintings use different parts of the scale, and a high key's darks are light ones too (§1). On the high-key sitter, 0.25 against 0 paints 3.6% of her skin more than 15 L* darker than the photo against 5.4% (seed 0); the face mesh finds her features as near the photo's either way (median 2.1% and 1.9% of the inter-ocular distance, seeds 0-2).
   value_plan.steps:
     default: 3
     range: [1, 5]

@@ -19,6 +19,7 @@ PARAMETERS = {
     "shadow_first": "layers.shadow_first", "band_overlap": "brush.band_overlap",
     "mass_merge": "layers.mass_merge", "economy": "layers.economy", "cover": "layers.cover",
     "shadow_cover": "layers.shadow_cover", "cut_in": "layers.cut_in", "cut_in_melt": "layers.cut_in_melt",
+    "step_cut_in": "layers.step_cut_in",
     "finest_squint": "perception.fine_size", "shadow_melt": "edges.shadow_melt", "shadow_loss": "texture.shadow_loss",
     "light_gain": "texture.light_gain",
     "segments": "brush.segments", "stop_delta_e": "brush.stop_delta_e", "curvature_memory": "brush.curvature_memory",
@@ -75,6 +76,7 @@ class Brush:
     shadow_cover: float
     cut_in: int
     cut_in_melt: float
+    step_cut_in: int
     segments: int
     stop_delta_e: float
     curvature_memory: float

@@ -112,6 +112,12 @@ class Targets:
         return lab
 
 
+    def photo_lightness(self, sigma: float) -> np.ndarray:
+        """CIE L* of the photo itself, unadjusted, as a brush that sees it blurred by ``sigma``
+        pixels sees it."""
+        return to_lab(blur(self.rgb, max(0.5, sigma)))[..., 0]
+
+
 def shifted(ab: np.ndarray, shift: np.ndarray, reach: float) -> np.ndarray:
     """CIELAB a*, b* moved by ``shift``, its part against the colour's own hue (the part that
     greys it) at most ``reach`` times the colour's chroma: a greyed flesh shadow is cooled

@@ -11,7 +11,11 @@ each finer layer adds strokes only where the ``detail`` annotation admits that b
 size *and* the canvas painted so far (rendered at half size) differs from the photo seen
 at that brush size (Hertzmann's criterion), and wherever the layers before left the ground
 bare (``layers.cover``; in the shadow's quiet planes ``layers.shadow_cover``), but not
-where a stroke of its own layer already lies in its colour (``layers.economy``). A stroke
+where a stroke of its own layer already lies in its colour (``layers.economy``); the first
+finer layers also lay in what is still painted in another mass's value (``layers.cut_in``)
+and, in the dark, in another of the dark steps than the brush sees, where that step lies
+nearer the photo (``layers.step_cut_in``: those steps lie closer together than the repaint
+criterion sees). A stroke
 starts at a jittered grid point, follows the facial planes on the face
 (``plane_orientation``, weighted by ``face_plane``) and the ``orientation`` of the image
 structure elsewhere (turned across it for a share of ``opposing_strokes``), grows up to a length set by ``stroke_length``, and stops where
@@ -133,6 +137,13 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
                 laying = ((np.digitize(painted[py, px, 0] / 100, cuts) != bands[iy, ix])
                           & (np.abs(painted[py, px, 0] - value[iy, ix]) > b.repaint_delta_e) & ~keep)
                 keep |= laying
+            if cuts and len(steps) and layer <= b.step_cut_in:  # in the dark, painted a step off what this brush sees
+                seen, now = target[iy, ix, 0], painted[py, px, 0]  # and that step nearer the photo
+                photo, own = targets.photo_lightness(r * b.sees)[iy, ix], _nearest_step(seen, steps)
+                off = ((seen < 100 * cuts[0]) & ~keep & (_nearest_step(now, steps) != own)
+                       & (np.abs(steps[own] - photo) < np.abs(now - photo)))
+                laying |= off
+                keep |= off
         xs, ys, laying, bare, drawn = xs[keep], ys[keep], laying[keep], bare[keep], drawn[keep]
         if xs.size == 0:
             continue
@@ -211,6 +222,11 @@ def _colours(lab, band, mass, steps, mass_lab, pal_lab, b: Brush) -> np.ndarray:
             lab[at] = palette_colours(lab[at], mass_lab.get(int(m), pal_lab), b.palette_pull,
                                       b.palette_window, b.palette_reach)[0]
     return lab
+
+
+def _nearest_step(values: np.ndarray, steps: np.ndarray) -> np.ndarray:
+    """The index of the plan's step (L*) nearest to each value (L*)."""
+    return np.argmin(np.abs(np.asarray(values, np.float32)[:, None] - steps[None]), axis=1)
 
 
 def _bodies(paths, counts, sx, sy, r, long, ann, bands, reach, to_found, b: Brush):

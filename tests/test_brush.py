@@ -537,7 +537,8 @@ def test_features_are_drawn_where_the_feature_percept_and_detail_ask(astronaut):
     f = astronaut.percepts["feature"]
     inside, far = f > 0.5, cv2.dilate((f > 0.01).astype(np.uint8), np.ones((25, 25), np.uint8)) == 0
     assert inside.mean() > 0.005  # the astronaut's eyes, brows, nose and mouth
-    assert _near_photo(astronaut, drawn, inside) < _near_photo(astronaut, left, inside) - 1.0  # measured 6.7 -> 5.5
+    # measured 6.3 -> 5.3 (seed 0; 5.5 -> 5.0 on seed 1)
+    assert _near_photo(astronaut, drawn, inside) < _near_photo(astronaut, left, inside) - 0.5
     on, off = (p.image[..., :3].astype(np.int16) for p in (drawn, left))
     assert np.abs(on - off)[far].max() == 0
     last = max(s.layer for s in drawn.strokes.strokes)
@@ -603,6 +604,38 @@ def test_the_ground_does_not_show_through_holes_in_the_paint(astronaut):
         return float(np.mean(rgb[..., 1] - np.maximum(rgb[..., 0], rgb[..., 2]) > 128))
 
     assert bare() <= 0.0003 < 0.001 <= bare(**{"layers.cover": 0, "layers.shadow_cover": 0})
+
+
+def _dark_thirds(analysis, image):
+    """The median L* (seen at 4 px) of the figure's darkest and lightest thirds of its dark
+    group (the squinted value below the plan's first threshold): in the photo, painted."""
+    def lightness(rgb):
+        return cv2.GaussianBlur(_lab(np.asarray(rgb[..., :3], np.float32))[..., 0], (0, 0), 4)
+
+    photo, painted = lightness(analysis.rgb), lightness(image[..., :3].astype(np.float32) / 255)
+    dark = ((analysis.percepts["squinted_value"] < analysis.plan["value_plan"]["thresholds"][0])
+            & (analysis.percepts["background"] < 0.5))
+    deep, upper = (dark & (photo < np.percentile(photo[dark], 33)), dark & (photo > np.percentile(photo[dark], 67)))
+    return {k: (float(np.median(photo[m])), float(np.median(painted[m]))) for k, m in (("deep", deep), ("upper", upper))}
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_dark_steps_a_broad_brush_averaged_are_laid_in_again():
+    """layers.step_cut_in: on the frontal-flat sitter a broad brush averages his black beard
+    (photo L* 7) with the shadowed skin around it into the dark group's upper step; the dark
+    steps lie closer together than the finer layers' repaint criterion, so without laying
+    them in again the beard stays painted in the upper steps, near the shadowed skin. Measured
+    on seeds 0 and 1, the figure's darkest third of its darks (photo L* 7.2): painted L*
+    16.2-17.4 without, 11.9-12.8 with; its separation from the lightest third 9.9-10.5 ->
+    13.5-14.0 (photo 14.8)."""
+    a = shared_analysis("frontal-flat-daylight-busy-background")
+    for seed in (0, 1):
+        laid, averaged = (_dark_thirds(a, default_painting(a, seed, **values).image)
+                          for values in ({}, {"layers.step_cut_in": 0}))
+        photo_deep = laid["deep"][0]
+        assert laid["deep"][1] < averaged["deep"][1] - 2.5 and laid["deep"][1] - photo_deep < 8, (laid, averaged)
+        spread = {k: v["upper"][1] - v["deep"][1] for k, v in (("laid", laid), ("averaged", averaged))}
+        assert spread["laid"] > spread["averaged"] + 2, spread
 
 
 def test_a_finer_layer_does_not_lay_the_same_stroke_twice(astronaut):

@@ -40,8 +40,7 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
 def test_a_high_key_paintings_darks_are_light_ones_too():
     """value_plan.key_dark_shift: the high-key sitter's dark steps drawn together higher up
     their band; her skin painted more than 15 L* darker than the photo (at the brush's
-    scale) falls from 5.9% to 3.1%, her shadowed skin's median from 9.9 to 5.6 L* under the
-    photo's."""
+    scale) falls from 5.4% to 3.6%."""
     from kbpaint.engine.perception.objects import SKIN
 
     a = shared_analysis("high-key-fair-skin")
