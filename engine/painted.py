@@ -9,11 +9,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import cv2
 import numpy as np
 
 from .annotations import IN_MASK
 from .errors import require_parameters
+from .filters import blur
 from .perception.objects import CLOTHES, HAIR
 
 GROUPS = ("dark", "middle", "light")
@@ -186,24 +186,11 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
     return (lo + (hi - lo) * stepped).astype(np.float32), report
 
 
-#: A region seen whole is blurred on a copy shrunk until its sigma spans this many pixels:
-#: on the side-lit background at 1000 px, within 1/75 of the value range of the full-size
-#: blur on 99% of it (1/50 at most, at its edge), and forty times faster.
-SEEN_SHRINK = 4
-
-
 def _seen_alone(v: np.ndarray, region: np.ndarray, sigma: float) -> np.ndarray:
     """``v``, with the ``region`` (a mask) seen at ``sigma`` pixels (a Gaussian of the
-    region's own values, the rest left out; worked out on a shrunk copy, :data:`SEEN_SHRINK`)."""
-    h, w = v.shape
-    f = max(1, int(sigma // SEEN_SHRINK))
-    small = (max(1, round(w / f)), max(1, round(h / f)))
-
-    def blur(x):
-        x = cv2.GaussianBlur(cv2.resize(x, small, interpolation=cv2.INTER_AREA), (0, 0), sigma / f)
-        return cv2.resize(x, (w, h), interpolation=cv2.INTER_LINEAR)
+    region's own values, the rest left out)."""
     inside = region.astype(np.float32)
-    seen = blur(np.ascontiguousarray(v * inside, np.float32)) / np.maximum(blur(inside), 1e-6)
+    seen = blur(v * inside, sigma) / np.maximum(blur(inside, sigma), 1e-6)
     return np.where(region, seen, v).astype(np.float32)
 
 
