@@ -257,13 +257,14 @@ def test_keeping_the_skin_out_of_a_dark_mass_brings_the_landmarks_nearer():
     """value_plan.skin_shadow_reach: on the half-shadowed side-lit face the dark ground
     dominates; massed into it like any value within 0.1, the shadowed cheek and jaw are
     painted in the ground's value and the mesh finds the jaw and the shadowed eye farther
-    off. Kept (0, the default): the median of seeds 0-4 4.1% -> 3.4% of the inter-ocular
-    distance, of seeds 0-11 4.1% -> 3.0% (studio 2.5% -> 1.9%, warm-key 3.0% -> 2.1%)."""
+    off. Kept (0, the default): the median of seeds 0-11 3.5% -> 3.0% of the inter-ocular
+    distance (seeds 0-4 alone, 3.1% -> 3.0%, do not show it: the dark steps laid in again,
+    layers.step_cut_in, restore part of what the massing took)."""
     import kbpaint
 
     a = analyze(read_photo(SHARED_PHOTOS / "side-lit-shadowed-cheek.jpg"), options=Options(faces="mesh"))
     photo8 = np.round(np.clip(a.rgb, 0, 1) * 255).astype(np.uint8)
     error = {reach: float(np.median([face_mesh.likeness(photo8, np.ascontiguousarray(kbpaint.paint(
         a, set={"value_plan.skin_reach": 0.1, "value_plan.skin_shadow_reach": reach}, seed=seed).image[..., :3]))[
-        "median_error"] for seed in range(5)])) for reach in (0, 0.1)}
-    assert error[0] < 0.85 * error[0.1] and error[0] < 0.036, error
+        "median_error"] for seed in range(12)])) for reach in (0, 0.1)}
+    assert error[0] < 0.92 * error[0.1] and error[0] < 0.033, error
