@@ -111,7 +111,6 @@ class Targets:
             lab[..., c] = self.merge[0][..., 0] * ab + self.merge[1][..., c - 1]
         return lab
 
-
     def photo_lightness(self, sigma: float) -> np.ndarray:
         """CIE L* of the photo itself, unadjusted, as a brush that sees it blurred by ``sigma``
         pixels sees it."""

@@ -626,8 +626,8 @@ def test_the_dark_steps_a_broad_brush_averaged_are_laid_in_again():
     steps lie closer together than the finer layers' repaint criterion, so without laying
     them in again the beard stays painted in the upper steps, near the shadowed skin. Measured
     on seeds 0 and 1, the figure's darkest third of its darks (photo L* 7.2): painted L*
-    16.2-17.4 without, 11.9-12.8 with; its separation from the lightest third 9.9-10.5 ->
-    13.5-14.0 (photo 14.8)."""
+    16.2-17.4 without, 11.8-12.7 with; its separation from the lightest third 9.9-10.5 ->
+    13.7-14.2 (photo 14.8)."""
     a = shared_analysis("frontal-flat-daylight-busy-background")
     for seed in (0, 1):
         laid, averaged = (_dark_thirds(a, default_painting(a, seed, **values).image)
