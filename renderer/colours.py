@@ -17,6 +17,11 @@ from kbpaint.engine.filters import blur
 from .brush import Brush
 
 
+#: The least blur (Gaussian sigma, pixels) any view of the photo takes: below it the blur
+#: leaves the pixels as they are.
+SHARPEST = 0.5
+
+
 def to_lab(rgb):
     """CIELAB of float sRGB."""
     return cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
@@ -100,7 +105,7 @@ class Targets:
         pixels (:func:`~kbpaint.engine.filters.blur`: a wide blur is taken on a reduced copy, so
         its cost stays linear in pixels); ``borrowing`` False leaves out the colour borrowed
         from below (drawn features, highlights)."""
-        s = max(0.5, sigma)
+        s = max(SHARPEST, sigma)
         lab = to_lab(blur(self.rgb, s))
         lab[..., 0] = blur(self.value, s) * 100
         for c in (1, 2):  # a* and b* one at a time: numpy runs a long row much faster than pairs
@@ -114,7 +119,7 @@ class Targets:
     def photo_lightness(self, sigma: float) -> np.ndarray:
         """CIE L* of the photo itself, unadjusted, as a brush that sees it blurred by ``sigma``
         pixels sees it."""
-        return to_lab(blur(self.rgb, max(0.5, sigma)))[..., 0]
+        return to_lab(blur(self.rgb, max(SHARPEST, sigma)))[..., 0]
 
 
 def shifted(ab: np.ndarray, shift: np.ndarray, reach: float) -> np.ndarray:
@@ -133,7 +138,7 @@ def broad_colours(rgb: np.ndarray, b: Brush) -> np.ndarray:
     """The hue and chroma (CIELAB a*, b*) of the photo seen at ``background.merge_sees`` radii of
     the largest brush, the chroma reduced to ``background.broad_chroma``: what a receding background merges into. Its
     value stays the plan's: the background greys and simplifies, the one dominant value holds."""
-    s = max(0.5, b.radius(0, max(rgb.shape[:2])) * b.merge_sees)
+    s = max(SHARPEST, b.radius(0, max(rgb.shape[:2])) * b.merge_sees)
     return to_lab(blur(rgb, s))[..., 1:] * b.broad_chroma
 
 

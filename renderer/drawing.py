@@ -23,7 +23,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Mapping
 
-import cv2
 import numpy as np
 
 from kbpaint.engine.annotations import IN_MASK
@@ -62,7 +61,7 @@ class Drawing:
         return cls(**{**v, "draw": v["draw"] >= 0.5, "segments": int(round(v["segments"]))})
 
 
-def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
+def feature_strokes(ann, percepts, look, b: Brush, d: Drawing, long: int,
                     first_id: int, rng, drivers, targets: Targets) -> list[Stroke]:
     """The drawn strokes (layer ``b.layers``, round brush), given how to look at the painting
     so far (``look()``: CIELAB, any size) and the colours to paint (``targets``, the layers'
@@ -91,8 +90,7 @@ def feature_strokes(rgb, ann, percepts, look, b: Brush, d: Drawing, long: int,
     ph, pw = painted_so_far.shape[:2]
     py, px = np.minimum((iy * ph) // h, ph - 1), np.minimum((ix * pw) // w, pw - 1)
     # the lit skin where a mark left it darker than the photo's own light: restored to that light
-    photo_l = cv2.GaussianBlur(cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)[..., 0],
-                               (0, 0), max(0.5, r * d.sees))
+    photo_l = targets.photo_lightness(r * d.sees)
     dark = lit[iy, ix] & ~where[iy, ix] & (photo_l[iy, ix] - painted_so_far[py, px, 0] > d.restore)
     lab[iy[dark], ix[dark], 0] = np.minimum(lab[iy[dark], ix[dark], 0], photo_l[iy[dark], ix[dark]])
     misses = ((np.linalg.norm(lab[iy, ix] - painted_so_far[py, px], axis=1) > d.delta_e) & where[iy, ix]) | dark

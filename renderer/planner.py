@@ -197,7 +197,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         view.add(strokes[view.count:])
         return _looked(view, b.ground)[0]
 
-    strokes += feature_strokes(rgb, ann, percepts, look, b, Drawing.from_parameters(annotations.parameters),
+    strokes += feature_strokes(ann, percepts, look, b, Drawing.from_parameters(annotations.parameters),
                                long, len(strokes), np.random.default_rng([seed, 1]), drivers, targets)  # its own draws
     strokes += _highlights(ann, b, long, len(strokes), drivers, rng, targets)
     if sink:
