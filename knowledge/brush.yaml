@@ -256,6 +256,11 @@ parameters:
     range: [0, 1]
     unit: share
     doc: How far borrowed_colour 1 moves a shadow's hue and chroma to the clothing's (§3).
+  colour.borrowed_chroma:
+    default: 1
+    range: [1, 10]
+    unit: times the colour's own chroma
+    doc: The clothing's colour turns a shadow's hue towards its own (colour.borrowing) but leaves it at most this many times the chroma (CIELAB C*) it had before, so a shadow on a plane turning down picks up the clothing's colour and stays greyed (§3, no strong colour in shadows). The high-key sitter's bare shoulders, taken for her clothing, would lend the shadow under her chin their chroma; at 1 the shadows of her painting are greyer than its lights (the critique's C* difference -2.6, -2.3 and -2.3 on seeds 0-2), at 10 they are not (+0.2, +0.3 and +0.8). 10 lets the clothing's colour saturate a shadow.
   colour.palette_pull:
     default: 0.5
     range: [0, 1]

@@ -79,7 +79,8 @@ class Targets:
     greys the pixel's own colour taking off at most ``colour.shift_reach`` of its chroma
     (:func:`shifted`). ``borrowed_colour``
     moves a* and b* towards ``borrow`` (the clothing's colour, else the background's) by
-    ``colour.borrowing``: shadows on planes turning down. ``background_treatment`` then
+    ``colour.borrowing``: shadows on planes turning down, their chroma raised to at most
+    ``colour.borrowed_chroma`` times their own. ``background_treatment`` then
     moves the hue and chroma towards ``broad`` (:func:`broad_colours`) by
     ``background.merge``: the background recedes, in the value the plan gave it.
     """
@@ -97,6 +98,7 @@ class Targets:
         if borrow is not None:
             t = b.borrowing * np.asarray(ann["borrowed_colour"], np.float32)[..., None]
             self.borrow = (1 - t, t * borrow)
+        self.borrowed_chroma = b.borrowed_chroma
         t = b.merge * np.asarray(ann["background_treatment"], np.float32)[..., None]
         self.merge = (1 - t, t * broad)
 
@@ -108,12 +110,15 @@ class Targets:
         s = max(SHARPEST, sigma)
         lab = to_lab(blur(self.rgb, s))
         lab[..., 0] = blur(self.value, s) * 100
-        for c in (1, 2):  # a* and b* one at a time: numpy runs a long row much faster than pairs
-            ab = lab[..., c] * self.chroma[..., 0]
-            ab += self.shift[..., c - 1]
-            if borrowing and self.borrow is not None:
-                ab = self.borrow[0][..., 0] * ab + self.borrow[1][..., c - 1]
-            lab[..., c] = self.merge[0][..., 0] * ab + self.merge[1][..., c - 1]
+        # a* and b* one at a time: numpy runs a long row much faster than pairs
+        ab = [lab[..., c] * self.chroma[..., 0] + self.shift[..., c - 1] for c in (1, 2)]
+        if borrowing and self.borrow is not None:
+            most = self.borrowed_chroma * np.hypot(*ab)
+            ab = [self.borrow[0][..., 0] * ab[i] + self.borrow[1][..., i] for i in (0, 1)]
+            keep = np.minimum(1, most / np.maximum(np.hypot(*ab), 1e-6))
+            ab = [x * keep for x in ab]
+        for c in (1, 2):
+            lab[..., c] = self.merge[0][..., 0] * ab[c - 1] + self.merge[1][..., c - 1]
         return lab
 
     def photo_lightness(self, sigma: float) -> np.ndarray:

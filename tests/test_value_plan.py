@@ -39,20 +39,27 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_a_high_key_paintings_darks_are_light_ones_too():
     """value_plan.key_dark_shift: the high-key sitter's dark steps drawn together higher up
-    their band; her skin painted more than 15 L* darker than the photo (at the brush's
-    scale) falls from 5.4% to 3.6%."""
+    their band; her skin in the dark group (squinted value below the plan's first cut) is
+    painted lighter, median L* at the brush's scale 34.0 against 30.3 on seed 0 and 30.6
+    against 29.0 on seed 1 (0.25 against 0), and either way at most 2% of her skin is
+    painted more than 15 L* darker than the photo (measured 1.3-1.7%)."""
     from kbpaint.engine.perception.objects import SKIN
 
     a = shared_analysis("high-key-fair-skin")
     assert a.plan["value_plan"]["key"] == "high"
     skin = (np.round(a.percepts["object"]) == SKIN) & (a.percepts["feature"] < 0.5)
+    dark = skin & (a.percepts["squinted_value"] < a.plan["value_plan"]["thresholds"][0])
     sigma = 0.006 * max(a.rgb.shape[:2])
     photo = cv2.GaussianBlur(_lab(a.rgb)[..., 0], (0, 0), sigma)
 
-    def darker(shift):
-        image = kbpaint.paint(a, set={"value_plan.key_dark_shift": shift}).image[..., :3].astype(np.float32) / 255
-        return float(((photo - cv2.GaussianBlur(_lab(image)[..., 0], (0, 0), sigma))[skin] > 15).mean())
-    assert darker(0.25) < 0.04 < 0.05 < darker(0)
+    def painted(shift, seed):
+        image = kbpaint.paint(a, seed=seed, set={"value_plan.key_dark_shift": shift}).image
+        light = cv2.GaussianBlur(_lab(image[..., :3].astype(np.float32) / 255)[..., 0], (0, 0), sigma)
+        return float(np.median(light[dark])), float(((photo - light)[skin] > 15).mean())
+
+    for seed in (0, 1):
+        (low, low_darker), (high, high_darker) = painted(0, seed), painted(0.25, seed)
+        assert high > low + 1 and max(low_darker, high_darker) <= 0.02, (seed, low, high, low_darker, high_darker)
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")

@@ -26,15 +26,21 @@ def lightness(rgb: np.ndarray) -> np.ndarray:
 
 
 def correct_clumping(value: np.ndarray, *, strength: float, detail_side: str, detail_scale: float,
-                     darks_below: float, lights_above: float, mask: np.ndarray | None = None) -> np.ndarray:
+                     darks_below: float, lights_above: float, crushed: tuple[float, float],
+                     mask: np.ndarray | None = None) -> np.ndarray:
     """Stretch values the camera clumped, and recover detail on one side only.
 
-    The value moves ``strength`` of the way to its rank among the figure's values
-    (histogram equalisation spreads what piles up at the extremes into the middle);
-    then local detail (value minus its surroundings at ``detail_scale``, a fraction of the
-    long side) is amplified by ``strength`` in the darks (``detail_side='darks'``: fully
-    below ``darks_below``, fading out by 0.5) or the lights (fully above ``lights_above``,
-    fading in from 0.5), never both.
+    A painter stretches the middle: lightens what reads too dark and darkens what reads
+    too light. Each value moves ``strength`` of the way to its rank among the figure's
+    values (histogram equalisation spreads what piles up at the extremes into the middle),
+    but only towards the middle and only where the camera crushes: a value is lifted
+    fully below ``crushed[0]``, fading out by the middle value 0.5, and lowered fully
+    above ``crushed[1]``, fading in from 0.5. A middle value keeps its place, so a dark
+    complexion among darker hair and clothing is not lightened, nor a fair one among
+    lighter whites darkened. Then local detail (value minus its surroundings at
+    ``detail_scale``, a fraction of the long side) is amplified by ``strength`` in the
+    darks (``detail_side='darks'``: fully below ``darks_below``, fading out by 0.5) or
+    the lights (fully above ``lights_above``, fading in from 0.5), never both.
     """
     if not 0 <= strength <= 1:
         raise ValueError("strength must lie in [0, 1]")
@@ -43,8 +49,9 @@ def correct_clumping(value: np.ndarray, *, strength: float, detail_side: str, de
     sample = value[mask] if mask is not None and mask.any() else value.ravel()
     hist, edges = np.histogram(sample, bins=256, range=(0, 1))
     cdf = np.cumsum(hist) / max(hist.sum(), 1)
-    ranked = np.interp(value, edges[1:], cdf)
-    out = (1 - strength) * value + strength * ranked
+    move = np.interp(value, edges[1:], cdf) - value
+    lift, lower = 1 - _smoothstep(crushed[0], 0.5, value), _smoothstep(0.5, crushed[1], value)
+    out = value + strength * np.where(move > 0, move * lift, move * lower)
     sigma = max(1.0, detail_scale * max(value.shape))
     detail = value - blur(value.astype(np.float32), sigma)
     side = 1 - _smoothstep(darks_below, 0.5, value) if detail_side == "darks" else _smoothstep(0.5, lights_above, value)
@@ -52,6 +59,9 @@ def correct_clumping(value: np.ndarray, *, strength: float, detail_side: str, de
 
 
 def _smoothstep(a: float, b: float, x: np.ndarray) -> np.ndarray:
+    """0 below ``a``, 1 above ``b``, a smooth step between (a hard one where they meet)."""
+    if b <= a:
+        return (x >= a).astype(np.float32)
     t = np.clip((x - a) / (b - a), 0, 1)
     return t * t * (3 - 2 * t)
 
