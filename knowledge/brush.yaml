@@ -237,7 +237,7 @@ parameters:
     unit: CIELAB units
     doc: How far temperature +1 (or -1) moves a stroke's colour along the warm-cool axis (§2).
   colour.shift_reach:
-    default: 0.5
+    default: 0.25
     range: [0, 10]
     unit: share of the colour's chroma
     doc: The temperature shift's part against a colour's own hue, the part that greys it, takes off at most this share of its chroma (CIELAB C*); the rest of the shift, across the hue, is kept, so a greyed shadow on the skin turns cooler and stays flesh rather than being pushed through grey to blue (§2, warm light and cool shadow; §5, more subtle colour in the darks than the photo shows). 1 lets a shift grey a colour to neutral, 10 shifts colourful and grey colours alike.
@@ -256,11 +256,11 @@ parameters:
     range: [0, 1]
     unit: share
     doc: How far borrowed_colour 1 moves a shadow's hue and chroma to the clothing's (§3).
-  colour.borrowed_chroma:
+  colour.pulled_chroma:
     default: 1
     range: [1, 10]
     unit: times the colour's own chroma
-    doc: The clothing's colour turns a shadow's hue towards its own (colour.borrowing) but leaves it at most this many times the chroma (CIELAB C*) it had before, so a shadow on a plane turning down picks up the clothing's colour and stays greyed (§3, no strong colour in shadows). The high-key sitter's bare shoulders, taken for her clothing, would lend the shadow under her chin their chroma; at 1 the shadows of her painting are greyer than its lights (the critique's C* difference -2.6, -2.3 and -2.3 on seeds 0-2), at 10 they are not (+0.2, +0.3 and +0.8). 10 lets the clothing's colour saturate a shadow.
+    doc: The clothing's colour (colour.borrowing) and the palette's (colour.palette_pull) turn a stroke's hue towards their own but leave it at most this many times the chroma (CIELAB C*) the rules gave it, so a shadow the rules greyed stays greyed (§3, no strong colour in shadows) while it picks up the clothing's colour and the palette's hues. 10 lets them saturate it again towards the photo's own colours.
   colour.palette_pull:
     default: 0.5
     range: [0, 1]

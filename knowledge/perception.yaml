@@ -15,7 +15,12 @@ parameters:
     default: 0.3
     range: [0, 1]
     unit: share
-    doc: Strength of the value-clumping correction, values the camera piled up in its darks and lights spread out again towards the middle (perception.crushed_below, perception.crushed_above); 0 off (§5). `--clumping` sets it.
+    doc: Strength of the value-clumping correction, values the camera piled up spread out again, around the sitter's complexion (perception.complexion_kept); 0 off (§5). `--clumping` sets it.
+  perception.complexion_kept:
+    default: 1
+    range: [0, 1]
+    unit: share
+    doc: How much of the clumping correction's move of the skin's median value is taken back, from the whole picture, so that the correction stretches the values around the complexion rather than moving it (§5, and respect for the sitter). At 0 every value moves towards its rank among the figure's values, which lightens a dark complexion among darker hair and clothing and darkens a fair one among lighter whites. The skin painted against the photo (L* seen at 6 px, mean), 1 against 0, is profile +1.2 against +7.8, warm-key +0.4 against +2.4, studio +1.3 against -3.1, high-key +2.6 against -4.7, and the median distance 2.9 against 8.4, 2.8 against 3.7, 2.4 against 3.2, 4.5 against 4.8.
   perception.detail_in_lights:
     default: 0
     range: [0, 1]
@@ -36,16 +41,6 @@ parameters:
     range: [0.5, 0.95]
     unit: value (0..1)
     doc: Detail is recovered fully above this value when recovering the lights, fading in from the middle value 0.5.
-  perception.crushed_below:
-    default: 0.3
-    range: [0.05, 0.5]
-    unit: value (0..1)
-    doc: The darks the camera crushed. The clumping correction lifts a value towards its rank among the figure's values fully below this, less and less up to the middle value 0.5, and never darkens a value below 0.5 (§5, lighten what reads too dark). A middle value keeps its place, so a dark complexion among darker hair and clothing is not lightened (the warm-key sitter's skin (black hair and dress) is painted 0.2 L* darker than the photo on average, seen at 6 px, the busy-background sitter's 3.9 L* lighter). 0.5 lifts every dark value by its rank.
-  perception.crushed_above:
-    default: 0.7
-    range: [0.5, 0.95]
-    unit: value (0..1)
-    doc: The lights the camera crushed. The clumping correction lowers a value towards its rank among the figure's values fully above this, less and less down to the middle value 0.5, and never lightens a value above 0.5 (§5, darken what reads too light). A middle value keeps its place, so a fair complexion among lighter whites is not darkened (the studio sitter's skin is painted 1.8 L* darker than the photo on average, seen at 6 px). 0.5 lowers every light value by its rank.
   perception.key_high:
     default: 0.62
     range: [0.5, 0.9]

@@ -37,7 +37,7 @@ PARAMETERS = {
     "lost_reach": "edges.lost_reach", "melt": "edges.melt",
     "temperature_shift": "colour.temperature_shift", "shift_reach": "colour.shift_reach",
     "core_chroma": "colour.core_chroma",
-    "borrowing": "colour.borrowing", "borrowed_chroma": "colour.borrowed_chroma", "most_chroma": "colour.most_chroma", "palette_pull": "colour.palette_pull", "palette_window": "colour.palette_window",
+    "borrowing": "colour.borrowing", "pulled_chroma": "colour.pulled_chroma", "most_chroma": "colour.most_chroma", "palette_pull": "colour.palette_pull", "palette_window": "colour.palette_window",
     "palette_reach": "colour.palette_reach",
     "merge": "background.merge", "merge_sees": "background.merge_sees", "broad_chroma": "background.broad_chroma", "texture_loss": "background.texture_loss",
     "background_melt": "background.melt",
@@ -121,7 +121,7 @@ class Brush:
     shift_reach: float
     core_chroma: float
     borrowing: float
-    borrowed_chroma: float
+    pulled_chroma: float
     most_chroma: float
     palette_pull: float
     palette_window: float

@@ -80,7 +80,7 @@ class Targets:
     (:func:`shifted`). ``borrowed_colour``
     moves a* and b* towards ``borrow`` (the clothing's colour, else the background's) by
     ``colour.borrowing``: shadows on planes turning down, their chroma raised to at most
-    ``colour.borrowed_chroma`` times their own. ``background_treatment`` then
+    ``colour.pulled_chroma`` times their own. ``background_treatment`` then
     moves the hue and chroma towards ``broad`` (:func:`broad_colours`) by
     ``background.merge``: the background recedes, in the value the plan gave it.
     """
@@ -98,7 +98,7 @@ class Targets:
         if borrow is not None:
             t = b.borrowing * np.asarray(ann["borrowed_colour"], np.float32)[..., None]
             self.borrow = (1 - t, t * borrow)
-        self.borrowed_chroma = b.borrowed_chroma
+        self.pulled_chroma = b.pulled_chroma
         t = b.merge * np.asarray(ann["background_treatment"], np.float32)[..., None]
         self.merge = (1 - t, t * broad)
 
@@ -113,7 +113,7 @@ class Targets:
         # a* and b* one at a time: numpy runs a long row much faster than pairs
         ab = [lab[..., c] * self.chroma[..., 0] + self.shift[..., c - 1] for c in (1, 2)]
         if borrowing and self.borrow is not None:
-            most = self.borrowed_chroma * np.hypot(*ab)
+            most = self.pulled_chroma * np.hypot(*ab)
             ab = [self.borrow[0][..., 0] * ab[i] + self.borrow[1][..., i] for i in (0, 1)]
             keep = np.minimum(1, most / np.maximum(np.hypot(*ab), 1e-6))
             ab = [x * keep for x in ab]
@@ -148,13 +148,15 @@ def broad_colours(rgb: np.ndarray, b: Brush) -> np.ndarray:
 
 
 def palette_colours(lab: np.ndarray, choices: np.ndarray, pull: float, window: float,
-                    reach: float) -> tuple[np.ndarray, np.ndarray]:
+                    reach: float, most: float = np.inf) -> tuple[np.ndarray, np.ndarray]:
     """Strokes' colours (n, 3, CIELAB) from a palette (``choices``), value first: for each,
     among the palette colours within ``window`` L* of its value (else all), the one nearest in
     hue and chroma; the stroke keeps its value and moves towards that colour's a*, b* by
     ``pull`` times exp(-(distance / reach)^2), so that a palette colour far from what the
-    photo shows (a purple for a grey) barely pulls. Returns the colours and the indices of
-    the palette colours chosen (-1 for an empty palette)."""
+    photo shows (a purple for a grey) barely pulls; its chroma ends at most ``most`` times
+    its own (``colour.pulled_chroma``: the pull does not saturate what the rules greyed).
+    Returns the colours and the indices of the palette colours chosen (-1 for an empty
+    palette)."""
     out = np.array(lab, np.float32).reshape(-1, 3)
     if len(choices) == 0:
         return out, np.full(len(out), -1)
@@ -164,7 +166,10 @@ def palette_colours(lab: np.ndarray, choices: np.ndarray, pull: float, window: f
     k = np.argmin(dist, axis=1)
     nearest = dist[np.arange(len(k)), k]
     w = pull * np.exp(-(nearest / reach) ** 2).astype(np.float64)
+    own = np.hypot(out[:, 1], out[:, 2])
     out[:, 1:] = (1 - w).astype(np.float32)[:, None] * out[:, 1:] + w.astype(np.float32)[:, None] * choices[k, 1:]
+    if np.isfinite(most):
+        out[:, 1:] *= np.minimum(1, most * own / np.maximum(np.hypot(out[:, 1], out[:, 2]), 1e-6))[:, None]
     return out, k
 
 

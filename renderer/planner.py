@@ -220,7 +220,7 @@ def _colours(lab, band, mass, steps, mass_lab, pal_lab, b: Brush) -> np.ndarray:
         for m in np.unique(mass):
             at = mass == m
             lab[at] = palette_colours(lab[at], mass_lab.get(int(m), pal_lab), b.palette_pull,
-                                      b.palette_window, b.palette_reach)[0]
+                                      b.palette_window, b.palette_reach, b.pulled_chroma)[0]
     return lab
 
 

@@ -101,7 +101,7 @@ def test_borrowed_colour_moves_shadows_towards_the_clothing():
 
 
 def test_a_borrowed_colour_turns_a_greyed_shadow_without_saturating_it():
-    """colour.borrowed_chroma: the clothing's colour turns a greyed shadow's hue towards its
+    """colour.pulled_chroma: the clothing's colour turns a greyed shadow's hue towards its
     own but leaves it no more chroma than it had (at 1); at 10 it saturates it."""
     borrow = (40.0, -30.0)
     greyed = {"chroma_scale": 0.3}
@@ -109,7 +109,7 @@ def test_a_borrowed_colour_turns_a_greyed_shadow_without_saturating_it():
     def ab(shared, **parameters):
         return _lab(paint({**greyed, "borrowed_colour": shared}, borrow=borrow, parameters=parameters)[0])[..., 1:].mean(axis=(0, 1))
 
-    own, kept, free = ab(0.0), ab(1.0), ab(1.0, **{"colour.borrowed_chroma": 10})
+    own, kept, free = ab(0.0), ab(1.0), ab(1.0, **{"colour.pulled_chroma": 10})
     hue = lambda c: np.degrees(np.arctan2(c[1], c[0]))  # noqa: E731
     assert np.hypot(*kept) <= 1.05 * np.hypot(*own) + 0.5 < np.hypot(*free) - 5, (own, kept, free)
     assert abs(hue(kept) - hue(borrow)) < abs(hue(own) - hue(borrow)) - 10
@@ -117,13 +117,14 @@ def test_a_borrowed_colour_turns_a_greyed_shadow_without_saturating_it():
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_the_high_key_sitters_shadows_stay_greyer_than_her_lights():
-    """colour.borrowed_chroma: the high-key sitter's bare shoulders, taken for her clothing,
-    lend the shadow under her chin their chroma; bounded (1), her painting's shadows are
-    greyer than its lights on every seed (the critique's C* difference, measured -2.3 on
-    seeds 1 and 2, -2.6 on seed 0), unbounded (10) not (+0.3, +0.8 and +0.2)."""
+    """colour.pulled_chroma: the palette, sampled from the photo, and the high-key sitter's
+    bare shoulders, taken for her clothing, would lend her greyed shadows their chroma
+    again; bounded (1), her painting's shadows are greyer than its lights on every seed
+    (the critique's C* difference, measured -3.8 and -2.6 on seeds 1 and 2, -3.2 on seed
+    0), unbounded (10) not (+2.7, +3.7 and +2.9)."""
     a = shared_analysis("high-key-fair-skin")
     for seed in (1, 2):
-        grey = [_checks(a, default_painting(a, seed, **{"colour.borrowed_chroma": bound}).image,
+        grey = [_checks(a, default_painting(a, seed, **{"colour.pulled_chroma": bound}).image,
                         likeness=False)["grey-the-shadows"].painting for bound in (1, 10)]
         assert grey[0] < -1 < grey[1] - 1, (seed, grey)
 
@@ -229,14 +230,12 @@ def test_the_cool_shift_cools_a_greyed_colour_without_greying_it_through():
 def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
     """On the elderly and the frontal-flat sitters' shadowed skin (percepts skin and
     tone_shadow) the painting's median colour keeps its flesh: with the dark shadow's quiet
-    colour kept (the rule quiet-shadow-colour-kept) it has more chroma than with that rule
-    off (colour.shadow_colour_kept 0), and a hue nearer the photo's on the elderly sitter and
-    no farther on the frontal-flat one, whose shadows turning down take the hue of his shirt
-    (colour.borrowing) either way; and, with it off, the cool shift bounded
-    (colour.shift_reach 0.5) keeps more than the shift left free (10). Measured: C* 6.4 and
-    3.9 kept, 3.0 and 3.0 with the rule off, 1.9 and 2.1 with the shift free too; hue 39 and
-    11 degrees, 29 and 11, 20 and -2 (the photo's 43 and 47)."""
-    for name, nearer in (("elderly-overcast-soft", 2), ("frontal-flat-daylight-busy-background", -1)):
+    colour kept (the rule quiet-shadow-colour-kept) it has more chroma and a hue nearer the
+    photo's than with that rule off (colour.shadow_colour_kept 0); and, with it off, the cool
+    shift bounded (colour.shift_reach 0.25) keeps more than the shift left free (10).
+    Measured: C* 7.8 and 4.8 kept, 4.1 and 3.5 with the rule off, 1.9 and 1.9 with the
+    shift free too; hue 38 and 14 degrees, 34 and 9, 20 and -9 (the photo's 43 and 49)."""
+    for name in ("elderly-overcast-soft", "frontal-flat-daylight-busy-background"):
         a = shared_analysis(name)
         shade = (a.percepts["skin"] > 0.5) & (a.percepts["tone_shadow"] > 0.5)
 
@@ -250,7 +249,7 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
             colour(p.image[..., :3].astype(np.float32) / 255)
             for p in (default_painting(a), kbpaint.render(greyed),
                       kbpaint.render(replace(greyed, parameters={**greyed.parameters, "colour.shift_reach": 10}))))
-        assert c > 1.2 * c_grey and abs(h - photo_hue) < abs(h_grey - photo_hue) - nearer, (name, c, h, c_grey, h_grey)
+        assert c > 1.2 * c_grey and abs(h - photo_hue) < abs(h_grey - photo_hue) - 2, (name, c, h, c_grey, h_grey)
         assert c_grey > 1.2 * c_free and abs(h_grey - photo_hue) < abs(h_free - photo_hue) - 5, \
             (name, c_grey, h_grey, c_free, h_free)
 
@@ -514,8 +513,9 @@ def test_the_stroke_list_has_a_schema_and_every_output_obeys_it(tmp_path, capsys
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
     """On the studio sitter, with the shadows painted as the light is (their strokes crisp,
-    LOUD_SHADOW), the layers leave about 0.6% of the lit skin > 15 L* darker than the photo
-    (at the brush's scale); the drawing brush restores it. By default it is restored too."""
+    LOUD_SHADOW), the layers leave 0.1-0.4% of the lit skin > 15 L* darker than the photo
+    (at the brush's scale; seeds 0-2); the drawing brush restores it. By default it is
+    restored too."""
     a = shared_analysis("studio-official-portrait")
 
     def checks(**values):
@@ -525,7 +525,7 @@ def test_dark_marks_on_lit_skin_are_restored_to_the_sitters_light():
     crisp = {**LOUD_SHADOW, "texture.shadow_loss": 1}
     restored, left = checks(**crisp), checks(**crisp, **{"features.restore_light": 100})
     darker = "respect for the sitter"
-    assert restored[darker].painting <= 0.001 < 0.004 <= left[darker].painting
+    assert restored[darker].painting <= 0.0005 < 0.001 <= left[darker].painting
     assert restored["skin tone kept"].painting <= left["skin tone kept"].painting + 0.1
     assert checks()[darker].painting <= 0.002
 
@@ -578,7 +578,7 @@ def test_features_are_drawn_where_the_feature_percept_and_detail_ask(astronaut):
 def test_drawn_features_keep_the_photos_gradations_inside_their_steps(astronaut):
     """value_plan.drawn_gradation: on the features the painting follows the photo's modelling
     within each of the nine steps (the painting's departure from the snapped value,
-    correlated with the photo's; measured 0.130 -> 0.172 over seeds 0 and 1, and higher on
+    correlated with the photo's; measured 0.06 -> 0.12 over seeds 0 and 1, and higher on
     each of seeds 0-3), not one flat
     value per step."""
     from skimage import color
@@ -592,7 +592,7 @@ def test_drawn_features_keep_the_photos_gradations_inside_their_steps(astronaut)
             astronaut, set={"value_plan.drawn_gradation": gradation}, seed=seed).image[..., :3] / 255.0)[..., 0],
             (0, 0), 1.0) - snapped)[f])[0, 1] for seed in (0, 1)])
     assert np.abs(within).max() > 5  # the photo has modelling inside the steps there
-    assert follows(1) > follows(0) + 0.025
+    assert follows(1) > follows(0) + 0.05
 
 
 def _one_mark(brush, **paint):
@@ -628,14 +628,14 @@ def test_the_layers_use_flat_then_filbert_then_round_brushes(astronaut):
 def test_the_ground_does_not_show_through_holes_in_the_paint(astronaut):
     """A broad brush narrowed to a small mass (an eye, a highlight) leaves holes; the finer
     layers fill them (layers.cover). Measured on a pure green ground: the share of pixels
-    still more than half ground, 0 against 0.054% without (seeds 1 and 2: 0.0015% against
-    0.117%, 0 against 0.067%)."""
+    still more than half ground, 0.0004% against 0.12% without (seeds 1 and 2: 0.004%
+    against 0.36%, 0.0008% against 0.19%)."""
     def bare(**values):
         green = {"canvas.ground_red": 0, "canvas.ground_green": 1, "canvas.ground_blue": 0}
         rgb = kbpaint.paint(astronaut, set={**green, **values}).image[..., :3].astype(int)
         return float(np.mean(rgb[..., 1] - np.maximum(rgb[..., 0], rgb[..., 2]) > 128))
 
-    assert bare() <= 0.0001 < 0.0004 <= bare(**{"layers.cover": 0, "layers.shadow_cover": 0})
+    assert bare() <= 0.0001 < 0.0008 <= bare(**{"layers.cover": 0, "layers.shadow_cover": 0})
 
 
 def _dark_thirds(analysis, image):
@@ -671,21 +671,22 @@ def test_the_dark_steps_a_broad_brush_averaged_are_laid_in_again():
 
 
 def test_a_finer_layer_does_not_lay_the_same_stroke_twice(astronaut):
-    """layers.economy: fewer strokes on the face's planes (measured 499 -> 395 per 10,000 px²)."""
+    """layers.economy: fewer strokes on the face's planes, over seeds 0-2 (measured 628 -> 587,
+    706 -> 630 and 665 -> 496 per 10,000 px²)."""
     from kbpaint.renderer.stats import stroke_stats
 
-    every, economic = (stroke_stats(default_painting(astronaut, **{"layers.economy": e}).strokes, astronaut.percepts)[-1]
-                       for e in (0, 8))
-    assert economic["plane_density"] < 0.9 * every["plane_density"]
-    assert economic["strokes"] < 0.9 * every["strokes"]
+    every, economic = ([stroke_stats(default_painting(astronaut, seed, **{"layers.economy": e}).strokes,
+                                     astronaut.percepts)[-1] for seed in (0, 1, 2)] for e in (0, 8))
+    assert sum(r["plane_density"] for r in economic) < 0.92 * sum(r["plane_density"] for r in every)
+    assert sum(r["strokes"] for r in economic) < 0.92 * sum(r["strokes"] for r in every)
 
 
 def test_each_level_paints_inside_the_masses_of_its_own_squint(astronaut):
     """The level loop paints inside the gross masses recomputed at each level's squint
     (planner.level_masses_at): the first layer's broad strokes stay inside its own masses
-    (measured on the astronaut: 9.6% cross one) where they would cross the photo's finer gross
-    map often (34%); the finer layers' strokes, dabs at the edges most of them, cross their
-    own masses at most 14% of the time."""
+    (measured on the astronaut: 7.8% cross one) where they would cross the photo's finer gross
+    map often (39%); the finer layers' strokes, dabs at the edges most of them, cross their
+    own masses at most 19% of the time."""
     from kbpaint.renderer.planner import level_masses
     from kbpaint.renderer.stats import stroke_stats
 
@@ -694,7 +695,7 @@ def test_each_level_paints_inside_the_masses_of_its_own_squint(astronaut):
     own = stroke_stats(p.strokes, astronaut.percepts, levels)[:len(levels)]
     photo = stroke_stats(p.strokes, astronaut.percepts)
     assert len(levels) == p.strokes.meta["layers"] and all(r["crossing"] <= 0.25 for r in own), own
-    assert own[0]["crossing"] < 0.11 and photo[0]["crossing"] > 3 * own[0]["crossing"]
+    assert own[0]["crossing"] < 0.1 and photo[0]["crossing"] > 4 * own[0]["crossing"]
     # each level's masses are seen at its own squint, the finer the more of them, down to perception's fine size
     edges = [np.count_nonzero(np.diff(m.astype(int), axis=1)) for m in levels]
     assert edges[0] < edges[1] < edges[2] == edges[-1]

@@ -134,19 +134,17 @@ def test_clumping_correction_stretches_without_detail_in_both():
     rng = np.random.default_rng(0)
     v = np.clip(np.concatenate([rng.normal(0.08, 0.03, 5000), rng.normal(0.92, 0.03, 5000)]), 0, 1)
     img = v.reshape(100, 100).astype(np.float32)
-    side = dict(detail_side="darks", detail_scale=0.01, darks_below=0.3, lights_above=0.7, crushed=(0.3, 0.7))
+    side = dict(detail_side="darks", detail_scale=0.01, darks_below=0.3, lights_above=0.7)
     out = tone.correct_clumping(img, strength=0.5, **side)
     assert np.mean((out > 0.25) & (out < 0.75)) > np.mean((img > 0.25) & (img < 0.75))
-    # towards the middle only: a middle value among darker ones (a dark complexion among
-    # black hair and clothing) keeps its place, and so does one among lighter ones; the
-    # crushed ends still move, a dark value up, a light one down
-    for crowd, middle, end in ((0.1, 0.5, 0.2), (0.9, 0.5, 0.8)):
-        flat = np.full((100, 100), crowd, np.float32)
-        flat[:20] = middle
-        flat[20:25] = end
-        moved = tone.correct_clumping(flat, strength=0.5, **side)
-        assert abs(moved[0, 50] - middle) < 0.01 and abs(moved[22, 50] - end) > 0.05, (moved[0, 50], moved[22, 50])
-        assert (moved[22, 50] - end) * (0.5 - end) > 0
+    # the complexion kept: a skin's value among darker ones (black hair and clothing) keeps
+    # its place; left free, it is lightened
+    flat = np.full((100, 100), 0.1, np.float32)
+    flat[:20], flat[20:25] = 0.5, 0.2
+    skin = flat == 0.5
+    kept = tone.correct_clumping(flat, strength=0.5, anchor=skin, kept=1, **side)
+    free = tone.correct_clumping(flat, strength=0.5, anchor=skin, kept=0, **side)
+    assert abs(kept[0, 50] - 0.5) < 0.01 < 0.1 < free[0, 50] - 0.5, (kept[0, 50], free[0, 50])
     with pytest.raises(ValueError):
         tone.correct_clumping(img, strength=2, **side)
 

@@ -20,8 +20,7 @@ class Perception:
     detail_scale: float
     detail_darks_below: float
     detail_lights_above: float
-    crushed_below: float
-    crushed_above: float
+    complexion_kept: float
     key_high: float
     key_low: float
     tone_transition: float

@@ -26,21 +26,20 @@ def lightness(rgb: np.ndarray) -> np.ndarray:
 
 
 def correct_clumping(value: np.ndarray, *, strength: float, detail_side: str, detail_scale: float,
-                     darks_below: float, lights_above: float, crushed: tuple[float, float],
-                     mask: np.ndarray | None = None) -> np.ndarray:
+                     darks_below: float, lights_above: float, mask: np.ndarray | None = None,
+                     anchor: np.ndarray | None = None, kept: float = 0.0) -> np.ndarray:
     """Stretch values the camera clumped, and recover detail on one side only.
 
-    A painter stretches the middle: lightens what reads too dark and darkens what reads
-    too light. Each value moves ``strength`` of the way to its rank among the figure's
-    values (histogram equalisation spreads what piles up at the extremes into the middle),
-    but only towards the middle and only where the camera crushes: a value is lifted
-    fully below ``crushed[0]``, fading out by the middle value 0.5, and lowered fully
-    above ``crushed[1]``, fading in from 0.5. A middle value keeps its place, so a dark
-    complexion among darker hair and clothing is not lightened, nor a fair one among
-    lighter whites darkened. Then local detail (value minus its surroundings at
-    ``detail_scale``, a fraction of the long side) is amplified by ``strength`` in the
-    darks (``detail_side='darks'``: fully below ``darks_below``, fading out by 0.5) or
-    the lights (fully above ``lights_above``, fading in from 0.5), never both.
+    The value moves ``strength`` of the way to its rank among the figure's values
+    (histogram equalisation spreads what piles up at the extremes into the middle), and
+    the whole picture then moves back by ``kept`` times the move of the median value of
+    ``anchor`` (the sitter's skin): the correction stretches the values around the
+    complexion and keeps it, rather than lightening a dark complexion among darker hair
+    and clothing or darkening a fair one among lighter whites. Then local detail (value
+    minus its surroundings at ``detail_scale``, a fraction of the long side) is amplified
+    by ``strength`` in the darks (``detail_side='darks'``: fully below ``darks_below``,
+    fading out by 0.5) or the lights (fully above ``lights_above``, fading in from 0.5),
+    never both.
     """
     if not 0 <= strength <= 1:
         raise ValueError("strength must lie in [0, 1]")
@@ -49,9 +48,10 @@ def correct_clumping(value: np.ndarray, *, strength: float, detail_side: str, de
     sample = value[mask] if mask is not None and mask.any() else value.ravel()
     hist, edges = np.histogram(sample, bins=256, range=(0, 1))
     cdf = np.cumsum(hist) / max(hist.sum(), 1)
-    move = np.interp(value, edges[1:], cdf) - value
-    lift, lower = 1 - _smoothstep(crushed[0], 0.5, value), _smoothstep(0.5, crushed[1], value)
-    out = value + strength * np.where(move > 0, move * lift, move * lower)
+    out = value + strength * (np.interp(value, edges[1:], cdf) - value)
+    if kept and anchor is not None and anchor.any():
+        median = float(np.median(value[anchor]))
+        out -= strength * kept * (float(np.interp(median, edges[1:], cdf)) - median)
     sigma = max(1.0, detail_scale * max(value.shape))
     detail = value - blur(value.astype(np.float32), sigma)
     side = 1 - _smoothstep(darks_below, 0.5, value) if detail_side == "darks" else _smoothstep(0.5, lights_above, value)
