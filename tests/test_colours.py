@@ -1,0 +1,124 @@
+"""A stroke's colour obeys the knowledge, measured on the painting: each colour annotation
+moves it, the chroma is bounded, shadows take the clothing's hue and the cool shift cools
+them without turning the flesh grey or blue (renderer/colours.py)."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+import kbpaint
+from kbpaint.engine.critique import critique
+from kbpaint.renderer.colours import to_lab as _lab
+
+from conftest import SHARED_PHOTOS, default_painting, shared_analysis
+from hand_made import paint, scene
+
+
+def grey_the_shadows(analysis, image) -> float:
+    """The critique's chroma in the face's shadow less its light (C*) of ``image`` (as rendered)."""
+    checks = critique(analysis.rgb, image[..., :3].astype(np.float32) / 255, analysis.percepts, analysis.plan,
+                      likeness=False)
+    return next(c.painting for c in checks if c.checks.startswith("grey-the-shadows"))
+
+
+@pytest.mark.parametrize("name, low, high, measure, least", [
+    ("painted_value", 0.3, 0.6, lambda img, s: _lab(img)[..., 0].mean(), 20),
+    ("temperature", -1.0, 1.0, lambda img, s: (_lab(img)[..., 1:] @ np.array([0.5, 0.866])).mean(), 10),
+    ("chroma_scale", 0.3, 1.3, lambda img, s: np.hypot(*_lab(img)[..., 1:].transpose(2, 0, 1)).mean(), 10),
+    ("core_emphasis", 0.0, 1.0, lambda img, s: np.hypot(*_lab(img)[..., 1:].transpose(2, 0, 1)).mean(), 2),
+    ("background_treatment", 1.0, 0.0, lambda img, s: np.hypot(*_lab(img)[..., 1:].transpose(2, 0, 1)).mean(), 3),
+])
+def test_each_colour_annotation_moves_the_painting(name, low, high, measure, least):
+    lo = measure(*paint({name: low}))
+    hi = measure(*paint({name: high}))
+    assert hi - lo >= least, (name, lo, hi)
+
+
+def test_no_stroke_is_more_saturated_than_most_chroma_times_the_photo():
+    rgb, _ = scene()
+    chroma = lambda img: float(np.median(np.hypot(*_lab(img)[..., 1:].transpose(2, 0, 1))))  # noqa: E731
+    vivid = {"chroma_scale": 2.0, "core_emphasis": 1.0}
+    capped = chroma(paint(vivid)[0])
+    free = chroma(paint(vivid, parameters={"colour.most_chroma": 4})[0])
+    assert capped <= 1.3 * chroma(rgb) + 1.5 < free  # the core and a vivid push intensify, not garishly
+
+
+def test_borrowed_colour_moves_shadows_towards_the_clothing():
+    borrow = (40.0, -30.0)
+    own = _lab(paint({"borrowed_colour": 0.0}, borrow=borrow)[0])[..., 1:].mean(axis=(0, 1))
+    borrowed = _lab(paint({"borrowed_colour": 1.0}, borrow=borrow)[0])[..., 1:].mean(axis=(0, 1))
+    assert np.linalg.norm(borrowed - np.array(borrow)) < np.linalg.norm(own - np.array(borrow)) - 8
+
+
+def test_a_borrowed_colour_turns_a_greyed_shadow_without_saturating_it():
+    """colour.pulled_chroma: the clothing's colour turns a greyed shadow's hue towards its
+    own but leaves it no more chroma than it had (at 1); at 10 it saturates it."""
+    borrow = (40.0, -30.0)
+    greyed = {"chroma_scale": 0.3}
+
+    def ab(shared, **parameters):
+        return _lab(paint({**greyed, "borrowed_colour": shared}, borrow=borrow, parameters=parameters)[0])[..., 1:].mean(axis=(0, 1))
+
+    own, kept, free = ab(0.0), ab(1.0), ab(1.0, **{"colour.pulled_chroma": 10})
+    hue = lambda c: np.degrees(np.arctan2(c[1], c[0]))  # noqa: E731
+    assert np.hypot(*kept) <= 1.05 * np.hypot(*own) + 0.5 < np.hypot(*free) - 5, (own, kept, free)
+    assert abs(hue(kept) - hue(borrow)) < abs(hue(own) - hue(borrow)) - 10
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_high_key_sitters_shadows_stay_greyer_than_her_lights():
+    """colour.pulled_chroma: the palette, sampled from the photo, and the high-key sitter's
+    bare shoulders, taken for her clothing, would lend her greyed shadows their chroma
+    again; bounded (1), her painting's shadows are greyer than its lights on every seed
+    (the critique's C* difference, measured -3.8 and -2.6 on seeds 1 and 2, -3.2 on seed
+    0), unbounded (10) not (+2.7, +3.7 and +2.9)."""
+    a = shared_analysis("high-key-fair-skin")
+    for seed in (1, 2):
+        grey = [grey_the_shadows(a, default_painting(a, seed, **{"colour.pulled_chroma": bound}).image) for bound in (1, 10)]
+        assert grey[0] < -1 < grey[1] - 1, (seed, grey)
+
+
+def test_the_cool_shift_cools_a_greyed_colour_without_greying_it_through():
+    """colour.shift_reach: the shift's part against a colour's hue takes off at most that
+    share of its chroma; the part across the hue, and a shift with the hue, are kept."""
+    from kbpaint.engine.colour import WARM_AXIS
+    from kbpaint.renderer.colours import shifted
+
+    flesh = 6 * np.array([[np.cos(np.radians(45)), np.sin(np.radians(45))]], np.float32)  # a greyed shadow's a*, b*
+    cool = -9 * WARM_AXIS[None]
+    out = shifted(flesh, cool, 0.5)
+    along = float((out @ flesh.T / 6).item())
+    assert along == pytest.approx(0.5 * 6, abs=1e-4)                   # half of its chroma taken off
+    assert abs(float(np.degrees(np.arctan2(out[0, 1], out[0, 0]))) - 45) < 45  # still a flesh hue
+    assert np.allclose(shifted(flesh, cool, 10), flesh + cool)           # 10: the shift as it is
+    assert np.allclose(shifted(flesh, -cool, 0.5), flesh - cool)        # warming is not bounded
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
+    """On the elderly and the frontal-flat sitters' shadowed skin (percepts skin and
+    tone_shadow) the painting's median colour keeps its flesh: with the dark shadow's quiet
+    colour kept (the rule quiet-shadow-colour-kept) it has more chroma and a hue nearer the
+    photo's than with that rule off (colour.shadow_colour_kept 0); and, with it off, the cool
+    shift bounded (colour.shift_reach 0.25) keeps more than the shift left free (10).
+    Measured: C* 7.8 and 4.8 kept, 4.1 and 3.5 with the rule off, 1.9 and 1.9 with the
+    shift free too; hue 38 and 14 degrees, 34 and 9, 20 and -9 (the photo's 43 and 49)."""
+    for name in ("elderly-overcast-soft", "frontal-flat-daylight-busy-background"):
+        a = shared_analysis(name)
+        shade = (a.percepts["skin"] > 0.5) & (a.percepts["tone_shadow"] > 0.5)
+
+        def colour(rgb):
+            ab = np.median(_lab(rgb)[shade][:, 1:], axis=0)
+            return float(np.hypot(*ab)), float(np.degrees(np.arctan2(ab[1], ab[0])))
+
+        photo_hue = colour(a.rgb)[1]
+        greyed = kbpaint.annotate(a, set={"colour.shadow_colour_kept": 0})
+        (c, h), (c_grey, h_grey), (c_free, h_free) = (
+            colour(p.image[..., :3].astype(np.float32) / 255)
+            for p in (default_painting(a), kbpaint.render(greyed),
+                      kbpaint.render(replace(greyed, parameters={**greyed.parameters, "colour.shift_reach": 10}))))
+        assert c > 1.2 * c_grey and abs(h - photo_hue) < abs(h_grey - photo_hue) - 2, (name, c, h, c_grey, h_grey)
+        assert c_grey > 1.2 * c_free and abs(h_grey - photo_hue) < abs(h_free - photo_hue) - 5, \
+            (name, c_grey, h_grey, c_free, h_free)
