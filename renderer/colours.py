@@ -115,8 +115,7 @@ class Targets:
         if borrowing and self.borrow is not None:
             most = self.pulled_chroma * np.hypot(*ab)
             ab = [self.borrow[0][..., 0] * ab[i] + self.borrow[1][..., i] for i in (0, 1)]
-            keep = np.minimum(1, most / np.maximum(np.hypot(*ab), 1e-6))
-            ab = [x * keep for x in ab]
+            ab = [x * _kept_below(*ab, most) for x in ab]
         for c in (1, 2):
             lab[..., c] = self.merge[0][..., 0] * ab[c - 1] + self.merge[1][..., c - 1]
         return lab
@@ -125,6 +124,11 @@ class Targets:
         """CIE L* of the photo itself, unadjusted, as a brush that sees it blurred by ``sigma``
         pixels sees it."""
         return to_lab(blur(self.rgb, max(SHARPEST, sigma)))[..., 0]
+
+
+def _kept_below(a: np.ndarray, b: np.ndarray, most: np.ndarray) -> np.ndarray:
+    """The factor that brings the colours of CIELAB ``a``, ``b`` to at most chroma ``most``."""
+    return np.minimum(1, most / np.maximum(np.hypot(a, b), 1e-6))
 
 
 def shifted(ab: np.ndarray, shift: np.ndarray, reach: float) -> np.ndarray:
@@ -169,7 +173,7 @@ def palette_colours(lab: np.ndarray, choices: np.ndarray, pull: float, window: f
     own = np.hypot(out[:, 1], out[:, 2])
     out[:, 1:] = (1 - w).astype(np.float32)[:, None] * out[:, 1:] + w.astype(np.float32)[:, None] * choices[k, 1:]
     if np.isfinite(most):
-        out[:, 1:] *= np.minimum(1, most * own / np.maximum(np.hypot(out[:, 1], out[:, 2]), 1e-6))[:, None]
+        out[:, 1:] *= _kept_below(out[:, 1], out[:, 2], most * own)[:, None]
     return out, k
 
 
