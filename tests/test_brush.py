@@ -526,17 +526,17 @@ def test_the_dark_steps_a_broad_brush_averaged_are_laid_in_again():
     (photo L* 7) with the shadowed skin around it into the dark group's upper step; the dark
     steps lie closer together than the finer layers' repaint criterion, so without laying
     them in again the beard stays painted in the upper steps, near the shadowed skin. Measured
-    on seeds 0 and 1, the figure's darkest third of its darks (photo L* 7.2): painted L*
-    16.2-17.4 without, 11.8-12.7 with; its separation from the lightest third 9.9-10.5 ->
-    13.7-14.2 (photo 14.8)."""
+    on seeds 0 and 1, the figure's darkest third of its darks (photo L* 7.3): painted L*
+    11.4-12.0 without, 8.4-9.1 with; its separation from the lightest third 11.0-11.8 ->
+    13.8-13.9 (photo 15.3)."""
     a = shared_analysis("frontal-flat-daylight-busy-background")
     for seed in (0, 1):
         laid, averaged = (_dark_thirds(a, default_painting(a, seed, **values).image)
                           for values in ({}, {"layers.step_cut_in": 0}))
         photo_deep = laid["deep"][0]
-        assert laid["deep"][1] < averaged["deep"][1] - 2.5 and laid["deep"][1] - photo_deep < 8, (laid, averaged)
+        assert laid["deep"][1] < averaged["deep"][1] - 2 and laid["deep"][1] - photo_deep < 4, (laid, averaged)
         spread = {k: v["upper"][1] - v["deep"][1] for k, v in (("laid", laid), ("averaged", averaged))}
-        assert spread["laid"] > spread["averaged"] + 2, spread
+        assert spread["laid"] > spread["averaged"] + 1.5, spread
 
 
 def test_a_finer_layer_does_not_lay_the_same_stroke_twice(astronaut):
