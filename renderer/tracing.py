@@ -35,7 +35,8 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
     tolerantly the more lost the edge there —, at a found edge, or where its level's mass
     (dark, middle, light: ``bands``) changes, at the next node or on the way to it: light and
     shadow do not borrow values. ``drawn``: each stroke's row of :func:`draws`.
-    Returns the paths, their node counts and which strokes grew at all (the others are dabs)."""
+    Returns the paths, their node counts and which strokes grew at all (the others are dabs,
+    a second node ``brush.dab`` radii along their direction, or back, inside their mass)."""
     h, w = orient.shape
     n = xs.size
     ix, iy = xs.astype(int), ys.astype(int)
@@ -76,9 +77,21 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
         d /= np.linalg.norm(d, axis=1, keepdims=True)
         p = np.where(alive[:, None], q, p)
     grew = count > 1
-    for k in np.flatnonzero(~grew):  # a dab: give it a short second node along its direction
-        paths[k, 1] = paths[k, 0] + (d[k] * r * b.dab).astype(np.float32)
-        count[k] = 2
+    dabs = np.flatnonzero(~grew)  # a dab: a short second node along its direction, inside its mass
+    if dabs.size:
+        start, step = paths[dabs, 0].astype(np.float64), d[dabs] * r * b.dab
+        own = bands[iy[dabs], ix[dabs]]
+
+        def inside_own(end):
+            e = np.clip(end, 0, [w - 1, h - 1]).astype(int)
+            return bands[e[:, 1], e[:, 0]] == own
+
+        # forwards, else backwards, else a quarter as far: a dab at a mass's edge does not cross it
+        ahead, behind = start + step, start - step
+        end = np.where(inside_own(ahead)[:, None], ahead,
+                       np.where(inside_own(behind)[:, None], behind, start + step / 4))
+        paths[dabs, 1] = end.astype(np.float32)
+        count[dabs] = 2
     return paths, count, grew
 
 

@@ -553,9 +553,10 @@ def test_a_finer_layer_does_not_lay_the_same_stroke_twice(astronaut):
 def test_each_level_paints_inside_the_masses_of_its_own_squint(astronaut):
     """The level loop paints inside the gross masses recomputed at each level's squint
     (planner.level_masses_at): the first layer's broad strokes stay inside its own masses
-    (measured on the astronaut: 7.8% cross one) where they would cross the photo's finer gross
-    map often (39%); the finer layers' strokes, dabs at the edges most of them, cross their
-    own masses at most 19% of the time."""
+    (measured on the astronaut: 4.0% cross one) where they would cross the photo's finer gross
+    map often (30%); the finer layers' strokes cross their own masses at most 7% of the time.
+    A dab at a mass's edge turns back rather than cross it (13% of the first layer's strokes
+    crossed one when every dab ran forwards, 78 of its 340 dabs)."""
     from kbpaint.renderer.planner import level_masses
     from kbpaint.renderer.stats import stroke_stats
 
@@ -563,8 +564,8 @@ def test_each_level_paints_inside_the_masses_of_its_own_squint(astronaut):
     levels = level_masses(p.annotations)
     own = stroke_stats(p.strokes, astronaut.percepts, levels)[:len(levels)]
     photo = stroke_stats(p.strokes, astronaut.percepts)
-    assert len(levels) == p.strokes.meta["layers"] and all(r["crossing"] <= 0.25 for r in own), own
-    assert own[0]["crossing"] < 0.1 and photo[0]["crossing"] > 4 * own[0]["crossing"]
+    assert len(levels) == p.strokes.meta["layers"] and all(r["crossing"] <= 0.12 for r in own), own
+    assert own[0]["crossing"] < 0.07 and photo[0]["crossing"] > 4 * own[0]["crossing"]
     # each level's masses are seen at its own squint, the finer the more of them, down to perception's fine size
     edges = [np.count_nonzero(np.diff(m.astype(int), axis=1)) for m in levels]
     assert edges[0] < edges[1] < edges[2] == edges[-1]
