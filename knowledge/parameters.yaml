@@ -56,10 +56,10 @@ parameters:
     unit: value (0..1)
     doc: On the hair (perception's object map) massing moves a value only from this close to the dominant group, judged on the hair seen whole (value_plan.massing_coherence); black hair is not painted into a light background, nor white hair into a dark one, and the head keeps its silhouette (§1, §8). At 1 the hair is massed like the rest of the figure (the frontal-flat sitter's black hair then painted a median 35.9 L* from the photo's, against 8.8 at 0.2).
   value_plan.clothes_reach:
-    default: 0.3
+    default: 0.15
     range: [0, 1]
     unit: value (0..1)
-    doc: On the clothes (perception's object map) massing moves a value only from this close to the dominant group; a dark coat or a white collar keeps its value and the figure its shape, rather than melting into a light (or dark) background to make one value dominate (§1). At 1 the clothes are massed like the rest of the figure, and the glasses sitter's black suit (photo L* 17) is painted at L* 66 to make the background's light dominate; at 0.3 it keeps its value and the dark dominates (value_plan.key_fallback).
+    doc: On the clothes (perception's object map) massing moves a value only from this close to the dominant group; a dark coat or a white collar keeps its value and the figure its shape, rather than melting into a light (or dark) background to make one value dominate (§1). At 1 the clothes are massed like the rest of the figure, and the glasses sitter's black suit (photo L* 17) is painted at L* 66 to make the background's light dominate; at 0.15 it keeps its value. At 0.3 the smiling sitter's dark grey top (photo L* 44) is painted at L* 63, near her light ground, at 0.15 at 48; a white suit's shadowed folds, near the light, still go into it (the astronaut's light then covers 69% of the painting).
   value_plan.dark_range:
     default: 0.7
     range: [0, 1]

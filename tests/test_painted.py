@@ -130,8 +130,8 @@ def test_the_background_is_massed_whole_not_with_its_lightest_patches_left_as_bl
 
 def test_the_clothes_keep_their_value_when_a_light_background_dominates():
     """A light background, a face and a coat 0.25 under the light band: the light group
-    leads, and massing paints part of the coat light to make it dominate (within the default
-    value_plan.clothes_reach 0.3); at 0.2 the coat keeps its value."""
+    leads; with value_plan.clothes_reach 0.3 massing paints part of the coat light to make it
+    dominate, by default (0.15) the coat keeps its value."""
     from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
     from kbpaint.engine.painted import painted_value_of
     from kbpaint.engine.perception.objects import BACKGROUND, CLOTHES, SKIN
@@ -143,8 +143,8 @@ def test_the_clothes_keep_their_value_when_a_light_background_dominates():
                 "background": (obj == BACKGROUND).astype(np.float32), "importance": np.zeros_like(value)}
     plan = {"value_plan": {"thresholds": [0.4, 0.6], "key": "middle"}}
     params = shipped_parameters()
-    kept, _ = painted_value_of(percepts, np.ones_like(value), plan, {**params, "value_plan.clothes_reach": 0.2})
-    moved, _ = painted_value_of(percepts, np.ones_like(value), plan, params)
+    kept, _ = painted_value_of(percepts, np.ones_like(value), plan, params)
+    moved, _ = painted_value_of(percepts, np.ones_like(value), plan, {**params, "value_plan.clothes_reach": 0.3})
     coat = obj == CLOTHES
     # the light group needs a sixth of the coat: kept dark, or by default that much of it painted light
     assert kept[coat].max() < 0.4 and 0.1 < (moved[coat] > 0.6).mean() < 0.3

@@ -144,7 +144,7 @@ def test_the_dark_centre_moves_the_painted_darks_and_nothing_else(astronaut):
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_the_sitters_own_values_are_kept_before_a_light_ground():
     """The glasses sitter's black suit (photo L* 17) was painted at L* 66 to make a light
-    background dominate; kept (value_plan.clothes_reach 0.3), the light cannot cover 70% of
+    background dominate; kept (value_plan.clothes_reach), the light cannot cover 70% of
     the picture with it. Nor is the light ground darkened to make the dark dominate
     (value_plan.ground_dark_reach 0.25): it shows the dark figure's shape. Measured: the
     light dominates (69%), the ground painted at L* 70.1 (photo 71.7; 21.3 at reach 1, the
