@@ -55,12 +55,12 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
     for k in range(1, b.segments + 1):
         q = p + d * r
         inside = (q[:, 0] >= 0) & (q[:, 0] <= w - 1) & (q[:, 1] >= 0) & (q[:, 1] <= h - 1)
-        qi = np.clip(q, 0, [w - 1, h - 1]).astype(int)
+        qi = _pixels(q, w, h)
         hard = hardness[qi[:, 1], qi[:, 0]]
         tolerance = b.stop_delta_e + b.lost_reach * (1 - hard)
         colour_ok = np.linalg.norm(guide[qi[:, 1], qi[:, 0]] - start, axis=1) < tolerance
         found = (hard > b.found_hardness) & (edge[qi[:, 1], qi[:, 0]] > b.found_strength)
-        mid = np.clip(p + d * (r / 2), 0, [w - 1, h - 1]).astype(int)  # nor through an island on the way
+        mid = _pixels(p + d * (r / 2), w, h)  # nor through an island on the way
         same_band = (bands[qi[:, 1], qi[:, 0]] == bands[iy, ix]) & (bands[mid[:, 1], mid[:, 0]] == bands[iy, ix])
         go = alive & inside & colour_ok & same_band & ~found & (k <= segs)
         paths[go, k] = q[go]
@@ -77,22 +77,20 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
         d /= np.linalg.norm(d, axis=1, keepdims=True)
         p = np.where(alive[:, None], q, p)
     grew = count > 1
-    dabs = np.flatnonzero(~grew)  # a dab: a short second node along its direction, inside its mass
-    if dabs.size:
-        start, step = paths[dabs, 0].astype(np.float64), d[dabs] * r * b.dab
-        own = bands[iy[dabs], ix[dabs]]
-
-        def inside_own(end):
-            e = np.clip(end, 0, [w - 1, h - 1]).astype(int)
-            return bands[e[:, 1], e[:, 0]] == own
-
-        # forwards, else backwards, else a quarter as far: a dab at a mass's edge does not cross it
-        ahead, behind = start + step, start - step
-        end = np.where(inside_own(ahead)[:, None], ahead,
-                       np.where(inside_own(behind)[:, None], behind, start + step / 4))
-        paths[dabs, 1] = end.astype(np.float32)
-        count[dabs] = 2
+    # a dab: a short second node forwards, else backwards, else a quarter as far, inside its mass
+    dabs = np.flatnonzero(~grew)
+    start, step = paths[dabs, 0].astype(np.float64), d[dabs] * r * b.dab
+    ahead, behind = start + step, start - step
+    own = bands[iy[dabs], ix[dabs]]
+    stays = [(bands[e[:, 1], e[:, 0]] == own)[:, None] for e in (_pixels(ahead, w, h), _pixels(behind, w, h))]
+    paths[dabs, 1] = np.where(stays[0], ahead, np.where(stays[1], behind, start + step / 4)).astype(np.float32)
+    count[dabs] = 2
     return paths, count, grew
+
+
+def _pixels(points: np.ndarray, w: int, h: int) -> np.ndarray:
+    """The pixel (x, y) of each point, clamped to a ``w`` x ``h`` image."""
+    return np.clip(points, 0, [w - 1, h - 1]).astype(int)
 
 
 def rules_at(drivers, y, x) -> list[str]:
