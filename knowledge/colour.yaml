@@ -53,7 +53,7 @@ blocks:
     doc: Strong colour in the light and the core, greyed in the shadows and far away.
     rules:
       - id: grey-the-shadows
-        if: tone_shadow is high
+        if: tone_shadow is high and not chroma_to_light is quieter
         then: chroma_scale is greyed
         weight: colour.shadow_greying
         source: docs/painter-knowledge.md §3
@@ -64,6 +64,11 @@ blocks:
         weight: colour.shadow_colour_kept
         source: docs/painter-knowledge.md §5
         why: In the deepest shadow a quiet colour (the brown of dark skin, of hair, in shadow) is greyed already; greyed again it turns to black, so it keeps part of its colour against grey-the-shadows and the shadow reads as flesh, hair or cloth rather than one dark grey - more subtle colour in the darks than the photo shows.
+      - id: quiet-shadows-keep-their-colour
+        if: tone_shadow is high and chroma_to_light is quieter
+        then: chroma_scale is natural
+        source: docs/painter-knowledge.md §3
+        why: What the shadows must not have is strong colour, stronger than the flesh in the light; a shadow already quieter than the light is greyed no further (the temperature shift still cools it), or flesh in shadow turns to the grey of the ground behind the head and the face loses its shadow side.
       - id: strongest-colour-in-the-core
         if: tone_halftone is high and skin is present and form_turn is gradual
         then: chroma_scale is intense

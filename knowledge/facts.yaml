@@ -24,7 +24,7 @@ facts:
   - {id: munsell, section: §2, fact: "Munsell's five principal hues shift complements; complements intensify each other; greying a complement lets you use more of it.", rules: [complement-greyed-away-from-centre, complement-accent-at-centre]}
   - {id: highlights-last-opposite, section: §2, fact: "Highlights come last, opposite in temperature to the light, only where they really are, sparingly.", rules: [highlight-opposes-the-light, highlight-opposes-a-cool-light, no-highlight-elsewhere]}
   # §3 Shadows and the core
-  - {id: shadow-no-detail, section: §3, fact: "No texture, no detail and no strong colour in shadows.", rules: [no-detail-in-shadow, grey-the-shadows]}
+  - {id: shadow-no-detail, section: §3, fact: "No texture, no detail and no strong colour in shadows.", rules: [no-detail-in-shadow, grey-the-shadows, quiet-shadows-keep-their-colour]}
   - {id: shadow-softer-narrower, section: §3, fact: "Shadows have softer edges and a narrower value range than the light.", rules: [soft-shadow-edges]}
   - {id: gradual-turn-soft-edge, section: §3, fact: "The more gradually a form turns, the softer and wider its shadow edge; the nose is sharper.", rules: [soft-shadow-edges, sharper-where-the-form-turns-abruptly]}
   - {id: cast-shadow-hard, section: §3, fact: "Cast shadows have hard edges nearest the casting object; form shadows are soft.", rules: [cast-shadows-are-hard, soft-shadow-edges]}

@@ -140,6 +140,11 @@ parameters:
     range: [0, 1]
     unit: rule weight
     doc: Weight of the rule that keeps part of a quiet colour (chroma not vivid) in the deepest shadow (value deep) against the greying (colour.shadow_greying); 0 greys it like every shadow.
+  colour.strong_shadow_chroma:
+    default: 1.15
+    range: [0.35, 1.65]
+    unit: times the lit skin's chroma
+    doc: A shadow's colour this strong against the flesh in the light (the percept chroma_to_light) is half strong, half quiet (the terms stronger and quieter cross over 0.35 either side); grey-the-shadows greys the strong, quiet-shadows-keep-their-colour leaves the quiet at their chroma (§3, no strong colour in the shadows). 0.35 greys every shadow but the near-grey.
   colour.intensity:
     default: 0.3
     range: [0, 1]

@@ -84,6 +84,13 @@ variables:
     kind: input
     range: [0, 1]
     terms: {grey: {zmf: [0.04, 0.15]}, vivid: {smf: [0.12, 0.4]}}
+  chroma_to_light:
+    kind: input
+    range: [0, 2]
+    doc: The pixel's chroma against the lit skin's median chroma (1 as strong as the flesh in the light); what a shadow's colour is judged by.
+    terms:
+      quieter:  {zmf: ["colour.strong_shadow_chroma - 0.35", "colour.strong_shadow_chroma + 0.35"]}
+      stronger: {smf: ["colour.strong_shadow_chroma - 0.35", "colour.strong_shadow_chroma + 0.35"]}
   hue_offset:
     kind: input
     range: [0, 1]

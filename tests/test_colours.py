@@ -99,12 +99,13 @@ def test_the_cool_shift_cools_a_greyed_colour_without_greying_it_through():
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
     """On the elderly and the frontal-flat sitters' shadowed skin (percepts skin and
-    tone_shadow) the painting's median colour keeps its flesh: with the dark shadow's quiet
-    colour kept (the rule quiet-shadow-colour-kept) it has more chroma and a hue nearer the
-    photo's than with that rule off (colour.shadow_colour_kept 0); and, with it off, the cool
+    tone_shadow) the painting's median colour keeps its flesh: the shadow's colour, quieter
+    than the lit skin's, is left at its chroma (quiet-shadows-keep-their-colour), so it has
+    more chroma and a hue nearer the photo's than with every shadow greyed
+    (colour.strong_shadow_chroma 0.35 and colour.shadow_colour_kept 0); and, greyed, the cool
     shift bounded (colour.shift_reach 0.25) keeps more than the shift left free (10).
-    Measured: C* 7.8 and 4.8 kept, 4.1 and 3.5 with the rule off, 1.9 and 1.9 with the
-    shift free too; hue 38 and 14 degrees, 34 and 9, 20 and -9 (the photo's 43 and 49)."""
+    Measured: C* 10.0 and 6.5 kept, 4.6 and 4.2 greyed, 2.4 and 2.4 with the shift free too;
+    hue 39 and 19 degrees, 34 and 12, 23 and 5 (the photo's 43 and 49)."""
     for name in ("elderly-overcast-soft", "frontal-flat-daylight-busy-background"):
         a = shared_analysis(name)
         shade = (a.percepts["skin"] > 0.5) & (a.percepts["tone_shadow"] > 0.5)
@@ -114,7 +115,7 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
             return float(np.hypot(*ab)), float(np.degrees(np.arctan2(ab[1], ab[0])))
 
         photo_hue = colour(a.rgb)[1]
-        greyed = kbpaint.annotate(a, set={"colour.shadow_colour_kept": 0})
+        greyed = kbpaint.annotate(a, set={"colour.strong_shadow_chroma": 0.35, "colour.shadow_colour_kept": 0})
         (c, h), (c_grey, h_grey), (c_free, h_free) = (
             colour(p.image[..., :3].astype(np.float32) / 255)
             for p in (default_painting(a), kbpaint.render(greyed),

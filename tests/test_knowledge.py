@@ -32,7 +32,7 @@ def percepts(kb, **over):
                  "tone_highlight": np.zeros(N), "tone_core": np.zeros(N), "plane_turn": np.zeros(N), "down_facing": np.zeros(N),
                  "edge_value_difference": np.full(N, 0.3),
                  "coi_distance": np.full(N, 0.5), "light_warmth": np.ones(N), "chroma": np.full(N, 0.2),
-                 "shadow_contrast": np.zeros(N)})
+                 "shadow_contrast": np.zeros(N), "chroma_to_light": np.full(N, 1.5)})
     base.update({k: np.broadcast_to(np.asarray(v, float), (N,)).copy() for k, v in over.items()})
     return base
 
@@ -116,6 +116,17 @@ def test_shadows_get_less_detail_and_chroma_than_the_light(kb):
     a, b = lit(kb, coi_distance=0.5), shadowed(kb, value=0.4, coi_distance=0.5)
     assert b["detail"].mean() < a["detail"].mean()
     assert b["chroma_scale"].mean() < 0.6 < a["chroma_scale"].mean()
+
+
+def test_only_a_shadow_as_strong_as_the_light_is_greyed(kb):
+    """No strong colour in the shadows (§3), judged against the flesh in the light: a shadow
+    whose chroma is 1.6 times the lit skin's is greyed (chroma_scale measured x0.37), one at
+    0.4 times keeps most of its colour (x0.82, the harmony's discord greying it a little);
+    colour.strong_shadow_chroma at its least (0.35) greys that one too (x0.57)."""
+    strong, quiet = (shadowed(kb, value=0.4, chroma_to_light=r)["chroma_scale"].mean() for r in (1.6, 0.4))
+    assert strong < 0.45 and quiet > 0.75, (strong, quiet)
+    every = load_knowledge([shipped_knowledge()], params={"colour.strong_shadow_chroma": 0.35})
+    assert shadowed(every, value=0.4, chroma_to_light=0.4)["chroma_scale"].mean() < quiet - 0.15
 
 
 def test_the_deepest_shadow_keeps_part_of_its_quiet_colour(kb):

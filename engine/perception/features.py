@@ -68,6 +68,20 @@ def colour(rgb: np.ndarray, *, saturation: float) -> tuple[np.ndarray, np.ndarra
     return np.clip(c / 100, 0, 1).astype(np.float32), hue.astype(np.float32), temperature.astype(np.float32)
 
 
+def chroma_to_light(chroma: np.ndarray, light: np.ndarray, skin: np.ndarray, figure: np.ndarray) -> np.ndarray:
+    """Each pixel's chroma against the lit skin's (the median over ``light`` > 0.5 on the
+    skin; the skin's median without a lit part, the figure's without skin), clipped to
+    [0, 2]: how strong a colour is next to the flesh in the light, which a shadow's colour
+    must not outdo (no strong colour in the shadows). 0 everywhere on a grey photo."""
+    for region in (skin & (light > 0.5), skin, figure, np.ones_like(figure)):
+        if region.any():
+            reference = float(np.median(chroma[region]))
+            break
+    if reference < 0.01:  # C* under 1: the photo has no colour to measure against
+        return np.zeros(chroma.shape, np.float32)
+    return np.clip(chroma / reference, 0, 2).astype(np.float32)
+
+
 def hue_offset(hue: np.ndarray, dominant_rgb: tuple[float, float, float] | None) -> np.ndarray:
     """Distance on the colour wheel from the dominant colour's hue, 0 the same hue .. 1 its
     complement. The wheel is CIELAB's hue angle: its opposite hues approximate Munsell's
