@@ -118,7 +118,7 @@ EXPECT = {
     ("side-lit-shadowed-cheek.jpg", "opencv"): (0.66, 0.5, 0.7, 8),
     ("warm-key-light-dark-background.jpg", "opencv"): (0.77, 0.11, None, None),
     ("profile-hat-directional-daylight.jpg", "opencv"): (0.65, 0.52, 0.75, None),
-    ("studio-official-portrait.jpg", "opencv"): (0.76, 0.34, 0.52, None),
+    ("studio-official-portrait.jpg", "opencv"): (0.8, 0.4, 0.52, None),
     ("frontal-flat-daylight-busy-background.jpg", "opencv"): (0.69, 0.42, 0.77, None),
     ("elderly-overcast-soft.jpg", "mesh"): (0.81, 0.3, 0.87, 8),
     ("side-lit-shadowed-cheek.jpg", "mesh"): (0.65, 0.6, 0.83, 8),
