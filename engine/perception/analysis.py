@@ -68,7 +68,7 @@ class Options:
     seed: int = 0
 
 
-BUNDLE, BUNDLE_VERSION = "kbpaint-percepts", 1
+BUNDLE, BUNDLE_VERSION = "kbpaint-percepts", 2  # 2: the percept chroma_to_light
 PHOTO = "__photo__"  # the bundle's working-size photo; every other array is a percept, by its name
 
 
