@@ -154,6 +154,30 @@ def test_mesh_object_map_against_hand_drawn_masks(spec):
 
 
 @needs_photos
+def test_the_skin_beside_the_face_box_is_painted_in_its_own_value():
+    """OpenCV's skin model takes the face's darker, redder sides beside its box for skin, not
+    hair: on the studio sitter's hand-marked skin there (inside the box's ellipse grown by a
+    third, outside the ellipse itself, below the box's top) the painting's L* lies a median
+    0.4 from the photo's and 8.6% of it is painted more than 10 L* darker (measured; read as
+    hair, -3.8 and 17.5%: painted into the dark ground)."""
+    import kbpaint
+    from skimage.color import rgb2lab
+
+    from face_masks import hand_map
+    from kbpaint.engine.perception.objects import _face_ellipse
+
+    spec = next(s for s in specs() if s["photo"] == "studio-official-portrait.jpg")
+    a = analyze(read_photo(SHARED_PHOTOS / spec["photo"]), options=Options(faces="opencv"))
+    h, w = a.rgb.shape[:2]
+    face = a.faces[0]
+    ring = ((hand_map(spec, (h, w)) == 1) & _face_ellipse((h, w), face, 1.35) & ~_face_ellipse((h, w), face)
+            & (np.arange(h) > face.box[1])[:, None])
+    painted = rgb2lab(kbpaint.paint(a).image[..., :3].astype(np.float32) / 255)[..., 0][ring]
+    d = painted - rgb2lab(a.rgb)[..., 0][ring]
+    assert ring.sum() > 10000 and np.median(d) > -2 and (d < -10).mean() < 0.12, (np.median(d), (d < -10).mean())
+
+
+@needs_photos
 def test_profile_with_a_hat_gets_a_face_and_planes():
     a = analyze(read_photo(SHARED_PHOTOS / "profile-hat-directional-daylight.jpg"), options=Options(faces="opencv"))
     assert a.faces and a.plan["face"]["planes"] == "head model"
