@@ -146,7 +146,7 @@ def test_the_clothes_keep_their_value_when_a_light_background_dominates():
     kept, _ = painted_value_of(percepts, np.ones_like(value), plan, params)
     moved, _ = painted_value_of(percepts, np.ones_like(value), plan, {**params, "value_plan.clothes_reach": 0.3})
     coat = obj == CLOTHES
-    # the light group needs a sixth of the coat: kept dark, or by default that much of it painted light
+    # the light group needs a sixth of the coat: kept dark by default, at 0.3 that much of it painted light
     assert kept[coat].max() < 0.4 and 0.1 < (moved[coat] > 0.6).mean() < 0.3
 
 

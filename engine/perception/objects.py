@@ -168,15 +168,15 @@ def _skin(rgb8: np.ndarray, face: Face | None, greyscale: bool) -> tuple[np.ndar
     strength = float(np.hypot(*hue))
     # seen a little blurred: a dark pixel's hue is noise, its neighbourhood's is not
     warmth = cv2.GaussianBlur(ab, (0, 0), max(1.0, 0.004 * max(h, w))) @ (hue / max(strength, 1e-6))
-    # the face's sides, turned from the light, are darker and redder than its middle: beside a
-    # face box (below its top, where hair falls over the forehead), a looser match for what is
-    # darker than the middle and on the skin's own warm side; the mesh's oval holds them already
-    turned = ((ycc[..., 0] < np.median(core[proper, 0])) & (np.arange(h) > y)[:, None]
-              & (face.landmarks is None))
-    # shadowed skin is greyer: a looser colour match still inside the face's own ellipse
+    # shadowed skin is greyer: a looser colour match inside the face's own ellipse
     skin = (((maha < 6.0) & (warmth > 0.25 * strength))
-            | (_face_ellipse((h, w), face, 1.35) & turned & (maha < 12.0) & (warmth > 0.6 * strength))
             | (_face_ellipse((h, w), face) & (maha < 30.0) & (ycc[..., 0] > 20) & (warmth > 0)))
+    if face.landmarks is None:  # the mesh's oval holds the face's sides already
+        # the sides, turned from the light, are darker and redder than the face's middle: in the
+        # head beside the box (below its top, where hair falls over the forehead), a looser match
+        # for what is darker than the middle and on the skin's own warm side
+        turned = (ycc[..., 0] < np.median(core[proper, 0])) & (np.arange(h) > y)[:, None]
+        skin |= _head((h, w), face) & turned & (maha < 12.0) & (warmth > 0.6 * strength)
     return skin, warmth > 0
 
 
