@@ -309,10 +309,15 @@ parameters:
     unit: highlight (0..1)
     doc: A peak of the highlight annotation this strong gets a highlight stroke (§2, only where they really are).
   highlights.count:
-    default: 200
+    default: 24
     range: [0, 5000]
     unit: strokes
     doc: At most this many highlights, the strongest first (§2, sparingly).
+  highlights.spacing:
+    default: 0.02
+    range: [0, 0.2]
+    unit: fraction of the long side
+    doc: A highlight is the strongest peak within this distance; the weaker ones near it are left to it, so that a glint is one touch, not a cluster of dots (§2, sparingly).
   highlights.lift:
     default: 6
     range: [0, 30]

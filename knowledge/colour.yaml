@@ -35,17 +35,17 @@ blocks:
         source: docs/painter-knowledge.md §2
         why: Where light turns to shadow the temperature passes through neutral; warm and cool stay unequal.
       - id: highlight-opposes-the-light
-        if: tone_highlight is high and light_warmth is warm and not background is present
+        if: tone_highlight is high and light_warmth is warm and skin is present
         then: temperature is cool and highlight is spot
         source: docs/painter-knowledge.md §2
-        why: Highlights mirror the light source on the sitter and take the temperature opposite to a warm light.
+        why: Highlights mirror the light source on the sitter's skin, eyes and lips and take the temperature opposite to a warm light; white hair, a white collar, a stripe are local colour, painted in their mass.
       - id: highlight-opposes-a-cool-light
-        if: tone_highlight is high and light_warmth is cool and not background is present
+        if: tone_highlight is high and light_warmth is cool and skin is present
         then: temperature is warm and highlight is spot
         source: docs/painter-knowledge.md §2
         why: Under a cool light the highlight turns warm.
       - id: no-highlight-elsewhere
-        if: tone_highlight is low
+        if: tone_highlight is low or skin is absent
         then: highlight is none
         source: docs/painter-knowledge.md §2
         why: Highlights appear only where they really are, and sparingly.

@@ -42,6 +42,7 @@ PARAMETERS = {
     "merge": "background.merge", "merge_sees": "background.merge_sees", "broad_chroma": "background.broad_chroma", "texture_loss": "background.texture_loss",
     "background_melt": "background.melt",
     "highlight_threshold": "highlights.threshold", "highlight_count": "highlights.count",
+    "highlight_spacing": "highlights.spacing",
     "highlight_lift": "highlights.lift", "highlight_size": "highlights.size", "highlight_sees": "highlights.sees",
     "bristles": "texture.bristles", "bristle_spread": "texture.bristle_spread", "bristle_shade": "texture.bristle_shade",
     "bristle_opacity": "texture.bristle_opacity", "bristle_width": "texture.bristle_width",
@@ -135,6 +136,7 @@ class Brush:
     background_melt: float
     highlight_threshold: float
     highlight_count: int
+    highlight_spacing: float
     highlight_lift: float
     highlight_size: float
     highlight_sees: float

@@ -199,7 +199,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
 
     strokes += feature_strokes(ann, percepts, look, b, Drawing.from_parameters(annotations.parameters),
                                long, len(strokes), np.random.default_rng([seed, 1]), drivers, targets)  # its own draws
-    strokes += _highlights(ann, b, long, len(strokes), drivers, rng, targets)
+    strokes += _highlights(ann, b, long, len(strokes), drivers, orient, targets)
     if sink:
         sink(strokes[sent:])
     return StrokeList(w, h, b.ground, strokes, {"seed": seed, "layers": b.layers}, paint=b.marks())
@@ -298,23 +298,26 @@ def level_masses(annotations: Annotations, brush: Brush | None = None) -> list[n
     return [level_masses_at(value, cuts, b.radius(layer, long), long, b) for layer in range(b.layers)] if cuts else []
 
 
-def _highlights(ann, b: Brush, long, first_id, drivers, rng, targets: Targets) -> list[Stroke]:
+def _highlights(ann, b: Brush, long, first_id, drivers, orient, targets: Targets) -> list[Stroke]:
+    """The last strokes: one touch at each of the strongest peaks of the ``highlight``
+    annotation above ``highlights.threshold``, at most ``highlights.count`` of them and each
+    the strongest within ``highlights.spacing`` (a glint is one touch, not a cluster of
+    dots), laid along the planes (``orient``), ``highlights.lift`` lighter than the photo
+    seen sharp there."""
     hl = ann["highlight"]
-    h, w = hl.shape
     r = b.highlight_size * long  # its width
     k = max(3, int(2 * r) | 1)
     peaks = (hl > b.highlight_threshold) & (hl >= cv2.dilate(np.ascontiguousarray(hl), np.ones((k, k), np.uint8)))
     ys, xs = np.nonzero(peaks)
-    if len(xs) > b.highlight_count:  # sparse: the strongest few
-        top = np.argsort(-hl[ys, xs], kind="stable")[:b.highlight_count]
-        ys, xs = ys[top], xs[top]
+    order = np.argsort(-hl[ys, xs], kind="stable")
+    ys, xs = _apart(ys[order], xs[order], b.highlight_spacing * long, b.highlight_count)
     target = targets.at(b.highlight_sees, borrowing=False)
     lab = target[ys, xs]
     lab[:, 0] = np.minimum(100.0, lab[:, 0] + b.highlight_lift)
     colours = gamut_colours(lab)
     out = []
     for y, x, colour in zip(ys, xs, colours):
-        a = rng.uniform(0, np.pi)
+        a = float(orient[y, x])
         d = np.array([np.cos(a), np.sin(a)]) * r / 2
         nodes = np.array([[x - d[0], y - d[1]], [x + d[0], y + d[1]]], np.float32) / long
         out.append(Stroke(first_id + len(out), b.layers, first_id + len(out), "highlight", nodes,
@@ -322,3 +325,16 @@ def _highlights(ann, b: Brush, long, first_id, drivers, rng, targets: Targets) -
                           np.array([b.highlight_pressure, b.highlight_end_pressure]),
                           tuple(float(c) for c in colour), -1, b.opacity, rules_at(drivers, y, x)))
     return out
+
+
+def _apart(ys: np.ndarray, xs: np.ndarray, spacing: float, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """The points (``ys``, ``xs``), in their order, each kept unless it lies within
+    ``spacing`` of one kept before it; at most ``count``."""
+    free = np.ones(xs.size, bool)
+    kept = []
+    while len(kept) < count and free.any():
+        i = int(np.argmax(free))
+        kept.append(i)
+        free &= (xs - xs[i]) ** 2 + (ys - ys[i]) ** 2 > spacing ** 2
+        free[i] = False
+    return ys[kept], xs[kept]

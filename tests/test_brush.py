@@ -220,6 +220,23 @@ def test_highlights_are_painted_where_the_annotation_peaks():
     assert _lab(with_)[36:45, 36:45, 0].max() > _lab(without)[36:45, 36:45, 0].max() + 3
 
 
+def test_a_glint_is_one_touch_not_a_cluster_of_dots():
+    """Peaks of the highlight annotation within ``highlights.spacing`` of a stronger one are
+    left to it: the painting is lighter at the strongest and not at its neighbours."""
+    spot = np.zeros((H, W), np.float32)
+    for (y, x), v in {(40, 40): 1.0, (40, 56): 0.9, (56, 40): 0.8, (56, 56): 0.7, (120, 100): 0.9, (120, 30): 0.8}.items():
+        spot[y, x] = v
+    params = {"highlights.size": 0.03, "highlights.spacing": 0.15}
+    apart, strokes = paint({"highlight": spot}, parameters=params)
+    every, all_strokes = paint({"highlight": spot}, parameters={**params, "highlights.spacing": 0})
+    none, _ = paint({"highlight": 0.0}, parameters=params)
+    count = lambda s: sum(x.brush == "highlight" for x in s.strokes)  # noqa: E731
+    assert count(strokes) == 3 and count(all_strokes) == 6
+    light = lambda im, y, x: _lab(im)[y - 3:y + 4, x - 3:x + 4, 0].max()  # noqa: E731
+    assert light(apart, 40, 40) > light(none, 40, 40) + 3
+    assert light(apart, 56, 56) < light(none, 56, 56) + 1 < light(every, 56, 56)
+
+
 @pytest.fixture(scope="module")
 def astronaut():
     return kbpaint.analyze(data.astronaut())

@@ -152,6 +152,10 @@ def test_highlights_are_marked_and_opposite_to_the_light(kb):
     out = kb.infer(percepts(kb, tone_highlight=1.0, tone_light=1.0, value=0.95, light_warmth=1.0)).outputs
     assert out["highlight"].mean() > 0.6 and out["temperature"].mean() < 0
     assert kb.infer(percepts(kb)).outputs["highlight"].mean() < 0.2
+    # white hair, a white collar: local colour in its mass, not a highlight
+    on_hair = kb.infer(percepts(kb, tone_highlight=1.0, tone_light=1.0, value=0.95, light_warmth=1.0,
+                                skin=0.0, object=2.0)).outputs
+    assert on_hair["highlight"].mean() < 0.2
 
 
 @pytest.fixture(scope="module")
