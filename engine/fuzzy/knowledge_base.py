@@ -208,56 +208,53 @@ class KnowledgeBase:
 
         Numpy's many short operations keep threads waiting on the interpreter; processes
         do not. The children inherit the inputs (copy-on-write) and write each output, and
-        its dominant rules, into shared arrays; a chunk's result does not depend on which
-        process ran it.
+        its dominant rules, into arrays on an anonymous shared mapping, which then become
+        ``outputs`` and ``dominant`` as they are (nothing copied back); a chunk's result
+        does not depend on which process ran it.
         """
+        import mmap
         import multiprocessing as mp
-        from multiprocessing import shared_memory
 
         if self.compiled.sampled.plans:
             self.compiled.sampled.load()
         names, ruled = list(outputs), list(dominant)
         n = next(iter(outputs.values())).size if outputs else 0
-        shm = shared_memory.SharedMemory(create=True, size=max(8, 8 * n * len(names) + 2 * n * len(ruled)))
-        try:
-            shared = np.ndarray((len(names), n), np.float64, buffer=shm.buf)
-            shared_dominant = np.ndarray((len(ruled), n), np.int16, buffer=shm.buf, offset=8 * n * len(names))
-            ctx = mp.get_context("fork")
-            queue = ctx.Queue()
+        memory = mmap.mmap(-1, max(8, 8 * n * len(names) + 2 * n * len(ruled)))  # MAP_SHARED: the children write here
+        shared = np.ndarray((len(names), n), np.float64, buffer=memory)
+        shared_dominant = np.ndarray((len(ruled), n), np.int16, buffer=memory, offset=8 * n * len(names))
+        ctx = mp.get_context("fork")
+        queue = ctx.Queue()
 
-            def work(mine):
-                try:
-                    counts = dict.fromkeys(names, 0)
-                    self._collect(map(run, mine), {name: shared[k] for k, name in enumerate(names)}, counts,
-                                  {name: shared_dominant[k] for k, name in enumerate(ruled)})
-                    queue.put(("ok", counts))
-                except BaseException as exc:  # reported to the parent, which raises it
-                    queue.put(("error", f"{type(exc).__name__}: {exc}"))
+        def work(mine):
+            try:
+                counts = dict.fromkeys(names, 0)
+                self._collect(map(run, mine), {name: shared[k] for k, name in enumerate(names)}, counts,
+                              {name: shared_dominant[k] for k, name in enumerate(ruled)})
+                queue.put(("ok", counts))
+            except BaseException as exc:  # reported to the parent, which raises it
+                queue.put(("error", f"{type(exc).__name__}: {exc}"))
 
-            procs = [ctx.Process(target=work, args=(starts[i::workers],), daemon=True) for i in range(workers)]
-            for proc in procs:
-                proc.start()
-            results = []
-            while len(results) < len(procs):
-                try:
-                    results.append(queue.get(timeout=0.5))
-                except Empty:
-                    dead = [p for p in procs if p.exitcode not in (None, 0)]
-                    if dead and queue.empty():
-                        raise RuntimeError(f"inference worker died (exit code {dead[0].exitcode})") from None
-            for proc in procs:
-                proc.join()
-            errors = [msg for status, msg in results if status == "error"]
-            if errors:
-                raise RuntimeError("inference worker failed: " + "; ".join(errors))
-            for k, name in enumerate(names):
-                outputs[name][:] = shared[k]
-                unfired[name] += sum(counts[name] for _, counts in results)
-            for k, name in enumerate(ruled):
-                dominant[name][:] = shared_dominant[k]
-        finally:
-            shm.close()
-            shm.unlink()
+        procs = [ctx.Process(target=work, args=(starts[i::workers],), daemon=True) for i in range(workers)]
+        for proc in procs:
+            proc.start()
+        results = []
+        while len(results) < len(procs):
+            try:
+                results.append(queue.get(timeout=0.5))
+            except Empty:
+                dead = [p for p in procs if p.exitcode not in (None, 0)]
+                if dead and queue.empty():
+                    raise RuntimeError(f"inference worker died (exit code {dead[0].exitcode})") from None
+        for proc in procs:
+            proc.join()
+        errors = [msg for status, msg in results if status == "error"]
+        if errors:
+            raise RuntimeError("inference worker failed: " + "; ".join(errors))
+        for k, name in enumerate(names):
+            outputs[name] = shared[k]
+            unfired[name] += sum(counts[name] for _, counts in results)
+        for k, name in enumerate(ruled):
+            dominant[name] = shared_dominant[k]
 
     @staticmethod
     def _collect(results, outputs, unfired, dominant):
