@@ -101,6 +101,7 @@ class Targets:
         self.pulled_chroma = b.pulled_chroma
         t = b.merge * np.asarray(ann["background_treatment"], np.float32)[..., None]
         self.merge = (1 - t, t * broad)
+        self._last = None
 
     def at(self, sigma: float, *, borrowing: bool = True) -> np.ndarray:
         """CIELAB of the colours to paint with a brush that sees the photo blurred by ``sigma``
@@ -108,7 +109,7 @@ class Targets:
         its cost stays linear in pixels); ``borrowing`` False leaves out the colour borrowed
         from below (drawn features, highlights)."""
         s = max(SHARPEST, sigma)
-        lab = to_lab(blur(self.rgb, s))
+        lab = self._seen(s).copy()
         lab[..., 0] = blur(self.value, s) * 100
         # a* and b* one at a time: numpy runs a long row much faster than pairs
         ab = [lab[..., c] * self.chroma[..., 0] + self.shift[..., c - 1] for c in (1, 2)]
@@ -123,7 +124,14 @@ class Targets:
     def photo_lightness(self, sigma: float) -> np.ndarray:
         """CIE L* of the photo itself, unadjusted, as a brush that sees it blurred by ``sigma``
         pixels sees it."""
-        return to_lab(blur(self.rgb, max(SHARPEST, sigma)))[..., 0]
+        return self._seen(max(SHARPEST, sigma))[..., 0].copy()
+
+    def _seen(self, s: float) -> np.ndarray:
+        """CIELAB of the photo blurred by ``s`` pixels; the last one is kept, for a layer asks
+        for its brush's view twice (:meth:`at`, :meth:`photo_lightness`)."""
+        if self._last is None or self._last[0] != s:
+            self._last = (s, to_lab(blur(self.rgb, s)))
+        return self._last[1]
 
 
 def _kept_below(a: np.ndarray, b: np.ndarray, most: np.ndarray) -> np.ndarray:
