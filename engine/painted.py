@@ -21,7 +21,7 @@ GROUPS = ("dark", "middle", "light")
 #: The knowledge's parameters the value plan reads (:func:`painted_value_of`).
 PARAMETERS = tuple(f"value_plan.{name}" for name in (
     "clothes_reach", "contrast", "dark_centre", "dark_range", "dominance", "drawn_gradation", "ground_dark_reach",
-    "hair_reach", "importance_cost", "kept_importance", "key_bias", "key_dark_shift", "key_fallback", "key_follow",
+    "hair_light_reach", "hair_reach", "importance_cost", "kept_importance", "key_bias", "key_dark_shift", "key_fallback", "key_follow",
     "key_reach", "massing_coherence", "massing_reach", "skin_cost", "skin_reach", "skin_shadow_reach", "steps"))
 
 
@@ -50,7 +50,8 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
                       reach: float | np.ndarray = 1.0,
                       regions: np.ndarray | None = None, per_band: int = 3,
                       dark_reach: float | np.ndarray | None = None,
-                      fallback: float = 0.0, lifted: np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
+                      fallback: float = 0.0, lifted: np.ndarray | None = None,
+                      light_reach: float | np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
     """Move values into the dominant group until it covers ``share`` of them.
 
     The dominant group is the one with the largest share plus ``key_bias`` for light and
@@ -66,8 +67,9 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
     so the order among moved values is kept. Whether a value lies
     within ``reach`` is judged on ``regions`` where given (the values seen around each one),
     so that a region is moved or kept whole. Where the dark group dominates, ``dark_reach``
-    (where given) takes the place of ``reach``: what may be darkened to make the dark
-    dominate is not what may be lightened to make the light dominate. Where ``lifted`` is
+    (where given) takes the place of ``reach``, and where the light does, ``light_reach``:
+    what may be darkened to make the dark dominate is not what may be lightened to make
+    the light dominate. Where ``lifted`` is
     given (not NaN), whether a value below the band may be moved up into it is judged on
     ``lifted`` instead (the skin on its photographed lightness).
 
@@ -89,7 +91,8 @@ def unequal_dominance(values: np.ndarray, thresholds: tuple[float, float], share
         lo, hi = bands[group]
         dist = np.clip(lo - values, 0, None) + (np.clip(values - hi, 0, None) if group != "light" else 0)
         judged = np.clip(lo - up, 0, None) + (np.clip(seen - hi, 0, None) if group != "light" else 0)
-        r = dark_reach if group == "dark" and dark_reach is not None else reach
+        r = {"dark": dark_reach, "light": light_reach}.get(group)
+        r = reach if r is None else r
         return (dist > 0) & (judged <= np.asarray(r, np.float32)), dist
 
     found = {dom: movable(dom)}
@@ -162,11 +165,13 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
                   painted_range: tuple[float, float] = (0.0, 1.0),
                   gradation: np.ndarray | float = 0.0, per_band: int = 3,
                   dark_centre: float = 0.5, dark_reach: float | np.ndarray | None = None,
-                  lifted: np.ndarray | None = None, fallback: float = 0.0) -> tuple[np.ndarray, Dominance]:
+                  lifted: np.ndarray | None = None, fallback: float = 0.0,
+                  light_reach: float | np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
     """The value to paint (0..1): the percept ``value`` times ``value_scale``, spread
     away from the middle of the halftone band by ``contrast`` (0 as seen, 0.3 a third
     wider, negative narrower), with one dominant group (:func:`unequal_dominance`, its reach
-    (``dark_reach`` when the dark dominates; the other end of the scale below ``fallback``)
+    (``dark_reach`` when the dark dominates, ``light_reach`` when the light does; the other
+    end of the scale below ``fallback``)
     judged on the ``background`` and the ``hair`` (masks) each seen alone at ``coherence``, a
     fraction of the long side; a lightening move on ``lifted`` where it is given), in ``per_band``
     steps a band keeping ``gradation`` of the values within them, the dark ones drawn
@@ -180,7 +185,7 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
         if coherence > 0 and whole is not None and np.any(whole):
             regions = _seen_alone(v if regions is None else regions, whole, coherence * max(v.shape))
     v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band, dark_reach,
-                                  fallback, lifted)
+                                  fallback, lifted, light_reach)
     lo, hi = painted_range
     stepped = snap_to_steps(v, thresholds, dark_range, gradation, per_band, dark_centre)
     return (lo + (hi - lo) * stepped).astype(np.float32), report
@@ -231,7 +236,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     values from each other, and the face's halftones are not painted in the dark ground's
     value (its silhouette, the jaw and the ear, kept); the background moves into it from at
     most ``value_plan.ground_dark_reach``: a light ground shows the shape of a dark figure,
-    darkened it merges with the figure's dark tones. Whether the skin may be lightened into
+    darkened it merges with the figure's dark tones. Where the light dominates, the hair moves
+    into it from at most ``value_plan.hair_light_reach``: lifted into a light ground's value,
+    the head loses its shape against it. Whether the skin may be lightened into
     the dominant group is judged on the photo's own lightness (``photo_value``, CIE L*/100,
     where given) rather than on the value as corrected and scaled: massing may bring the skin
     up towards the value photographed, but a dark-skinned sitter is not painted lighter to
@@ -258,6 +265,8 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
         for code, name in ((HAIR, "value_plan.hair_reach"), (CLOTHES, "value_plan.clothes_reach")):
             reach = np.where(obj == code, np.minimum(reach, parameters[name]), reach)
     dark_reach = np.where(skin, np.minimum(reach, parameters["value_plan.skin_shadow_reach"]), reach)
+    light_reach = None if hair is None else np.where(hair, np.minimum(reach, parameters["value_plan.hair_light_reach"]),
+                                                     reach)
     ground = np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None
     if ground is not None:  # a light ground shows the shape of a dark figure; darkened, it merges with it
         dark_reach = np.where(ground, np.minimum(dark_reach, parameters["value_plan.ground_dark_reach"]), dark_reach)
@@ -276,7 +285,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          * np.asarray(percepts.get("feature", 0.0), np.float32),
                          per_band=steps_per_band(parameters), dark_reach=dark_reach,
                          lifted=None if photo_value is None else np.where(skin, photo_value, np.nan),
-                         fallback=parameters["value_plan.key_fallback"])
+                         fallback=parameters["value_plan.key_fallback"], light_reach=light_reach)
 
 
 def steps_per_band(parameters: dict[str, float]) -> int:

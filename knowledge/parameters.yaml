@@ -54,7 +54,12 @@ parameters:
     default: 0.2
     range: [0, 1]
     unit: value (0..1)
-    doc: On the hair (perception's object map) massing moves a value only from this close to the dominant group, judged on the hair seen whole (value_plan.massing_coherence); black hair is not painted into a light background, nor white hair into a dark one, and the head keeps its silhouette (§1, §8). At 1 the hair is massed like the rest of the figure (the frontal-flat sitter's black hair then painted a median 35.9 L* from the photo's, against 8.8 at 0.2).
+    doc: On the hair (perception's object map) massing moves a value only from this close to the dominant group, judged on the hair seen whole (value_plan.massing_coherence); black hair is not painted into a light background, nor white hair into a dark one, and the head keeps its silhouette (§1, §8). At 1, and value_plan.hair_light_reach 1 where the light dominates, the hair is massed like the rest of the figure (the frontal-flat sitter's black hair then painted a median 35.9 L* from the photo's, against 8.8 by default).
+  value_plan.hair_light_reach:
+    default: 0
+    range: [0, 1]
+    unit: value (0..1)
+    doc: Where the light group dominates, massing lifts the hair into it only from this close (judged on the hair seen whole, as value_plan.hair_reach is); a light ground shows the shape of the head, while the hair lifted into the ground's value merges with it (§8). At 0.2 (value_plan.hair_reach) the smiling sitter's blond hair (photo value 0.36-0.60 at its quartiles) is painted 0.64, the value of the ground beside it; at 0 it keeps 0.35-0.64, and the light covers 0.67 of her painting instead of 0.76.
   value_plan.clothes_reach:
     default: 0.15
     range: [0, 1]

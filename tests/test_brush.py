@@ -331,12 +331,40 @@ def test_default_paintings_of_the_shared_photos_obey_the_knowledge(name):
     _obeys(a, default_painting(a).image, dominance=LIGHT_GROUND_DOMINANCE.get(name, 2 / 3))
 
 
-#: Where the knowledge's unequal dominant value gives way to another of its facts: the
-#: glasses sitter's dark figure (black hair, beard, suit) before a light ground. The light
-#: cannot cover 2/3 of the picture without lightening the suit or the hair, nor the dark
-#: without darkening the ground, which would then merge with the figure (§8; the parameter
-#: value_plan.ground_dark_reach); the light leads, measured 0.659 of the painting.
-LIGHT_GROUND_DOMINANCE = {"frontal-glasses-even-light": 0.62}
+#: Where the knowledge's unequal dominant value gives way to another of its facts, a light
+#: ground showing the shape of a darker figure (§8): the glasses sitter's dark figure (black
+#: hair, beard, suit) before a light ground. The light cannot cover 2/3 of the picture
+#: without lightening the suit or the hair, nor the dark without darkening the ground, which
+#: would then merge with the figure (value_plan.ground_dark_reach); the light leads,
+#: measured 0.659 of the painting. The smiling sitter's blond hair and the profile's hat and
+#: the window frame above it are not lifted into the light ground's value
+#: (value_plan.hair_light_reach): the light covers 0.667-0.673 and 0.666-0.667 of their
+#: paintings over seeds 0-2.
+LIGHT_GROUND_DOMINANCE = {"frontal-glasses-even-light": 0.62, "smiling-outdoor-daylight": 0.64,
+                          "profile-hat-directional-daylight": 0.64}
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_blond_hair_before_a_light_ground_keeps_its_value_against_it():
+    """A light ground shows the shape of the head (§8): where the light dominates, the smiling
+    sitter's hair is not lifted into it (value_plan.hair_light_reach). The darker half of her
+    hair (photo L* 44) against the ground beside it (67): painted 40.6 against 64.3; lifted
+    as value_plan.hair_reach allows, 63.5 against 64.3, the head merged with the ground."""
+    from kbpaint.engine.perception.objects import BACKGROUND, HAIR
+
+    a = shared_analysis("smiling-outdoor-daylight")
+    objects = np.round(a.percepts["object"])
+    hair, side = objects == HAIR, int(0.04 * max(objects.shape)) | 1
+    beside = cv2.dilate(hair.astype(np.uint8), np.ones((side, side), np.uint8)).astype(bool) & (objects == BACKGROUND)
+    photo = _lab(a.rgb.astype(np.float32))[..., 0]
+    darker = hair & (photo < np.median(photo[hair]))
+
+    def apart(image):
+        painted = _lab(image[..., :3].astype(np.float32) / 255)[..., 0]
+        return np.median(painted[beside]) - np.median(painted[darker])
+
+    lifted = kbpaint.paint(a, set={"value_plan.hair_light_reach": shipped_parameters()["value_plan.hair_reach"]}).image
+    assert apart(default_painting(a).image) > 15 > 5 > apart(lifted)
 
 
 def test_critique_command_prints_the_table_and_json(tmp_path, capsys):

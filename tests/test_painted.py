@@ -37,6 +37,20 @@ def test_cheap_values_move_first_and_the_important_ones_stay():
     assert moved.max() < T[1] + (1 - T[1]) / 3 + 1e-6  # into the band's outer third
 
 
+def test_what_the_light_may_lift_is_its_own_reach_and_the_darks_is_not_touched():
+    """``light_reach`` takes the place of ``reach`` where the light dominates (the hair not
+    lifted into a light ground's value), and only there."""
+    rng = np.random.default_rng(2)
+    v = np.concatenate([rng.uniform(0.66, 1, 6000), rng.uniform(0.5, 0.6, 4000)]).astype(np.float32)
+    kept = np.r_[np.zeros(8000, bool), np.ones(2000, bool)]  # the hair
+    out, rep = unequal_dominance(v, T, 0.75, light_reach=np.where(kept, 0.0, 1.0))
+    assert rep.dominant == "light"
+    assert np.array_equal(out[kept], v[kept]) and (out[6000:8000] >= T[1]).sum() > 1000
+    dark = 1 - v  # the dark dominates: light_reach does not apply
+    out, rep = unequal_dominance(dark, T, 0.75, light_reach=np.where(kept, 0.0, 1.0))
+    assert rep.dominant == "dark" and (out[kept] < T[0]).sum() > 0
+
+
 def test_a_dominant_group_already_large_enough_is_left_alone():
     v = np.r_[np.full(80, 0.2), np.full(20, 0.9)].astype(np.float32)
     out, rep = unequal_dominance(v, T, 0.7)
@@ -164,8 +178,8 @@ def test_moved_values_join_the_outer_step_of_the_dominant_band():
 
 def test_the_hair_keeps_its_value_when_a_light_background_dominates():
     """A light background, a face and black hair: massing would paint the hair light to make
-    the light group dominate (value_plan.hair_reach 1); by default (0.2) it stays dark and the
-    head keeps its silhouette."""
+    the light group dominate (value_plan.hair_reach and value_plan.hair_light_reach 1); by
+    default it stays dark and the head keeps its silhouette."""
     from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
     from kbpaint.engine.painted import painted_value_of
     from kbpaint.engine.perception.objects import BACKGROUND, HAIR, SKIN
@@ -178,7 +192,8 @@ def test_the_hair_keeps_its_value_when_a_light_background_dominates():
     plan = {"value_plan": {"thresholds": [0.4, 0.6], "key": "middle"}}
     params = shipped_parameters()
     kept, _ = painted_value_of(percepts, np.ones_like(value), plan, params)
-    moved, _ = painted_value_of(percepts, np.ones_like(value), plan, {**params, "value_plan.hair_reach": 1})
+    moved, _ = painted_value_of(percepts, np.ones_like(value), plan,
+                                {**params, "value_plan.hair_reach": 1, "value_plan.hair_light_reach": 1})
     hair = obj == HAIR
     # the light group needs a sixth of the hair: by default none of it is painted light
     assert kept[hair].max() < 0.4 and 0.1 < (moved[hair] > 0.6).mean() < 0.3

@@ -69,9 +69,10 @@ def test_a_high_key_paintings_darks_are_light_ones_too():
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_the_black_hair_is_not_massed_into_a_light_background():
-    """value_plan.hair_reach: on the busy-background sitter the light group dominates; massed
-    like the rest of the figure (1), his black hair is painted a median 36 L* from the photo's,
-    grey against the wall; by default (0.2) 8.8, and the head keeps its silhouette."""
+    """value_plan.hair_reach and value_plan.hair_light_reach: on the busy-background sitter
+    the light group dominates; massed like the rest of the figure (both 1), his black hair is
+    painted a median 36 L* from the photo's, grey against the wall; by default 8.8, and the
+    head keeps its silhouette."""
     from kbpaint.engine.perception.objects import HAIR
 
     a = shared_analysis("frontal-flat-daylight-busy-background")
@@ -80,7 +81,8 @@ def test_the_black_hair_is_not_massed_into_a_light_background():
     def off(**values):
         image = kbpaint.paint(a, set=values).image[..., :3].astype(np.float32) / 255
         return float(np.median(np.abs(_lab(image)[..., 0] - photo)[hair]))
-    assert hair.mean() > 0.03 and off() < 15 < 20 < off(**{"value_plan.hair_reach": 1})
+    massed = off(**{"value_plan.hair_reach": 1, "value_plan.hair_light_reach": 1})
+    assert hair.mean() > 0.03 and off() < 15 < 20 < massed
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
