@@ -21,8 +21,9 @@ GROUPS = ("dark", "middle", "light")
 #: The knowledge's parameters the value plan reads (:func:`painted_value_of`).
 PARAMETERS = tuple(f"value_plan.{name}" for name in (
     "clothes_reach", "contrast", "dark_centre", "dark_range", "dominance", "drawn_gradation", "ground_dark_reach",
-    "hair_light_reach", "hair_reach", "importance_cost", "kept_importance", "key_bias", "key_dark_shift", "key_fallback", "key_follow",
-    "key_reach", "massing_coherence", "massing_reach", "skin_cost", "skin_reach", "skin_shadow_reach", "steps"))
+    "hair_light_reach", "hair_reach", "importance_cost", "kept_importance", "key_bias", "key_dark_shift",
+    "key_fallback", "key_follow", "key_reach", "massing_coherence", "massing_reach", "skin_cost", "skin_reach",
+    "skin_shadow_reach", "steps"))
 
 
 @dataclass(frozen=True)
@@ -265,8 +266,8 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
         for code, name in ((HAIR, "value_plan.hair_reach"), (CLOTHES, "value_plan.clothes_reach")):
             reach = np.where(obj == code, np.minimum(reach, parameters[name]), reach)
     dark_reach = np.where(skin, np.minimum(reach, parameters["value_plan.skin_shadow_reach"]), reach)
-    light_reach = None if hair is None else np.where(hair, np.minimum(reach, parameters["value_plan.hair_light_reach"]),
-                                                     reach)
+    light_reach = None if hair is None else np.where(
+        hair, np.minimum(reach, parameters["value_plan.hair_light_reach"]), reach)
     ground = np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None
     if ground is not None:  # a light ground shows the shape of a dark figure; darkened, it merges with it
         dark_reach = np.where(ground, np.minimum(dark_reach, parameters["value_plan.ground_dark_reach"]), dark_reach)
