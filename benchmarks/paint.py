@@ -10,6 +10,7 @@ Run: python benchmarks/paint.py [PHOTO] [--baseline REV]   (default: scikit-imag
 from __future__ import annotations
 
 import importlib
+import inspect
 import resource
 import subprocess
 import sys
@@ -97,7 +98,10 @@ def main() -> None:
         planner, raster = base
         ann = kept["annotations"]
         t = time.perf_counter()
-        old = planner.plan_strokes(ann.rgb, kept["analysis"].percepts, ann.values, seed=0)
+        if "annotations" in inspect.signature(planner.plan_strokes).parameters:  # a renderer of annotations
+            old = planner.plan_strokes(ann, seed=0)
+        else:  # the renderer before the annotations data model
+            old = planner.plan_strokes(ann.rgb, kept["analysis"].percepts, ann.values, seed=0)
         t_plan = time.perf_counter() - t
         t = time.perf_counter()
         raster.encode_png(raster.render(old, 1024))
