@@ -21,6 +21,11 @@ parameters:
     range: [0, 1]
     unit: share
     doc: How much of the clumping correction's move of the skin's median value is taken back, from the whole picture, so that the correction stretches the values around the complexion rather than moving it (§5, and respect for the sitter). At 0 every value moves towards its rank among the figure's values, which lightens a dark complexion among darker hair and clothing and darkens a fair one among lighter whites. The skin painted against the photo (L* seen at 6 px, mean), 1 against 0, is profile +1.2 against +7.8, warm-key +0.4 against +2.4, studio +1.3 against -3.1, high-key +2.6 against -4.7, and the median distance 2.9 against 8.4, 2.8 against 3.7, 2.4 against 3.2, 4.5 against 4.8.
+  perception.skin_lights_kept:
+    default: 1
+    range: [0, 1]
+    unit: share
+    doc: How much of the clumping correction's lift of the sitter's lighter skin (above the skin's median value) above the photo's own value is taken back. The camera piles the lights up towards white, and the painter darkens what reads too light (§5); the correction's stretch around the complexion (perception.complexion_kept) would otherwise lift the lit skin further, to near white on a fair sitter. The lit skin painted against the photo (L* seen at 3 px, median; share more than 8 L* lighter), 1 against 0, is high-key -2.0 against +3.8 (0.2% against 11.7%; its lightest tenth 87.0 against 95.9, the photo's 90.1), smiling +0.8 against +3.6 (1.8% against 9.5%), frontal-flat 0.0 against +2.1 (5.3% against 9.8%), studio -1.4 against +2.6 (0.5% against 3.5%), warm-key -0.6 against +1.9 (2.1% against 7.2%).
   perception.detail_in_lights:
     default: 0
     range: [0, 1]

@@ -149,6 +149,26 @@ def test_clumping_correction_stretches_without_detail_in_both():
         tone.correct_clumping(img, strength=2, **side)
 
 
+def test_clumping_correction_does_not_lift_a_fair_skins_lights_above_the_photo():
+    """perception.skin_lights_kept: a fair skin (a ramp 0.75-0.95) among darker hair and
+    lighter whites. Stretched around its median, the correction lifts the skin's lightest values
+    towards white (0.95 -> 1.0); taken back, they keep the photo's value, the median keeps
+    its place, and the skin's values stay in order."""
+    side = dict(detail_side="darks", detail_scale=0.01, darks_below=0.3, lights_above=0.7)
+    v = np.empty((100, 100), np.float32)
+    v[:30], v[70:] = 0.5, 0.97
+    v[30:70] = np.linspace(0.75, 0.95, 40 * 100, dtype=np.float32).reshape(40, 100)
+    skin = np.zeros(v.shape, bool)
+    skin[30:70] = True
+
+    def corrected(lights_kept):
+        return tone.correct_clumping(v, strength=0.5, anchor=skin, kept=1, lights_kept=lights_kept, **side)[30:70].ravel()
+    lifted, kept, photo = corrected(0), corrected(1), v[30:70].ravel()
+    assert lifted[-1] - photo[-1] > 0.03 and kept[-1] - photo[-1] < 0.005, (lifted[-1], kept[-1])
+    assert abs(kept[photo.size // 2] - lifted[photo.size // 2]) < 0.01
+    assert np.all(np.diff(kept) >= -1e-6)
+
+
 def test_plan_round_trip_moves_the_masses(tmp_path, astronaut):
     write_plan(tmp_path / "plan.yaml", astronaut.plan)
     text = (tmp_path / "plan.yaml").read_text()

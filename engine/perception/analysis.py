@@ -234,7 +234,7 @@ def analyze(photo: Photo, *, options: Options | None = None,
         value = tone.correct_clumping(value, strength=st.clumping, detail_side=st.detail_side,
                                       detail_scale=st.detail_scale, darks_below=st.detail_darks_below,
                                       lights_above=st.detail_lights_above, mask=figure, anchor=skin,
-                                      kept=st.complexion_kept)
+                                      kept=st.complexion_kept, lights_kept=st.skin_lights_kept)
     squinted = squint(value, st.mass_size)
     vp = tone.value_plan(squinted, figure, key_bounds=(st.key_low, st.key_high), thresholds=overrides.get("thresholds"),
                          painted_range=overrides.get("painted_range", (0.0, 1.0)))

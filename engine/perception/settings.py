@@ -21,6 +21,7 @@ class Perception:
     detail_darks_below: float
     detail_lights_above: float
     complexion_kept: float
+    skin_lights_kept: float
     key_high: float
     key_low: float
     tone_transition: float

@@ -27,7 +27,8 @@ def lightness(rgb: np.ndarray) -> np.ndarray:
 
 def correct_clumping(value: np.ndarray, *, strength: float, detail_side: str, detail_scale: float,
                      darks_below: float, lights_above: float, mask: np.ndarray | None = None,
-                     anchor: np.ndarray | None = None, kept: float = 0.0) -> np.ndarray:
+                     anchor: np.ndarray | None = None, kept: float = 0.0,
+                     lights_kept: float = 0.0) -> np.ndarray:
     """Stretch values the camera clumped, and recover detail on one side only.
 
     The value moves ``strength`` of the way to its rank among the figure's values
@@ -35,7 +36,11 @@ def correct_clumping(value: np.ndarray, *, strength: float, detail_side: str, de
     the whole picture then moves back by ``kept`` times the move of the median value of
     ``anchor`` (the sitter's skin): the correction stretches the values around the
     complexion and keeps it, rather than lightening a dark complexion among darker hair
-    and clothing or darkening a fair one among lighter whites. Then local detail (value
+    and clothing or darkening a fair one among lighter whites. Where that lifts the lighter
+    half of ``anchor`` above the photo's own value, ``lights_kept`` of the lift is taken
+    back (the lift is nothing at the median, which the stretch keeps): the camera has
+    already piled the lit skin up towards white, and the correction is there to undo
+    that, not to add to it. Then local detail (value
     minus its surroundings at ``detail_scale``, a fraction of the long side) is amplified
     by ``strength`` in the darks (``detail_side='darks'``: fully below ``darks_below``,
     fading out by 0.5) or the lights (fully above ``lights_above``, fading in from 0.5),
@@ -49,9 +54,11 @@ def correct_clumping(value: np.ndarray, *, strength: float, detail_side: str, de
     hist, edges = np.histogram(sample, bins=256, range=(0, 1))
     cdf = np.cumsum(hist) / max(hist.sum(), 1)
     out = value + strength * (np.interp(value, edges[1:], cdf) - value)
-    if kept and anchor is not None and anchor.any():
+    if anchor is not None and anchor.any():
         median = float(np.median(value[anchor]))
         out -= strength * kept * (float(np.interp(median, edges[1:], cdf)) - median)
+        lights = anchor & (value > median)
+        out[lights] -= lights_kept * np.maximum(out[lights] - value[lights], 0)
     sigma = max(1.0, detail_scale * max(value.shape))
     detail = value - blur(value.astype(np.float32), sigma)
     side = 1 - _smoothstep(darks_below, 0.5, value) if detail_side == "darks" else _smoothstep(0.5, lights_above, value)
