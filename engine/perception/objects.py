@@ -196,7 +196,7 @@ def _hair(rgb8: np.ndarray, face: Face, skin: np.ndarray, figure: np.ndarray) ->
     hair than to the background."""
     h, w = skin.shape
     x, y, fw, fh = face.box
-    yy, xx = np.mgrid[0:h, 0:w]
+    yy, xx = np.ogrid[0:h, 0:w]
     zone = ((xx - (x + fw / 2)) / (1.0 * fw)) ** 2 + ((yy - (y + 0.55 * fh)) / (1.05 * fh)) ** 2 < 1
     zone &= ~skin & ~_face_ellipse((h, w), face)  # the face's own eyes, brows and lips are not hair
     above = zone & (yy < y) & (yy > y - 0.45 * fh) & (np.abs(xx - (x + fw / 2)) < 0.45 * fw)
@@ -264,7 +264,7 @@ def _face_ellipse(shape, face: Face, grow: float = 1.0) -> np.ndarray:
     """The face's ellipse (cheeks, forehead and chin), ``grow`` times the detected box."""
     h, w = shape
     x, y, fw, fh = face.box
-    yy, xx = np.mgrid[0:h, 0:w]
+    yy, xx = np.ogrid[0:h, 0:w]
     return ((xx - (x + fw / 2)) / (0.5 * grow * fw)) ** 2 + ((yy - (y + 0.55 * fh)) / (0.62 * grow * fh)) ** 2 < 1
 
 
