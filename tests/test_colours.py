@@ -73,7 +73,7 @@ def test_the_high_key_sitters_shadows_stay_greyer_than_her_lights():
     bare shoulders, taken for her clothing, would lend her greyed shadows their chroma
     again; bounded (1), her painting's shadows are clearly greyer than its lights on every
     seed (the critique's C* difference, measured -6.2 and -6.7 on seeds 1 and 2, -6.6 on
-    seed 0), unbounded (10) not (+0.2, -0.1 and -0.6)."""
+    seed 0), unbounded (10) barely or not (+0.2, -0.1 and -0.6)."""
     a = shared_analysis("high-key-fair-skin")
     for seed in (1, 2):
         grey = [grey_the_shadows(a, default_painting(a, seed, **{"colour.pulled_chroma": bound}).image) for bound in (1, 10)]
