@@ -116,7 +116,8 @@ class Targets:
         if borrowing and self.borrow is not None:
             most = self.pulled_chroma * np.hypot(*ab)
             ab = [self.borrow[0][..., 0] * ab[i] + self.borrow[1][..., i] for i in (0, 1)]
-            ab = [x * _kept_below(*ab, most) for x in ab]
+            kept = _kept_below(*ab, most)
+            ab = [x * kept for x in ab]
         for c in (1, 2):
             lab[..., c] = self.merge[0][..., 0] * ab[c - 1] + self.merge[1][..., c - 1]
         return lab
