@@ -38,7 +38,7 @@ def correct_clumping(value: np.ndarray, *, strength: float, detail_side: str, de
     complexion and keeps it, rather than lightening a dark complexion among darker hair
     and clothing or darkening a fair one among lighter whites. Where that lifts the lighter
     half of ``anchor`` above the photo's own value, ``lights_kept`` of the lift is taken
-    back (the lift is nothing at the median, which the stretch keeps): the camera has
+    back (with the complexion kept there is no lift at the median itself): the camera has
     already piled the lit skin up towards white, and the correction is there to undo
     that, not to add to it. Then local detail (value
     minus its surroundings at ``detail_scale``, a fraction of the long side) is amplified
