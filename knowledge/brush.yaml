@@ -199,6 +199,16 @@ parameters:
     range: [0, 1]
     unit: share of brush.dry_end
     doc: A stroke laid in the figure's shadow (the percept tone_shadow 1 where it starts) runs this share as dry as one in the light, fewer broken dry-brush marks (§3, no texture in shadows); 0 it stays loaded to its end (the shadow's colour then shows fuller). The features to be drawn (the percept feature) run dry as in the light.
+  brush.pickup:
+    default: 0.8
+    range: [0, 1]
+    unit: share of the colour
+    doc: Wet into wet. A stroke picks up the wet paint it is dragged over and carries it along, so it blends into the strokes beneath towards its end; this is how a painter loses an edge (§4). This is the share of its colour that the carried paint makes up once the brush has taken it up (brush.pickup_length). It scales with how soft the stroke's edges are (1 - edge_hardness at its softest node), so a stroke on a found edge stays clean. It starts in its own colour, and bare ground gives nothing. The drawn features and the highlights pick up none, since they are laid crisp. 0 keeps every stroke in its own colour.
+  brush.pickup_length:
+    default: 1.5
+    range: [0.1, 20]
+    unit: stroke widths
+    doc: How far a stroke travels while the paint it carries turns to the wet paint beneath; by this distance about two thirds of it has. Short dabs barely blend and long pulls blend most (brush.pickup).
   # -- lost and found edges -------------------------------------------------
   edges.found_hardness:
     default: 0.6

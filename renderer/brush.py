@@ -32,6 +32,7 @@ PARAMETERS = {
     "bristle_thinnest": "texture.bristle_thinnest", "ridge": "texture.ridge", "relief_gain": "texture.relief",
     "weave_depth": "texture.weave_depth", "opacity": "brush.opacity", "background_opacity": "brush.background_opacity",
     "dry_end": "brush.dry_end", "dry_from": "brush.dry_from", "shadow_dry": "brush.shadow_dry",
+    "pickup": "brush.pickup", "pickup_length": "brush.pickup_length",
     "found_hardness": "edges.found_hardness", "found_strength": "edges.found_strength",
     "found_overlap": "edges.found_overlap",
     "lost_reach": "edges.lost_reach", "melt": "edges.melt",
@@ -55,7 +56,8 @@ GROUND = ("canvas.ground_red", "canvas.ground_green", "canvas.ground_blue")
 #: What the rasteriser needs of these, carried by the stroke list (its ``paint`` record).
 MARKS = ("bristles", "bristle_spread", "bristle_shade", "bristle_opacity", "bristle_width", "dry_from",
          "impasto", "light_angle", "canvas", "weave", "bristle_thinnest", "ridge", "relief_gain", "weave_depth",
-         "relief_light", "relief_shadow", "ridge_round", "flat_end", "filbert_end", "body", "streaks_from")
+         "relief_light", "relief_shadow", "ridge_round", "flat_end", "filbert_end", "body", "streaks_from",
+         "pickup_length")
 
 
 @dataclass(frozen=True)
@@ -112,6 +114,8 @@ class Brush:
     dry_end: float
     dry_from: float
     shadow_dry: float
+    pickup: float
+    pickup_length: float
     found_hardness: float
     found_overlap: float
     found_strength: float

@@ -12,7 +12,7 @@ import numpy as np
 
 from kbpaint.engine.errors import KbpaintError
 
-FORMAT, VERSION = "kbpaint-strokes", 4
+FORMAT, VERSION = "kbpaint-strokes", 5
 
 
 @dataclass
@@ -31,6 +31,7 @@ class Stroke:
     softness: float = 0.0         # its outline melted by this many half-widths (a lost edge), 0 crisp
     dryness: float = 0.0          # share of its paint gone by its end (a dry, broken lift-off), 0 loaded
     texture: float = 1.0          # how strongly its bristle marks show, 0 none (a calm, receding passage)
+    pickup: float = 0.0           # share of its colour the wet paint it drags along makes up, 0 its own colour
 
     def __post_init__(self):
         # held at the precision of the JSON form, so a saved stroke list renders the same pixels
@@ -42,6 +43,7 @@ class Stroke:
         self.softness = round(float(self.softness), 3)
         self.dryness = round(float(self.dryness), 3)
         self.texture = round(float(self.texture), 3)
+        self.pickup = round(float(self.pickup), 3)
 
 
 @dataclass
@@ -67,7 +69,8 @@ class StrokeList:
             return {"id": s.id, "layer": s.layer, "order": s.order, "brush": s.brush,
                     "nodes": s.nodes.tolist(), "widths": s.widths.tolist(), "pressure": s.pressure.tolist(),
                     "colour": list(s.colour), "palette_index": s.palette_index, "opacity": s.opacity,
-                    "softness": s.softness, "dryness": s.dryness, "texture": s.texture, "rules": s.rules}
+                    "softness": s.softness, "dryness": s.dryness, "texture": s.texture, "pickup": s.pickup,
+                    "rules": s.rules}
 
         doc = {"format": FORMAT, "version": VERSION, "canvas": {"width": self.width, "height": self.height,
                                                                   "ground": [round(c, 4) for c in self.ground]},
@@ -101,7 +104,7 @@ class StrokeList:
                               np.asarray(s["nodes"], float).reshape(-1, 2), np.asarray(s["widths"], float),
                               np.asarray(s["pressure"], float), tuple(float(v) for v in s["colour"]),
                               int(s["palette_index"]), float(s["opacity"]), list(s.get("rules", [])),
-                              float(s["softness"]), float(s["dryness"]), float(s["texture"]))
+                              float(s["softness"]), float(s["dryness"]), float(s["texture"]), float(s["pickup"]))
                        for s in doc["strokes"]]
             return cls(int(c["width"]), int(c["height"]), tuple(float(v) for v in c["ground"]), strokes,
                        dict(doc.get("meta", {})), {k: float(v) for k, v in doc["paint"].items()})
@@ -172,7 +175,7 @@ def check(doc: dict) -> str | None:
         err = keys(p, one, defs["stroke"])
         for name in ("id", "layer", "order", "palette_index"):
             err = err or number(f"{p}.{name}", one.get(name), *limits(st[name]), integer=True)
-        for name in ("opacity", "dryness", "texture"):
+        for name in ("opacity", "dryness", "texture", "pickup"):
             err = err or number(f"{p}.{name}", one.get(name), 0, 1)
         err = err or number(f"{p}.softness", one.get("softness"), *limits(st["softness"]))
         if not err and one["brush"] not in st["brush"]["enum"]:

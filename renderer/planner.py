@@ -21,8 +21,9 @@ starts at a jittered grid point, follows the facial planes on the face
 structure elsewhere (turned across it for a share of ``opposing_strokes``), grows up to a length set by ``stroke_length``, and stops where
 its colour no longer matches or where it meets a found edge (high ``edge_hardness`` on a
 strong edge). Lost and found edges show in the marks: on a lost edge a stroke tolerates
-more colour difference (it crosses the edge), its outline is melted (``softness``) and,
-lifting off, it runs dry; on a found edge it stops, crisp, pressed. It starts with
+more colour difference (it crosses the edge), its outline is melted (``softness``), it
+drags the wet paint beneath along (``brush.pickup``) and, lifting off, it runs dry; on a
+found edge it stops, crisp, pressed, in its own colour. It starts with
 ``start_pressure`` and thins out by ``lift_off`` where it ends. Its colour is the photo's
 at that brush size with the value of ``painted_value``, the chroma scaled by
 ``chroma_scale`` and raised in the core by ``core_emphasis``, the hue pushed along the
@@ -187,7 +188,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             strokes.append(Stroke(len(strokes), layer, len(strokes), b.shape(layer), pts / long, widths[k, :n],
                                   press[k, :n], tuple(float(c) for c in colours[k]), int(index[k]), float(opacity[k]),
                                   rules_at(drivers, sy, sx), softness=float(softness[k]), dryness=float(dryness[k]),
-                                  texture=float(texture[k])))
+                                  texture=float(texture[k]), pickup=float(b.pickup * soft[k])))
         if progress:
             progress(layer, b.layers, xs.size)
         if sink:

@@ -18,7 +18,7 @@ import cv2
 import numpy as np
 import skia
 
-from .geometry import marks
+from .geometry import MIN_PX, marks
 from .model import StrokeList
 from .surface import relief
 
@@ -45,12 +45,15 @@ def _path(commands) -> skia.Path:
     return path
 
 
-def _surface(strokes: StrokeList, long_side: int, *, ground: bool = True) -> skia.Surface:
-    """A canvas of the stroke list's shape at ``long_side``: its ground, or transparent."""
+def _surface(strokes: StrokeList, long_side: int, *, ground: bool = True) -> tuple[skia.Surface, np.ndarray]:
+    """A canvas of the stroke list's shape at ``long_side``: its ground, or transparent; and
+    its pixels (BGRA, premultiplied, Skia's own raster layout), which the surface draws into
+    and a stroke reads."""
     aw, ah = strokes.aspect
-    surface = skia.Surface(max(1, round(aw * long_side)), max(1, round(ah * long_side)))
+    pixels = np.zeros((max(1, round(ah * long_side)), max(1, round(aw * long_side)), 4), np.uint8)
+    surface = skia.Surface(pixels, colorType=skia.kBGRA_8888_ColorType, alphaType=skia.kPremul_AlphaType)
     surface.getCanvas().clear(skia.Color4f(*strokes.ground, 1.0) if ground else skia.Color4f(0, 0, 0, 0))
-    return surface
+    return surface, pixels
 
 
 def render(strokes: StrokeList, long_side: int, *, upto: int | None = None, texture: bool = True) -> np.ndarray:
@@ -72,7 +75,8 @@ class Canvas:
     def __init__(self, strokes: StrokeList, long_side: int, *, texture: bool = True, ground: bool = True,
                  relief: bool = False):
         self.paint, self.long_side, self.texture, self.count = strokes.paint, long_side, texture, 0
-        self.surface = _surface(strokes, long_side, ground=ground)
+        self.surface, self.pixels = _surface(strokes, long_side, ground=ground)
+        self.ground = np.round(np.asarray(strokes.ground) * 255) if ground else None
         relief_on = relief and texture and (strokes.paint.get("impasto", 0) > 0 or strokes.paint.get("canvas", 0) > 0)
         self.height = _height_surface(strokes, long_side) if relief_on else None
 
@@ -82,7 +86,8 @@ class Canvas:
         for s in strokes:
             m = marks(s, self.long_side, self.paint, texture=self.texture)
             paths = _paths(m)
-            _draw(c, m, paths)
+            wet = picked_up(s, self.pixels, self.ground, self.long_side, self.paint) if s.pickup > 0 else None
+            _draw(c, m, paths, wet)
             if h is not None:
                 _draw(h, _as_height(m, self.paint), paths)
             self.count += 1
@@ -139,12 +144,57 @@ def _paths(m) -> tuple[skia.Path, list[skia.Path]]:
     return _path(m.body), [_path(commands) for commands, *_ in m.streaks]
 
 
-def _draw(c: skia.Canvas, m, paths=None) -> None:
+#: Where a stroke feels the paint beneath it: at each node, a 3 x 3 grid this share of its width apart.
+FEEL = 0.25
+_GRID = np.array([(dx, dy) for dy in (-1, 0, 1) for dx in (-1, 0, 1)], np.float64)
+
+
+def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tuple | None:
+    """Stroke ``s`` dragging the wet paint of ``pixels`` (the canvas before it, BGRA
+    premultiplied; ``ground`` its bare ground's RGB, 0..255, None for a transparent one)
+    along: the brush starts with its own colour and, as it travels, the paint it carries
+    turns towards the paint beneath (the mean of what it feels around each node), two
+    thirds of the way in ``pickup_length`` stroke widths; bare ground gives nothing. Its
+    colour at each node is its own moved ``s.pickup`` of the way to what it carries.
+    Returns (the first node, the last, in pixels; the nodes' positions along the line between
+    them, 0..1; their sRGB colours), or None where that changes nothing (a dab, a dry place)."""
+    pts = s.nodes * long_side
+    chord = pts[-1] - pts[0]
+    span = float(np.hypot(*chord))
+    if span < 1:
+        return None
+    width = np.maximum(s.widths * long_side, MIN_PX)
+    h, w = pixels.shape[:2]
+    at = pts[:, None, :] + _GRID[None] * (FEEL * width)[:, None, None]
+    felt = pixels[np.clip(at[..., 1].astype(int), 0, h - 1), np.clip(at[..., 0].astype(int), 0, w - 1)].astype(np.float64)
+    felt[..., :3] = felt[..., 2::-1]  # RGB
+    alpha = felt[..., 3] / 255
+    wet = alpha if ground is None else alpha * (np.abs(felt[..., :3] - ground).max(axis=-1) > 1)
+    amount = wet.sum(axis=1)
+    beneath = (felt[..., :3] * (wet / np.maximum(alpha, 1e-6))[..., None]).sum(axis=1) / np.maximum(amount, 1e-6)[:, None] / 255
+    rate = (1 - np.exp(-np.hypot(*np.diff(pts, axis=0).T) / (paint["pickup_length"] * width[1:]))) * amount[1:] / len(_GRID)
+    load = np.asarray(s.colour, np.float64)
+    carried, colours = load, [load]
+    for r, there in zip(rate, beneath[1:]):
+        carried = carried + r * (there - carried)
+        colours.append(load + s.pickup * (carried - load))
+    colours = np.array(colours)
+    if np.abs(colours - load).max() < 0.5 / 255:
+        return None
+    t = np.maximum.accumulate(np.clip((pts - pts[0]) @ chord / span ** 2, 0, 1))
+    return tuple(pts[0]), tuple(pts[-1]), t, colours
+
+
+def _draw(c: skia.Canvas, m, paths=None, wet=None) -> None:
+    """Draw marks ``m`` (their Skia ``paths``), the body in its colour, or along the colours of
+    :func:`picked_up` (``wet``), its paint running out as its ``fade`` says."""
     body_path, streak_paths = paths or _paths(m)
     body = skia.Paint(AntiAlias=True, Style=skia.Paint.kFill_Style)
     if m.blur:
         body.setMaskFilter(skia.MaskFilter.MakeBlur(skia.kNormal_BlurStyle, m.blur))
-    if m.fade:
+    if wet is not None:
+        body.setShader(_wet_shader(m, *wet))
+    elif m.fade:
         p0, p1, end_alpha, start = m.fade
         full, end = _colour(m.colour, m.opacity).toColor(), _colour(m.colour, end_alpha).toColor()
         body.setShader(skia.GradientShader.MakeLinear([skia.Point(*p0), skia.Point(*p1)], [full, full, end],
@@ -159,6 +209,20 @@ def _draw(c: skia.Canvas, m, paths=None) -> None:
         streak.setStrokeWidth(width)
         streak.setColor4f(_colour(colour, alpha))
         c.drawPath(path, streak)
+
+
+def _wet_shader(m, p0, p1, t: np.ndarray, colours: np.ndarray) -> skia.Shader:
+    """A gradient from the first node ``p0`` to the last ``p1`` through a wet stroke's colours
+    at the nodes' positions ``t`` along it, at the stroke's opacity, falling off as its
+    ``fade`` says."""
+    stops = np.union1d(t, [m.fade[3]] if m.fade else [])
+    colours = np.stack([np.interp(stops, t, channel) for channel in colours.T], axis=1)
+    alpha = np.full(len(stops), m.opacity)
+    if m.fade:
+        _, _, end_alpha, start = m.fade
+        alpha = np.where(stops <= start, m.opacity, m.opacity + (end_alpha - m.opacity) * (stops - start) / max(1 - start, 1e-6))
+    return skia.GradientShader.MakeLinear([skia.Point(*p0), skia.Point(*p1)],
+                                          [_colour(c, a).toColor() for c, a in zip(colours, alpha)], stops.tolist())
 
 
 #: zlib level of the PNGs written: 3 takes a third of the time of Skia's default for about a tenth more bytes.

@@ -1,7 +1,8 @@
 """SVG export: the same marks as the rasteriser (:mod:`.geometry`): each stroke's body (its
 outline, melted by a Gaussian blur filter, its paint running out as a gradient of
 opacity) and its bristle streaks, one group per stroke, one layer group per layer; opens
-in browsers and Inkscape and matches the PNG."""
+in browsers and Inkscape and matches the PNG but for the paint's relief and the wet paint a
+stroke drags along (its ``pickup``): each stroke is in its own colour."""
 from __future__ import annotations
 
 from xml.sax.saxutils import quoteattr

@@ -175,6 +175,42 @@ def test_found_edges_are_crisp_and_lost_edges_melt_at_equal_photo_contrast():
     assert crossing  # a lost edge is crossed by the strokes
 
 
+def _dragged(pickup, *, patch=True, **paint):
+    """A red stroke pulled from left to right, its second half over a blue patch, rendered
+    without texture: its sRGB (0..255) where it starts, on the bare ground, and where it ends."""
+    from kbpaint.renderer.model import Stroke
+
+    marks = {**Brush.from_parameters(shipped_parameters()).marks(), **paint}
+    blue = Stroke(0, 0, 0, "flat", np.array([[0.55, 0.5], [0.95, 0.5]]), np.array([0.3, 0.3]), np.ones(2),
+                  (0.0, 0.0, 1.0), -1, 1.0)
+    red = Stroke(1, 1, 1, "round", np.stack([np.linspace(0.1, 0.9, 9), np.full(9, 0.5)], axis=1), np.full(9, 0.08),
+                 np.ones(9), (1.0, 0.0, 0.0), -1, 1.0, pickup=pickup)
+    img = render(StrokeList(200, 200, (1.0, 1.0, 1.0), [blue, red] if patch else [red], paint=marks), 200,
+                 texture=False)[..., :3].astype(int)
+    return img[100, 24], img[100, 178], img
+
+
+def test_a_wet_stroke_drags_the_paint_beneath_along_and_starts_in_its_own_colour():
+    start, end, _ = _dragged(0.0)
+    assert tuple(start) == tuple(end) == (255, 0, 0)           # no pickup: its own colour end to end
+    start, end, _ = _dragged(0.8)
+    assert tuple(start) == (255, 0, 0)                           # loaded, on bare ground: its own colour
+    assert end[2] > 60 and end[0] < 220                          # by its end it carries the blue it was pulled over
+    assert _dragged(0.4)[1][2] < end[2] < _dragged(1.0)[1][2]    # brush.pickup: how much
+    assert _dragged(0.8, pickup_length=0.5)[1][2] > end[2]       # brush.pickup_length: how soon
+    assert np.array_equal(_dragged(0.8, patch=False)[2], _dragged(0.0, patch=False)[2])  # bare ground gives nothing
+
+
+def test_strokes_pick_up_the_wet_paint_on_lost_edges_not_on_found_ones():
+    rgb, percepts = scene((0.55, 0.45, 0.4), (0.7, 0.6, 0.55))
+    for hardness, least, most in ((1.0, 0.0, 0.0), (0.0, 0.75, 0.8)):  # brush.pickup 0.8 times the softness
+        _, strokes = paint({"edge_hardness": hardness, "stroke_length": 1.0}, rgb, percepts)
+        laid = [s.pickup for s in strokes.strokes if s.brush != "highlight" and s.layer < strokes.meta["layers"]]
+        assert least <= min(laid) and max(laid) <= most
+    _, strokes = paint({"edge_hardness": 0.0, "stroke_length": 1.0}, rgb, percepts, parameters={"brush.pickup": 0.0})
+    assert {s.pickup for s in strokes.strokes} == {0.0}
+
+
 def test_pressure_and_lift_off_show_as_width_and_dry_ends():
     """One sparse layer on a black ground: thin strokes that run dry let more of it show."""
     sparse = {"canvas.ground_red": 0.0, "canvas.ground_green": 0.0, "canvas.ground_blue": 0.0,
@@ -388,7 +424,8 @@ def test_svg_rendered_by_resvg_matches_the_png(tmp_path):
     resvg = pytest.importorskip("resvg_py", reason="resvg-py (the test extra) renders the SVG")
     from PIL import Image
 
-    flat = ["--set", "texture.impasto=0", "--set", "texture.canvas=0"]  # the SVG carries the strokes, not the relief
+    # the SVG carries the strokes in their own colours, not the relief nor the wet paint they drag along
+    flat = ["--set", "texture.impasto=0", "--set", "texture.canvas=0", "--set", "brush.pickup=0"]
     assert main(["paint", "--demo", "-o", str(tmp_path / "p.png"), "--svg", str(tmp_path / "p.svg"), *flat]) == 0
     svg = np.asarray(Image.open(io.BytesIO(bytes(resvg.svg_to_bytes(svg_path=str(tmp_path / "p.svg"))))).convert("RGB"))
     png = np.asarray(Image.open(tmp_path / "p.png").convert("RGB"))

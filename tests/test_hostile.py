@@ -30,13 +30,13 @@ def _png(path: Path, h: int, w: int) -> Path:
 def _strokes(**change) -> str:
     one = {"id": 0, "layer": 0, "order": 0, "brush": "flat", "nodes": [[0.1, 0.1], [0.2, 0.2]],
            "widths": [0.05, 0.05], "pressure": [0.5, 0.5], "colour": [0.5, 0.4, 0.3], "palette_index": -1,
-           "opacity": 0.9, "softness": 0.0, "dryness": 0.0, "texture": 1.0, "rules": []}
-    doc = {"format": "kbpaint-strokes", "version": 4, "canvas": {"width": 100, "height": 100, "ground": [1, 1, 1]},
+           "opacity": 0.9, "softness": 0.0, "dryness": 0.0, "texture": 1.0, "pickup": 0.5, "rules": []}
+    doc = {"format": "kbpaint-strokes", "version": 5, "canvas": {"width": 100, "height": 100, "ground": [1, 1, 1]},
            "paint": {"bristles": 4, "bristle_spread": 0.38, "bristle_shade": 0.08, "bristle_opacity": 0.35,
                      "bristle_width": 0.12, "dry_from": 0.4, "impasto": 0.5, "light_angle": 135, "canvas": 0.3,
                      "weave": 0.004, "bristle_thinnest": 0.4, "ridge": 0.12, "relief_gain": 25, "weave_depth": 0.3,
                      "relief_light": 0.35, "relief_shadow": 0.45, "ridge_round": 1, "flat_end": 0.7,
-                     "filbert_end": 0.7, "body": 0.55, "streaks_from": 3}, "meta": {}, "strokes": [one]}
+                     "filbert_end": 0.7, "body": 0.55, "streaks_from": 3, "pickup_length": 1.5}, "meta": {}, "strokes": [one]}
     for key, value in change.items():
         if key in one:
             one[key] = value
