@@ -237,6 +237,24 @@ def test_a_small_change_to_the_knowledge_changes_the_painting_only_where_it_appl
         assert 0 < moved.mean() < 0.04, (change, moved.mean())
 
 
+def test_wet_into_wet_softens_the_seams_between_the_strokes_on_the_skin(astronaut):
+    """The share of the skin (away from the features) where the painting steps by more than
+    6 ΔE over 0.4% of the long side: on seeds 0 and 1, 0.31 and 0.28 dry, 0.28 and 0.26 at
+    brush.pickup 0.4, 0.27 and 0.24 at 0.8 (the photo's 0.34)."""
+    p = astronaut.percepts
+    calm = cv2.erode(((p["skin"] > 0.5) & (p["feature"] < 0.5)).astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
+
+    def seams(image):
+        lab = _lab(cv2.GaussianBlur(image[..., :3].astype(np.float32) / 255, (0, 0), 0.7))
+        k = max(1, round(0.004 * max(lab.shape[:2])))
+        step = np.max([np.linalg.norm(lab - np.roll(lab, shift, axis), axis=2)
+                       for shift, axis in ((k, 0), (k, 1))], axis=0)
+        return float((step[calm] > 6).mean())
+
+    dry, wet = (seams(default_painting(astronaut, **{"brush.pickup": v}).image) for v in (0.0, 0.8))
+    assert wet < dry - 0.02
+
+
 def test_impasto_and_canvas_show_as_relief_and_can_be_turned_off(astronaut):
     flat = default_painting(astronaut, **{"texture.impasto": 0, "texture.canvas": 0}).image[..., :3] / 255
     relief = default_painting(astronaut, **{"texture.impasto": 1, "texture.canvas": 0}).image[..., :3] / 255
