@@ -103,7 +103,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     strokes: list[Stroke] = []
     sent = 0  # strokes handed to the sink
     # the painting so far, on a transparent canvas: its alpha says how much of the ground is covered
-    view = Canvas(StrokeList(w, h, b.ground, [], paint=b.marks()), max(16, long // 2), texture=False, ground=False)
+    view = Canvas(StrokeList(w, h, b.ground, [], paint=b.marks()), max(16, long // 2), texture=False, ground=False,
+                  wet=False)
     for layer in range(b.layers):
         r = b.radius(layer, long)
         target = targets.at(r * b.sees)

@@ -70,11 +70,13 @@ class Canvas:
     at between additions, each stroke drawn once: the finished painting (``relief=True``: the
     paint's relief and the canvas weave, :func:`render`, the pipelined rasteriser), the
     planner's view of its painting after every layer (``texture=False``), the time-lapse's
-    frames, the report's layers (``ground=False``: on a transparent canvas)."""
+    frames, the report's layers (``ground=False``: on a transparent canvas). ``wet`` False draws
+    every stroke in its own colour, the wet paint it would drag along left out (the
+    planner's view: it decides where strokes go, which the wet paint does not change)."""
 
     def __init__(self, strokes: StrokeList, long_side: int, *, texture: bool = True, ground: bool = True,
-                 relief: bool = False):
-        self.paint, self.long_side, self.texture, self.count = strokes.paint, long_side, texture, 0
+                 relief: bool = False, wet: bool = True):
+        self.paint, self.long_side, self.texture, self.count, self.wet = strokes.paint, long_side, texture, 0, wet
         self.surface, self.pixels = _surface(strokes, long_side, ground=ground)
         self.ground = np.round(np.asarray(strokes.ground) * 255) if ground else None
         relief_on = relief and texture and (strokes.paint.get("impasto", 0) > 0 or strokes.paint.get("canvas", 0) > 0)
@@ -86,7 +88,7 @@ class Canvas:
         for s in strokes:
             m = marks(s, self.long_side, self.paint, texture=self.texture)
             paths = _paths(m)
-            wet = picked_up(s, self.pixels, self.ground, self.long_side, self.paint) if s.pickup > 0 else None
+            wet = picked_up(s, self.pixels, self.ground, self.long_side, self.paint) if self.wet and s.pickup > 0 else None
             _draw(c, m, paths, wet)
             if h is not None:
                 _draw(h, _as_height(m, self.paint), paths)
@@ -213,16 +215,22 @@ def _draw(c: skia.Canvas, m, paths=None, wet=None) -> None:
 
 def _wet_shader(m, p0, p1, t: np.ndarray, colours: np.ndarray) -> skia.Shader:
     """A gradient from the first node ``p0`` to the last ``p1`` through a wet stroke's colours
-    at the nodes' positions ``t`` along it, at the stroke's opacity, falling off as its
-    ``fade`` says."""
-    stops = np.union1d(t, [m.fade[3]] if m.fade else [])
-    colours = np.stack([np.interp(stops, t, channel) for channel in colours.T], axis=1)
-    alpha = np.full(len(stops), m.opacity)
+    (at the nodes' positions ``t`` along it), as few stops as a dry stroke's fade: where
+    its paint runs out (its ``fade``), its own colour at the start, the colour it has where
+    the fade begins and at its end, the opacity falling off from there; without a fade,
+    its own colour up to the node before it first carries paint, then on to its end. (A
+    stop at every node costs half as much again to draw.)"""
     if m.fade:
-        _, _, end_alpha, start = m.fade
-        alpha = np.where(stops <= start, m.opacity, m.opacity + (end_alpha - m.opacity) * (stops - start) / max(1 - start, 1e-6))
+        start = m.fade[3]
+        stops, alpha = [0.0, start, 1.0], [m.opacity, m.opacity, m.fade[2]]
+    else:
+        moved = np.flatnonzero(np.abs(colours - colours[0]).max(axis=1) > 0.5 / 255)
+        depart = float(t[moved[0] - 1]) if len(moved) and moved[0] > 1 else 0.0
+        stops = [0.0, depart, 1.0] if depart > 0 else [0.0, 1.0]
+        alpha = [m.opacity] * len(stops)
+    at = [colours[0]] + [[np.interp(x, t, channel) for channel in colours.T] for x in stops[1:-1]] + [colours[-1]]
     return skia.GradientShader.MakeLinear([skia.Point(*p0), skia.Point(*p1)],
-                                          [_colour(c, a).toColor() for c, a in zip(colours, alpha)], stops.tolist())
+                                          [_colour(c, a).toColor() for c, a in zip(at, alpha)], stops)
 
 
 #: zlib level of the PNGs written: 3 takes a third of the time of Skia's default for about a tenth more bytes.
