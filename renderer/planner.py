@@ -105,13 +105,18 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     # the painting so far, on a transparent canvas: its alpha says how much of the ground is covered
     view = Canvas(StrokeList(w, h, b.ground, [], paint=b.marks()), max(16, long // 2), texture=False, ground=False,
                   wet=False)
+    seen = None  # the last level's mass size, masses and their reach
     for layer in range(b.layers):
         r = b.radius(layer, long)
         target = targets.at(r * b.sees)
-        # the masses seen at this level's squint: strokes stay in them and fit them
-        bands = level_masses_at(ann["painted_value"], cuts, r, long, b) if cuts else np.zeros(shape, np.uint8)
-        reach = np.stack([np.minimum(cv2.distanceTransform((bands == k).astype(np.uint8), cv2.DIST_L2, 3), long)
-                          for k in range(3)])
+        # the masses seen at this level's squint: strokes stay in them and fit them (the finer
+        # levels squint no finer than perception.fine_size: the same masses as the level before)
+        if seen is None or seen[0] != _mass_size(r, long, b):
+            bands = level_masses_at(ann["painted_value"], cuts, r, long, b) if cuts else np.zeros(shape, np.uint8)
+            reach = np.stack([np.minimum(cv2.distanceTransform((bands == k).astype(np.uint8), cv2.DIST_L2, 3), long)
+                              for k in range(3)])
+            seen = (_mass_size(r, long, b), bands, reach)
+        _, bands, reach = seen
         # and no wider than its distance to a found edge: it is laid against the edge, not across it
         found = (hardness > b.found_hardness) & (edge > b.found_strength)
         to_found = cv2.distanceTransform((~found).astype(np.uint8), cv2.DIST_L2, 3) if found.any() else None
@@ -287,8 +292,13 @@ def level_masses_at(value: np.ndarray, cuts, r: float, long: int, b: Brush) -> n
     finer than ``perception.fine_size``, the finest squint), cut into dark, middle and light
     (0, 1, 2) by the value plan's ``cuts``, smaller islands merged
     (:func:`~kbpaint.engine.masses.gross_masses`)."""
-    mass = max(b.mass_merge * r / long, b.finest_squint)
+    mass = _mass_size(r, long, b)
     return gross_masses(squint(value, mass), tuple(cuts), mass_size=mass)
+
+
+def _mass_size(r: float, long: int, b: Brush) -> float:
+    """The squint (a fraction of the long side) of a level with brush radius ``r`` pixels."""
+    return max(b.mass_merge * r / long, b.finest_squint)
 
 
 def level_masses(annotations: Annotations, brush: Brush | None = None) -> list[np.ndarray]:
