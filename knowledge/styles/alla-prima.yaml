@@ -4,6 +4,7 @@ style:
 set:
   finish: -0.8
   strokes.dabbing: 0
+  brush.pickup: 1  # wet into wet: painted in one sitting, each stroke drags the wet paint beneath along
 blocks:
   - name: strokes
     rules:
