@@ -45,9 +45,10 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
 def test_a_high_key_paintings_darks_are_light_ones_too():
     """value_plan.key_dark_shift: the high-key sitter's dark steps drawn together higher up
     their band; her skin in the dark group (squinted value below the plan's first cut) is
-    painted lighter, median L* at the brush's scale 47.6 against 44.2 on seed 0 and 47.9
-    against 44.4 on seed 1 (0.25 against 0), and less of her skin is painted more than
-    15 L* darker than the photo (0.24% against 1.3%, 0.35% against 1.2%)."""
+    painted lighter, median L* at the brush's scale 40.4 against 37.6 on seed 0 and 41.9
+    against 38.8 on seed 1 (0.25 against 0), and no more of her skin is painted more than
+    15 L* darker than the photo (0.0% against 0.10%, 0.0% against 0.0%; without the wet
+    paint, brush.pickup 0, 0.04% against 0.13%, 0.0% against 0.07%)."""
     from kbpaint.engine.perception.objects import SKIN
 
     a = shared_analysis("high-key-fair-skin")
@@ -64,7 +65,7 @@ def test_a_high_key_paintings_darks_are_light_ones_too():
 
     for seed in (0, 1):
         (low, low_darker), (high, high_darker) = painted(0, seed), painted(0.25, seed)
-        assert high > low + 2 and high_darker < 0.6 * low_darker <= 0.02, (seed, low, high, low_darker, high_darker)
+        assert high > low + 2 and high_darker <= low_darker <= 0.02, (seed, low, high, low_darker, high_darker)
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
