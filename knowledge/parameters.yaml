@@ -79,7 +79,7 @@ parameters:
     default: 0.25
     range: [0, 0.5]
     unit: share of the dark group's range
-    doc: For a high-key photo value_plan.dark_centre moves up the dark group by this, for a low-key one down by it (perception's key); high, middle and low key paintings use different parts of the scale, and a high key's darks are light ones too (§1). On the high-key sitter, 0.25 against 0 paints her skin in the dark group at median L* 47.6 against 44.2 (seed 0; 47.9 against 44.4 on seed 1), and 0.24% of her skin more than 15 L* darker than the photo against 1.3% (0.35% against 1.2%).
+    doc: For a high-key photo value_plan.dark_centre moves up the dark group by this, for a low-key one down by it (perception's key); high, middle and low key paintings use different parts of the scale, and a high key's darks are light ones too (§1). On the high-key sitter, 0.25 against 0 paints her skin in the dark group at median L* 40.4 against 37.6 (seed 0; 41.9 against 38.8 on seed 1), and 0.0% of her skin more than 15 L* darker than the photo against 0.10% (0.0% against 0.0%).
   value_plan.steps:
     default: 3
     range: [1, 5]
