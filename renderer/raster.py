@@ -88,8 +88,8 @@ class Canvas:
         for s in strokes:
             m = marks(s, self.long_side, self.paint, texture=self.texture)
             paths = _paths(m)
-            wet = picked_up(s, self.pixels, self.ground, self.long_side, self.paint) if self.wet and s.pickup > 0 else None
-            _draw(c, m, paths, wet)
+            wet = self.wet and s.pickup > 0 and picked_up(s, self.pixels, self.ground, self.long_side, self.paint)
+            _draw(c, m, paths, wet or None)
             if h is not None:
                 _draw(h, _as_height(m, self.paint), paths)
             self.count += 1
@@ -148,6 +148,8 @@ def _paths(m) -> tuple[skia.Path, list[skia.Path]]:
 
 #: Where a stroke feels the paint beneath it: at each node, a 3 x 3 grid this share of its width apart.
 FEEL = 0.25
+#: A colour change smaller than this (sRGB 0..1) does not show in 8-bit output: half a step.
+UNSEEN = 0.5 / 255
 _GRID = np.array([(dx, dy) for dy in (-1, 0, 1) for dx in (-1, 0, 1)], np.float64)
 
 
@@ -168,20 +170,23 @@ def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tup
     width = np.maximum(s.widths * long_side, MIN_PX)
     h, w = pixels.shape[:2]
     at = pts[:, None, :] + _GRID[None] * (FEEL * width)[:, None, None]
-    felt = pixels[np.clip(at[..., 1].astype(int), 0, h - 1), np.clip(at[..., 0].astype(int), 0, w - 1)].astype(np.float64)
+    felt = pixels[np.clip(at[..., 1].astype(int), 0, h - 1), np.clip(at[..., 0].astype(int), 0, w - 1)]
+    felt = felt.astype(np.float64)
     felt[..., :3] = felt[..., 2::-1]  # RGB
     alpha = felt[..., 3] / 255
-    wet = alpha if ground is None else alpha * (np.abs(felt[..., :3] - ground).max(axis=-1) > 1)
+    wet = alpha if ground is None else alpha * (np.abs(felt[..., :3] - ground).max(axis=-1) > 1)  # bare ground is dry
     amount = wet.sum(axis=1)
-    beneath = (felt[..., :3] * (wet / np.maximum(alpha, 1e-6))[..., None]).sum(axis=1) / np.maximum(amount, 1e-6)[:, None] / 255
-    rate = (1 - np.exp(-np.hypot(*np.diff(pts, axis=0).T) / (paint["pickup_length"] * width[1:]))) * amount[1:] / len(_GRID)
+    beneath = ((felt[..., :3] * (wet / np.maximum(alpha, 1e-6))[..., None]).sum(axis=1)
+               / np.maximum(amount, 1e-6)[:, None] / 255)  # the wet paint's colour, unpremultiplied
+    travel = np.hypot(*np.diff(pts, axis=0).T) / (paint["pickup_length"] * width[1:])
+    rate = (1 - np.exp(-travel)) * amount[1:] / len(_GRID)
     load = np.asarray(s.colour, np.float64)
     carried, colours = load, [load]
     for r, there in zip(rate, beneath[1:]):
         carried = carried + r * (there - carried)
         colours.append(load + s.pickup * (carried - load))
     colours = np.array(colours)
-    if np.abs(colours - load).max() < 0.5 / 255:
+    if np.abs(colours - load).max() < UNSEEN:
         return None
     t = np.maximum.accumulate(np.clip((pts - pts[0]) @ chord / span ** 2, 0, 1))
     return tuple(pts[0]), tuple(pts[-1]), t, colours
@@ -224,7 +229,7 @@ def _wet_shader(m, p0, p1, t: np.ndarray, colours: np.ndarray) -> skia.Shader:
         start = m.fade[3]
         stops, alpha = [0.0, start, 1.0], [m.opacity, m.opacity, m.fade[2]]
     else:
-        moved = np.flatnonzero(np.abs(colours - colours[0]).max(axis=1) > 0.5 / 255)
+        moved = np.flatnonzero(np.abs(colours - colours[0]).max(axis=1) > UNSEEN)
         depart = float(t[moved[0] - 1]) if len(moved) and moved[0] > 1 else 0.0
         stops = [0.0, depart, 1.0] if depart > 0 else [0.0, 1.0]
         alpha = [m.opacity] * len(stops)
