@@ -12,6 +12,7 @@ size; the same stroke list gives the same pixels every time.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 import cv2
@@ -148,9 +149,9 @@ def _paths(m) -> tuple[skia.Path, list[skia.Path]]:
 
 #: Where a stroke feels the paint beneath it: at each node, a 3 x 3 grid this share of its width apart.
 FEEL = 0.25
+_ACROSS, _DOWN = np.array([-1.0, 0.0, 1.0] * 3), np.repeat([-1.0, 0.0, 1.0], 3)
 #: A colour change smaller than this (sRGB 0..1) does not show in 8-bit output: half a step.
 UNSEEN = 0.5 / 255
-_GRID = np.array([(dx, dy) for dy in (-1, 0, 1) for dx in (-1, 0, 1)], np.float64)
 
 
 def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tuple | None:
@@ -161,35 +162,41 @@ def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tup
     thirds of the way in ``pickup_length`` stroke widths; bare ground gives nothing. Its
     colour at each node is its own moved ``s.pickup`` of the way to what it carries.
     Returns (the first node, the last, in pixels; the nodes' positions along the line between
-    them, 0..1; their sRGB colours), or None where that changes nothing (a dab, a dry place)."""
+    them, 0..1; their sRGB colours), or None where that changes nothing (a dab, a dry place).
+    A handful of nodes and samples: plain floats are quicker than arrays here."""
     pts = s.nodes * long_side
-    chord = pts[-1] - pts[0]
-    span = float(np.hypot(*chord))
-    if span < 1:
+    (x0, y0), (x1, y1) = pts[0].tolist(), pts[-1].tolist()
+    cx, cy = x1 - x0, y1 - y0
+    span2 = cx * cx + cy * cy
+    if span2 < 1:
         return None
     width = np.maximum(s.widths * long_side, MIN_PX)
     h, w = pixels.shape[:2]
-    at = pts[:, None, :] + _GRID[None] * (FEEL * width)[:, None, None]
-    felt = pixels[np.clip(at[..., 1].astype(int), 0, h - 1), np.clip(at[..., 0].astype(int), 0, w - 1)]
-    felt = felt.astype(np.float64)
-    felt[..., :3] = felt[..., 2::-1]  # RGB
-    alpha = felt[..., 3] / 255
-    wet = alpha if ground is None else alpha * (np.abs(felt[..., :3] - ground).max(axis=-1) > 1)  # bare ground is dry
-    amount = wet.sum(axis=1)
-    beneath = ((felt[..., :3] * (wet / np.maximum(alpha, 1e-6))[..., None]).sum(axis=1)
-               / np.maximum(amount, 1e-6)[:, None] / 255)  # the wet paint's colour, unpremultiplied
-    travel = np.hypot(*np.diff(pts, axis=0).T) / (paint["pickup_length"] * width[1:])
-    rate = (1 - np.exp(-travel)) * amount[1:] / len(_GRID)
-    load = np.asarray(s.colour, np.float64)
-    carried, colours = load, [load]
-    for r, there in zip(rate, beneath[1:]):
-        carried = carried + r * (there - carried)
-        colours.append(load + s.pickup * (carried - load))
+    q = (FEEL * width)[:, None]
+    felt = pixels[np.clip((pts[:, 1:] + q * _DOWN).astype(int), 0, h - 1),
+                  np.clip((pts[:, :1] + q * _ACROSS).astype(int), 0, w - 1)].tolist()  # nodes x samples x BGRA
+    dry = None if ground is None else ground.tolist()
+    nodes, widths, length = pts.tolist(), width.tolist(), paint["pickup_length"]
+    load = s.colour
+    carried, colours = list(load), [load]
+    for k in range(1, len(nodes)):
+        wet, amount = [0.0, 0.0, 0.0], 0.0  # the wet samples' premultiplied RGB and alpha, summed
+        for b, g, r, a in felt[k]:
+            if a and (dry is None or max(abs(r - dry[0]), abs(g - dry[1]), abs(b - dry[2])) > 1):  # bare ground is dry
+                wet[0] += r
+                wet[1] += g
+                wet[2] += b
+                amount += a
+        if amount:
+            travel = math.hypot(nodes[k][0] - nodes[k - 1][0], nodes[k][1] - nodes[k - 1][1]) / (length * widths[k])
+            rate = -math.expm1(-travel) * amount / (255 * len(_ACROSS))
+            carried = [c + rate * (x / amount - c) for c, x in zip(carried, wet)]
+        colours.append(tuple(o + s.pickup * (c - o) for o, c in zip(load, carried)))
     colours = np.array(colours)
-    if np.abs(colours - load).max() < UNSEEN:
+    if np.abs(colours - colours[0]).max() < UNSEEN:
         return None
-    t = np.maximum.accumulate(np.clip((pts - pts[0]) @ chord / span ** 2, 0, 1))
-    return tuple(pts[0]), tuple(pts[-1]), t, colours
+    t = np.maximum.accumulate(np.clip(((pts[:, 0] - x0) * cx + (pts[:, 1] - y0) * cy) / span2, 0, 1))
+    return (x0, y0), (x1, y1), t, colours
 
 
 def _draw(c: skia.Canvas, m, paths=None, wet=None) -> None:
