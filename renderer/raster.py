@@ -147,8 +147,7 @@ def _paths(m) -> tuple[skia.Path, list[skia.Path]]:
     return _path(m.body), [_path(commands) for commands, *_ in m.streaks]
 
 
-#: Where a stroke feels the paint beneath it: at each node, a 3 x 3 grid this share of its width apart.
-FEEL = 0.25
+#: Where a stroke feels the paint beneath it: at each node, a 3 x 3 grid as wide as its bristles spread.
 _ACROSS, _DOWN = np.array([-1.0, 0.0, 1.0] * 3), np.repeat([-1.0, 0.0, 1.0], 3)
 #: A colour change smaller than this (sRGB 0..1) does not show in 8-bit output: half a step.
 UNSEEN = 0.5 / 255
@@ -158,8 +157,9 @@ def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tup
     """Stroke ``s`` dragging the wet paint of ``pixels`` (the canvas before it, BGRA
     premultiplied; ``ground`` its bare ground's RGB, 0..255, None for a transparent one)
     along: the brush starts with its own colour and, as it travels, the paint it carries
-    turns towards the paint beneath (the mean of what it feels around each node), two
-    thirds of the way in ``pickup_length`` stroke widths; bare ground gives nothing. Its
+    turns towards the paint beneath (the mean of what it feels around each node, as far
+    out as its bristles spread), two thirds of the way in ``pickup_length`` stroke widths;
+    bare ground gives nothing. Its
     colour at each node is its own moved ``s.pickup`` of the way to what it carries.
     Returns (the first node, the last, in pixels; the nodes' positions along the line between
     them, 0..1; their sRGB colours), or None where that changes nothing (a dab, a dry place).
@@ -172,7 +172,7 @@ def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tup
         return None
     width = np.maximum(s.widths * long_side, MIN_PX)
     h, w = pixels.shape[:2]
-    q = (FEEL * width)[:, None]
+    q = (paint["bristle_spread"] * width)[:, None]
     felt = pixels[np.clip((pts[:, 1:] + q * _DOWN).astype(int), 0, h - 1),
                   np.clip((pts[:, :1] + q * _ACROSS).astype(int), 0, w - 1)].tolist()  # nodes x samples x BGRA
     dry = None if ground is None else ground.tolist()
