@@ -239,8 +239,8 @@ def test_a_small_change_to_the_knowledge_changes_the_painting_only_where_it_appl
 
 def test_wet_into_wet_softens_the_seams_between_the_strokes_on_the_skin(astronaut):
     """The share of the skin (away from the features) where the painting steps by more than
-    6 ΔE over 0.4% of the long side: on seeds 0 and 1, 0.31 and 0.28 dry, 0.28 and 0.26 at
-    brush.pickup 0.4, 0.27 and 0.24 at 0.8 (the photo's 0.34)."""
+    6 ΔE over 0.4% of the long side: on seeds 0 and 1, 0.305 and 0.277 dry, 0.290 and 0.264
+    at brush.pickup 0.4, 0.275 and 0.248 at 0.8 (the photo's 0.341)."""
     p = astronaut.percepts
     calm = cv2.erode(((p["skin"] > 0.5) & (p["feature"] < 0.5)).astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
 
