@@ -111,12 +111,13 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         target = targets.at(r * b.sees)
         # the masses seen at this level's squint: strokes stay in them and fit them (the finer
         # levels squint no finer than perception.fine_size: the same masses as the level before)
-        if seen is None or seen[0] != _mass_size(r, long, b):
+        mass = _mass_size(r, long, b)
+        if seen is None or seen[0] != mass:
             bands = level_masses_at(ann["painted_value"], cuts, r, long, b) if cuts else np.zeros(shape, np.uint8)
             reach = np.stack([np.minimum(cv2.distanceTransform((bands == k).astype(np.uint8), cv2.DIST_L2, 3), long)
                               for k in range(3)])
-            seen = (_mass_size(r, long, b), bands, reach)
-        _, bands, reach = seen
+            seen = (mass, bands, reach)
+        bands, reach = seen[1:]
         # and no wider than its distance to a found edge: it is laid against the edge, not across it
         found = (hardness > b.found_hardness) & (edge > b.found_strength)
         to_found = cv2.distanceTransform((~found).astype(np.uint8), cv2.DIST_L2, 3) if found.any() else None

@@ -157,10 +157,10 @@ def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tup
     """Stroke ``s`` dragging the wet paint of ``pixels`` (the canvas before it, BGRA
     premultiplied; ``ground`` its bare ground's RGB, 0..255, None for a transparent one)
     along: the brush starts with its own colour and, as it travels, the paint it carries
-    turns towards the paint beneath (the mean of what it feels around each node, as far
-    out as its bristles spread), two thirds of the way in ``pickup_length`` stroke widths;
-    bare ground gives nothing. Its
-    colour at each node is its own moved ``s.pickup`` of the way to what it carries.
+    turns towards the paint beneath (the mean of what it feels around each node after the
+    first, as far out as its bristles spread), two thirds of the way in ``pickup_length``
+    stroke widths; bare ground gives nothing. Its colour at each node is its own moved
+    ``s.pickup`` of the way to what it carries.
     Returns (the first node, the last, in pixels; the nodes' positions along the line between
     them, 0..1; their sRGB colours), or None where that changes nothing (a dab, a dry place).
     A handful of nodes and samples: plain floats are quicker than arrays here."""
@@ -173,15 +173,15 @@ def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tup
     width = np.maximum(s.widths * long_side, MIN_PX)
     h, w = pixels.shape[:2]
     q = (paint["bristle_spread"] * width)[:, None]
-    felt = pixels[np.clip((pts[:, 1:] + q * _DOWN).astype(int), 0, h - 1),
-                  np.clip((pts[:, :1] + q * _ACROSS).astype(int), 0, w - 1)].tolist()  # nodes x samples x BGRA
+    felt = pixels[np.clip((pts[1:, 1:] + q[1:] * _DOWN).astype(int), 0, h - 1),
+                  np.clip((pts[1:, :1] + q[1:] * _ACROSS).astype(int), 0, w - 1)].tolist()  # nodes after the first x samples x BGRA
     dry = None if ground is None else ground.tolist()
     nodes, widths, length = pts.tolist(), width.tolist(), paint["pickup_length"]
     load = s.colour
     carried, colours = list(load), [load]
     for k in range(1, len(nodes)):
         wet, amount = [0.0, 0.0, 0.0], 0.0  # the wet samples' premultiplied RGB and alpha, summed
-        for b, g, r, a in felt[k]:
+        for b, g, r, a in felt[k - 1]:
             if a and (dry is None or max(abs(r - dry[0]), abs(g - dry[1]), abs(b - dry[2])) > 1):  # bare ground is dry
                 wet[0] += r
                 wet[1] += g
