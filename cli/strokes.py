@@ -41,7 +41,7 @@ def stats(args) -> int:
 def register(sub) -> None:
     p = sub.add_parser("strokes", help="describe the stroke list format")
     ss = p.add_subparsers(dest="strokes_command", required=True, metavar="{schema,stats}")
-    s = ss.add_parser("schema", help="print the stroke list's JSON Schema (version 4; colours in sRGB 0..1)")
+    s = ss.add_parser("schema", help="print the stroke list's JSON Schema (version 5; colours in sRGB 0..1)")
     s.set_defaults(func=schema)
     t = ss.add_parser("stats", help="per layer: strokes, lengths, widths, density on the skin, mass crossings",
                       description="How a stroke list lays in the masses of its photo: per layer the strokes, their "
