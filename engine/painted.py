@@ -21,9 +21,9 @@ GROUPS = ("dark", "middle", "light")
 #: The knowledge's parameters the value plan reads (:func:`painted_value_of`).
 PARAMETERS = tuple(f"value_plan.{name}" for name in (
     "clothes_reach", "contrast", "dark_centre", "dark_range", "dominance", "drawn_gradation", "ground_dark_reach",
-    "hair_light_reach", "hair_reach", "importance_cost", "kept_importance", "key_bias", "key_dark_shift",
-    "key_fallback", "key_follow", "key_reach", "massing_coherence", "massing_reach", "skin_cost", "skin_reach",
-    "skin_shadow_reach", "steps"))
+    "hair_dark_reach", "hair_light_reach", "hair_reach", "importance_cost", "kept_importance", "key_bias",
+    "key_dark_shift", "key_fallback", "key_follow", "key_reach", "massing_coherence", "massing_reach", "skin_cost",
+    "skin_reach", "skin_shadow_reach", "steps"))
 
 
 @dataclass(frozen=True)
@@ -237,7 +237,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     values from each other, and the face's halftones are not painted in the dark ground's
     value (its silhouette, the jaw and the ear, kept); the background moves into it from at
     most ``value_plan.ground_dark_reach``: a light ground shows the shape of a dark figure,
-    darkened it merges with the figure's dark tones. Where the light dominates, the hair moves
+    darkened it merges with the figure's dark tones; the hair, from at most
+    ``value_plan.hair_dark_reach``: white or fair hair turned from the light is not painted
+    in the ground's dark. Where the light dominates, the hair moves
     into it from at most ``value_plan.hair_light_reach``: lifted into a light ground's value,
     the head loses its shape against it. Whether the skin may be lightened into
     the dominant group is judged on the photo's own lightness (``photo_value``, CIE L*/100,
@@ -266,6 +268,8 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
         for code, name in ((HAIR, "value_plan.hair_reach"), (CLOTHES, "value_plan.clothes_reach")):
             reach = np.where(obj == code, np.minimum(reach, parameters[name]), reach)
     dark_reach = np.where(skin, np.minimum(reach, parameters["value_plan.skin_shadow_reach"]), reach)
+    if hair is not None:  # light hair in half shadow is not painted in a dark ground's value
+        dark_reach = np.where(hair, np.minimum(dark_reach, parameters["value_plan.hair_dark_reach"]), dark_reach)
     light_reach = None if hair is None else np.where(
         hair, np.minimum(reach, parameters["value_plan.hair_light_reach"]), reach)
     ground = np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None

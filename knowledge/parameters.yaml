@@ -55,6 +55,11 @@ parameters:
     range: [0, 1]
     unit: value (0..1)
     doc: On the hair (perception's object map) massing moves a value only from this close to the dominant group, judged on the hair seen whole (value_plan.massing_coherence); black hair is not painted into a light background, nor white hair into a dark one, and the head keeps its silhouette (§1, §8). At 1, and value_plan.hair_light_reach 1 where the light dominates, the hair is massed like the rest of the figure (the frontal-flat sitter's black hair then painted a median 35.9 L* from the photo's, against 8.8 by default).
+  value_plan.hair_dark_reach:
+    default: 0.1
+    range: [0, 1]
+    unit: value (0..1)
+    doc: Where the dark group dominates, massing moves the hair into it only from this close (judged on the hair seen whole, as value_plan.hair_reach is); grey, white or fair hair turned from the light keeps its halftone rather than being painted in the dark ground's value, and the head keeps its shape and the hair its colour against the ground (§1, §8). At 1 the studio sitter's white hair at the temple goes into the dark as a brown patch, 13.8% of his hair painted more than 15 L* darker than the photo; at 0.1 none of it.
   value_plan.hair_light_reach:
     default: 0
     range: [0, 1]

@@ -87,6 +87,29 @@ def test_the_black_hair_is_not_massed_into_a_light_background():
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_white_hair_is_not_massed_into_a_dark_ground():
+    """value_plan.hair_dark_reach: the studio sitter is painted in a low key (the dark
+    dominates); massed like the rest of the figure (1), his white hair turned from the light
+    goes into the dark ground's value, a dark brown patch at his temple: 13.8% of the hair
+    painted more than 15 L* darker than the photo (at the brush's scale); by default (0.1)
+    none of it."""
+    from kbpaint.engine.perception.objects import HAIR
+
+    a = shared_analysis("studio-official-portrait")
+    default = default_painting(a)
+    assert default.annotations.meta["value_plan"]["dominant"] == "dark"
+    hair = np.round(a.percepts["object"]) == HAIR
+    sigma = 0.006 * max(a.rgb.shape[:2])
+    photo = cv2.GaussianBlur(_lab(a.rgb)[..., 0], (0, 0), sigma)
+
+    def darker(painting):
+        image = painting.image[..., :3].astype(np.float32) / 255
+        return float(((photo - cv2.GaussianBlur(_lab(image)[..., 0], (0, 0), sigma))[hair] > 15).mean())
+    massed = kbpaint.paint(a, set={"value_plan.hair_dark_reach": 1})
+    assert hair.mean() > 0.02 and darker(default) < 0.02 < 0.08 < darker(massed)
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_the_skins_halftones_are_not_painted_into_a_dark_ground():
     """value_plan.skin_shadow_reach: on the warm-key sitter the dark ground dominates and her
     face fills a third of the picture; massed into the dark like any value within 0.1 (the
