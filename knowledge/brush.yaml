@@ -46,7 +46,12 @@ parameters:
     default: 8
     range: [1, 40]
     unit: CIELAB ΔE
-    doc: A finer layer paints only where the canvas so far differs this much from the photo seen at its brush size (Hertzmann's criterion).
+    doc: A finer layer paints only where the canvas so far differs this much from the photo seen at its brush size (Hertzmann's criterion), and layers.repaint_spare more where less detail is asked.
+  layers.repaint_spare:
+    default: 6
+    range: [0, 40]
+    unit: CIELAB ΔE at detail 0
+    doc: Where less detail is asked, a finer layer lets the planes the layers before laid stand that much more different from the photo before it repaints them, layers.repaint_delta_e + this x (1 - detail); away from the centre of interest the big planes are left simplified rather than broken up into small strokes (§1 simplify, §6 less detail away from the centre of interest).
   layers.shadow_first:
     default: 1
     range: [0, 1]

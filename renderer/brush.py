@@ -16,6 +16,7 @@ PARAMETERS = {
     "layers": "layers.count", "largest": "layers.largest", "size_ratio": "layers.size_ratio",
     "smallest": "layers.smallest", "spacing": "layers.spacing", "first_detail": "layers.first_detail",
     "last_detail": "layers.last_detail", "repaint_delta_e": "layers.repaint_delta_e",
+    "repaint_spare": "layers.repaint_spare",
     "shadow_first": "layers.shadow_first", "band_overlap": "brush.band_overlap",
     "mass_merge": "layers.mass_merge", "economy": "layers.economy", "cover": "layers.cover",
     "shadow_cover": "layers.shadow_cover", "cut_in": "layers.cut_in", "cut_in_melt": "layers.cut_in_melt",
@@ -70,6 +71,7 @@ class Brush:
     first_detail: float
     last_detail: float
     repaint_delta_e: float
+    repaint_spare: float
     shadow_first: bool
     band_overlap: float
     mass_merge: float

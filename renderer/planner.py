@@ -136,7 +136,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             painted, cover = _looked(view, b.ground)
             py = np.minimum((iy * painted.shape[0]) // h, painted.shape[0] - 1)
             px = np.minimum((ix * painted.shape[1]) // w, painted.shape[1] - 1)
-            differs = np.linalg.norm(target[iy, ix] - painted[py, px], axis=1) > b.repaint_delta_e
+            tolerated = b.repaint_delta_e + b.repaint_spare * (1 - np.clip(detail[iy, ix], 0, 1))
+            differs = np.linalg.norm(target[iy, ix] - painted[py, px], axis=1) > tolerated
             # no ground left glinting through the shadow's quiet passages
             calm = quiet[iy, ix] * (1 - np.clip(detail[iy, ix], 0, 1))
             bare = (cover[py, px] < b.cover + (b.shadow_cover - b.cover) * calm) & differs

@@ -227,7 +227,7 @@ def test_a_small_change_to_the_knowledge_changes_the_painting_only_where_it_appl
     its bristle streaks: a stroke left out or added changes no other stroke's chances. A
     slightly wetter shadow, a slightly stronger temperature shift or a slightly looser
     economy each move L* by more than 5 on at most 4% of the astronaut's painting
-    (measured 2.1%, 0.4% and 0.8%)."""
+    (measured 3.4%, 0.15% and 0.34%)."""
     def lightness(p):
         return _lab(p.image[..., :3].astype(np.float32) / 255)[..., 0]
 
@@ -239,20 +239,21 @@ def test_a_small_change_to_the_knowledge_changes_the_painting_only_where_it_appl
 
 def test_wet_into_wet_softens_the_seams_between_the_strokes_on_the_skin(astronaut):
     """The share of the skin (away from the features) where the painting steps by more than
-    6 ΔE over 0.4% of the long side: on seeds 0 and 1, 0.305 and 0.277 dry, 0.290 and 0.264
-    at brush.pickup 0.4, 0.275 and 0.248 at 0.8 (the photo's 0.341)."""
+    6 ΔE over 0.4% of the long side: on seeds 0 and 1, 0.289 and 0.259 dry, 0.274 and 0.246
+    at brush.pickup 0.4, 0.265 and 0.236 at 0.8 (the photo's 0.341)."""
     p = astronaut.percepts
     calm = cv2.erode(((p["skin"] > 0.5) & (p["feature"] < 0.5)).astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
-
-    def seams(image):
-        lab = _lab(cv2.GaussianBlur(image[..., :3].astype(np.float32) / 255, (0, 0), 0.7))
-        k = max(1, round(0.004 * max(lab.shape[:2])))
-        step = np.max([np.linalg.norm(lab - np.roll(lab, shift, axis), axis=2)
-                       for shift, axis in ((k, 0), (k, 1))], axis=0)
-        return float((step[calm] > 6).mean())
-
-    dry, wet = (seams(default_painting(astronaut, **{"brush.pickup": v}).image) for v in (0.0, 0.8))
+    dry, wet = (_seams(default_painting(astronaut, **{"brush.pickup": v}).image, calm) for v in (0.0, 0.8))
     assert wet < dry - 0.02
+
+
+def _seams(image, where) -> float:
+    """The share of ``where`` at which the painting steps by more than 6 ΔE over 0.4% of the
+    long side: the hard seams between strokes."""
+    lab = _lab(cv2.GaussianBlur(image[..., :3].astype(np.float32) / 255, (0, 0), 0.7))
+    k = max(1, round(0.004 * max(lab.shape[:2])))
+    step = np.max([np.linalg.norm(lab - np.roll(lab, shift, axis), axis=2) for shift, axis in ((k, 0), (k, 1))], axis=0)
+    return float((step[where] > 6).mean())
 
 
 def test_impasto_and_canvas_show_as_relief_and_can_be_turned_off(astronaut):
@@ -643,14 +644,39 @@ def test_the_dark_steps_a_broad_brush_averaged_are_laid_in_again():
 
 
 def test_a_finer_layer_does_not_lay_the_same_stroke_twice(astronaut):
-    """layers.economy: fewer strokes on the face's planes, over seeds 0-2 (measured 628 -> 587,
-    706 -> 630 and 665 -> 496 per 10,000 px²)."""
+    """layers.economy: fewer strokes on the face's planes, over seeds 0-2 (measured 504 -> 528,
+    543 -> 457 and 454 -> 355 per 10,000 px²)."""
     from kbpaint.renderer.stats import stroke_stats
 
     every, economic = ([stroke_stats(default_painting(astronaut, seed, **{"layers.economy": e}).strokes,
                                      astronaut.percepts)[-1] for seed in (0, 1, 2)] for e in (0, 8))
     assert sum(r["plane_density"] for r in economic) < 0.92 * sum(r["plane_density"] for r in every)
     assert sum(r["strokes"] for r in economic) < 0.92 * sum(r["strokes"] for r in every)
+
+
+def test_the_planes_away_from_the_centre_of_interest_are_left_simplified(astronaut):
+    """layers.repaint_spare: where less detail is asked, a finer layer lets the planes laid
+    before stand further from the photo. Over seeds 0 and 1 the finer layers (1-4) lay 0.89
+    times as many strokes on the face's planes (measured 349 -> 325 and 385 -> 326 per
+    10,000 px²), the painting has 0.94 times as many strokes, and the skin's seams do not
+    multiply (the share of hard steps 0.275 -> 0.265 and 0.248 -> 0.236)."""
+    from kbpaint.renderer.stats import stroke_stats
+
+    calm = cv2.erode(((astronaut.percepts["skin"] > 0.5) & (astronaut.percepts["feature"] < 0.5)).astype(np.uint8),
+                     np.ones((9, 9), np.uint8)) > 0
+
+    def figures(**spare):
+        out = []
+        for seed in (0, 1):
+            p = default_painting(astronaut, seed, **spare)
+            rows = stroke_stats(p.strokes, astronaut.percepts)
+            out.append((sum(r["plane_density"] for r in rows[1:5]), rows[-1]["strokes"], _seams(p.image, calm)))
+        return np.sum(out, axis=0)
+
+    assert shipped_parameters()["layers.repaint_spare"] > 0
+    every, spared = figures(**{"layers.repaint_spare": 0.0}), figures()
+    assert spared[0] < 0.93 * every[0] and spared[1] < 0.97 * every[1], (every, spared)
+    assert spared[2] <= every[2] + 0.01, (every, spared)
 
 
 def test_each_level_paints_inside_the_masses_of_its_own_squint(astronaut):
