@@ -68,6 +68,8 @@ def _ratio(a: float | None, b: float | None) -> float | None:
 
 #: Likeness: the feature landmarks of the painting's face within this share of the inter-ocular distance.
 LIKENESS = 0.02
+#: The least chroma (CIELAB C*) of the photo's face for its shadows to have colour to grey (a greyscale print has none).
+COLOURED = 2.0
 
 
 def critique(photo_rgb: np.ndarray, painting_rgb: np.ndarray, percepts: dict[str, np.ndarray], plan: dict,
@@ -108,7 +110,7 @@ def critique(photo_rgb: np.ndarray, painting_rgb: np.ndarray, percepts: dict[str
 
     c_photo, c_paint = np.hypot(photo[..., 1], photo[..., 2]), np.hypot(paint[..., 1], paint[..., 2])
     sp, lp = _mean(c_paint, shadow), _mean(c_paint, light)
-    if sp is not None and lp is not None:
+    if sp is not None and lp is not None and max(_mean(c_photo, shadow), _mean(c_photo, light)) >= COLOURED:
         out.append(Check("chroma in the face's shadow - its light (C*)", "grey-the-shadows (§2, §3)",
                          round(_mean(c_photo, shadow) - _mean(c_photo, light), 2), round(sp - lp, 2),
                          "painting's < 0", sp < lp))

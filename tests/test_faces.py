@@ -194,11 +194,32 @@ def test_glasses_do_not_hide_the_eyes():
 
 @needs_photos
 def test_greyscale_photo_is_painted_neutral_and_says_what_it_found():
+    """The greyscale sitter looks down with his head leaning: the cascades find his face
+    only on the photo turned upright (a profile, -30 degrees), and the head model takes that lean."""
     a = analyze(read_photo(SHARED_PHOTOS / "grayscale-black-and-white.jpg"), options=Options(faces="opencv"))
     assert a.plan["colour"]["light_temperature"] == "neutral"
-    assert a.plan["face"]["found"] == len(a.faces)
-    if not a.faces:
-        assert any("no face found" in n for n in a.notes)
+    assert a.plan["face"]["found"] == len(a.faces) == 1 and a.faces[0].roll != 0
+    assert a.plan["face"]["planes"] == "head model" and a.percepts["face_plane"].mean() > 0.01
+
+
+@pytest.mark.parametrize("turn", [-25.0, 35.0])
+def test_a_leaning_head_is_found_on_the_photo_turned_upright(turn):
+    """The astronaut turned by 25 or 35 degrees: the cascades, trained on upright faces,
+    find her only on the photo turned back (objects.ROLLS); the face is where hers went,
+    its eyes in its box, its lean the other way from the turn."""
+    import cv2
+
+    from kbpaint.engine.perception.objects import find_faces
+
+    rgb8 = data.astronaut()
+    (x, y, w, h), = [f.box for f in find_faces(rgb8)]
+    turned = cv2.getRotationMatrix2D((rgb8.shape[1] / 2, rgb8.shape[0] / 2), turn, 1.0)
+    centre = turned @ (x + w / 2, y + h / 2, 1.0)
+    faces = find_faces(cv2.warpAffine(rgb8, turned, rgb8.shape[1::-1], borderMode=cv2.BORDER_REPLICATE))
+    assert len(faces) == 1 and np.sign(faces[0].roll) == -np.sign(turn)
+    fx, fy, fw, fh = faces[0].box
+    assert np.hypot(fx + fw / 2 - centre[0], fy + fh / 2 - centre[1]) < 0.1 * w and 0.8 < fw / w < 1.25
+    assert len(faces[0].eyes) == 2 and all(fx <= ex <= fx + fw and fy <= ey <= fy + fh for ex, ey in faces[0].eyes)
 
 
 @needs_mesh

@@ -14,6 +14,7 @@ class Face:
     facing: int = 0                                # a profile's nose points image-left (-1) or right (+1)
     landmarks: np.ndarray | None = None            # (N, 3) x, y, z pixels from a mesh backend (z < 0 nearer)
     mouth: tuple[float, float] | None = None
+    roll: float = 0.0                              # degrees the head leans, when it was found turned upright
 
     @property
     def eye_point(self) -> tuple[float, float]:
@@ -32,6 +33,6 @@ class Face:
     def describe(self) -> dict:
         """The face as plain data (for a percepts bundle and the reports)."""
         return {"box": [int(v) for v in self.box], "eyes": [[round(float(c), 2) for c in e] for e in self.eyes],
-                "profile": self.profile, "facing": self.facing,
+                "profile": self.profile, "facing": self.facing, "roll": self.roll,
                 "mouth": None if self.mouth is None else [round(float(c), 2) for c in self.mouth],
                 "landmarks": 0 if self.landmarks is None else int(len(self.landmarks))}

@@ -3,10 +3,11 @@
 Hand-made maps are 8-bit greyscale PNGs, the size of the photo, whose grey level is
 40 x the class code (0 background, 40 skin, 80 hair, 120 clothes, 160 eyes, 200 lips;
 the nearest code is taken). The automatic map needs only OpenCV: Haar cascades find
-the face (frontal, then profile) and the eyes; GrabCut, seeded from the face, separates
-the figure; a skin-colour model from the middle of the face finds the skin; what is
-neither is hair above the chin and clothes below. Its limits: one face (the largest),
-no face found in heavy shadow or extreme angles (then the figure is GrabCut from the
+the face (frontal, then profile, then on the photo turned for a leaning head) and the
+eyes; GrabCut, seeded from the face, separates the figure; a skin-colour model from the
+middle of the face finds the skin; what is neither is hair above the chin and clothes
+below. Its limits: one face (the largest), a leaning face's regions taken upright, no
+face found in heavy shadow or extreme angles (then the figure is GrabCut from the
 central region and skin a generic range), and hair or clothes of skin colour read as skin.
 With the optional mesh backend (:mod:`.face_mesh`) the figure, the face and its eyes and
 lips come from mediapipe's models instead (docs/faces.md).
@@ -55,6 +56,10 @@ def _cascade(name: str) -> cv2.CascadeClassifier:
 
 
 DETECT_SIDE = 480  # faces are found on a copy this size (long side), then scaled back
+#: The head leans (degrees) tried, the copy turned upright, when no face is found as the photo stands.
+ROLLS = (-30.0, 30.0)
+#: The least face (share of the copy's long side) a turned copy is believed for; a leaning head is a portrait's own.
+ROLLED_FACE = 0.15
 GRABCUT_SIDE = 200  # the figure is separated on a copy this size
 GROUND_APART = 10   # CIELAB distance below which hair and background colours cannot be told apart
 HAIR_APART = 40     # the farthest (8-bit CIELAB) a colour lies from the hair's and is still read as hair
@@ -66,11 +71,37 @@ def detect_faces(grey: np.ndarray) -> list[Face]:
     s = min(1.0, DETECT_SIDE / max(grey.shape))
     small = cv2.resize(grey, (max(1, round(grey.shape[1] * s)), max(1, round(grey.shape[0] * s))),
                        interpolation=cv2.INTER_AREA) if s < 1 else grey
-    faces = _detect(cv2.equalizeHist(small))
+    small = cv2.equalizeHist(small)
+    faces = _detect(small) or _detect_leaning(small)
     for f in faces:
         f.box = tuple(int(round(v / s)) for v in f.box)
         f.eyes = [(ex / s, ey / s) for ex, ey in f.eyes]
     return faces
+
+
+def _detect_leaning(g: np.ndarray) -> list[Face]:
+    """Faces on ``g`` turned by each of :data:`ROLLS` (a head leaning, which the cascades,
+    trained on upright faces, miss), at least :data:`ROLLED_FACE` of its long side; each box
+    and eye brought back to ``g``'s frame (the box upright, the same size, around the face's
+    centre), the lean in ``roll``. Of the leans that find one, the one whose largest face
+    shows the more eyes (a face turned the wrong way shows none), then the larger."""
+    h, w = g.shape
+    least = ROLLED_FACE * max(h, w)
+    leans = []
+    for roll in ROLLS:
+        turn = cv2.getRotationMatrix2D((w / 2, h / 2), roll, 1.0)
+        back = cv2.invertAffineTransform(turn)
+        found = [f for f in _detect(cv2.warpAffine(g, turn, (w, h), borderMode=cv2.BORDER_REPLICATE))
+                 if f.box[2] >= least]
+        for f in found:
+            x, y, fw, fh = f.box
+            cx, cy = back @ (x + fw / 2, y + fh / 2, 1.0)
+            f.box = (int(round(cx - fw / 2)), int(round(cy - fh / 2)), fw, fh)
+            f.eyes = [tuple(float(c) for c in back @ (ex, ey, 1.0)) for ex, ey in f.eyes]
+            f.roll = roll
+        if found:
+            leans.append(found)
+    return max(leans, key=lambda found: (len(found[0].eyes), found[0].box[2] * found[0].box[3]), default=[])
 
 
 def find_faces(rgb8: np.ndarray, backend: str = "opencv") -> list[Face]:

@@ -4,7 +4,7 @@ and what a painter reads from them (plane direction, n·l, turn rate, down-facin
 Normals come from a depth map of the face: the mesh's own depth where a mesh backend gave
 landmarks (interpolated over its triangles), else a generic head (an ellipsoid with nose,
 brow, eye sockets and chin) placed by the face box and eyes, turned by the eyes' offset in
-the box (or 70 degrees for a profile) and rolled by the eye line. Image axes: x right,
+the box (or 70 degrees for a profile) and rolled by the eye line (or the lean it was found at). Image axes: x right,
 y down, z towards the viewer. Pure functions of arrays.
 """
 from __future__ import annotations
@@ -36,9 +36,9 @@ def _frame(face: Face) -> tuple[np.ndarray, float, float, float]:
         mid = np.array([(ax + bx) / 2, (ay + by) / 2])
         unit = max(float(np.hypot(bx - ax, by - ay)), 0.25 * w)
         roll = float(np.arctan2(by - ay, bx - ax))
-    else:
+    else:  # a head found leaning (the photo turned upright) keeps that lean
         mid = np.array([x + w / 2, y + 0.4 * h])
-        unit, roll = 0.42 * w, 0.0
+        unit, roll = 0.42 * w, float(np.radians(face.roll))
     if face.profile:
         yaw = 1.2 * (face.facing or 1)
     else:
@@ -94,9 +94,10 @@ def _under_chin(u, v, weight) -> np.ndarray:
 
 def from_head_model(shape: tuple[int, int], face: Face) -> FacePlanes:
     mid, unit, roll, yaw = _frame(face)
-    if face.profile:  # the eyes of a profile are not found: centre the head on its box
+    if face.profile:  # the eyes of a profile are not found: centre the head on its box (turned by its lean)
         x, y, w, h = face.box
-        mid, unit = np.array([x + w / 2 + 0.15 * w * (face.facing or 1), y + 0.4 * h]), 0.42 * w
+        du, dv, c, s = 0.15 * w * (face.facing or 1), -0.1 * h, np.cos(roll), np.sin(roll)
+        mid, unit = np.array([x + w / 2 + c * du - s * dv, y + h / 2 + s * du + c * dv]), 0.42 * w
     u, v = _local(shape, mid, unit, roll)
     z, weight = head_depth(u, v)
     n = _turn(_normals_from_depth(z, unit), yaw)
