@@ -13,7 +13,7 @@ from kbpaint.engine.perception.face import Face
 from kbpaint.engine.perception.photo import Photo, read_photo
 from kbpaint.renderer.tracing import along_planes
 
-from conftest import SHARED_PHOTOS
+from conftest import SHARED_PHOTOS, shared_analysis
 from face_masks import measure, specs
 
 needs_photos = pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
@@ -116,7 +116,7 @@ def test_an_unavailable_mesh_backend_is_a_clear_error(capsys):
 EXPECT = {
     ("elderly-overcast-soft.jpg", "opencv"): (0.85, 0.25, 0.67, None),
     ("side-lit-shadowed-cheek.jpg", "opencv"): (0.66, 0.5, 0.7, 8),
-    ("warm-key-light-dark-background.jpg", "opencv"): (0.77, 0.11, None, None),
+    ("warm-key-light-dark-background.jpg", "opencv"): (0.77, 0.11, None, 20),
     ("profile-hat-directional-daylight.jpg", "opencv"): (0.65, 0.52, 0.75, None),
     ("studio-official-portrait.jpg", "opencv"): (0.8, 0.4, 0.52, None),
     ("frontal-flat-daylight-busy-background.jpg", "opencv"): (0.69, 0.42, 0.77, None),
@@ -190,6 +190,18 @@ def test_glasses_do_not_hide_the_eyes():
     x, y, w, h = a.faces[0].box
     assert len(a.faces[0].eyes) >= 1
     assert all(x <= ex <= x + w and y <= ey <= y + h / 2 + h / 8 for ex, ey in a.faces[0].eyes)
+
+
+@needs_photos
+@pytest.mark.parametrize("name", ["smiling-outdoor-daylight", "side-lit-shadowed-cheek", "warm-key-light-dark-background"])
+def test_each_eye_is_found_once(name):
+    """The eyes: one in each half of the face box (with OpenCV, objects._eyes). The smiling
+    sitter's left eye is found twice by the eyeglasses cascade; taken as her two eyes, her
+    right eye went undrawn."""
+    a = shared_analysis(name)
+    x, y, w, h = a.faces[0].box
+    (lx, ly), (rx, ry) = a.faces[0].eyes
+    assert lx < x + w / 2 <= rx and rx - lx > 0.25 * w and abs(ry - ly) < 0.15 * w
 
 
 @needs_photos

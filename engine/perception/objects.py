@@ -127,13 +127,31 @@ def _detect(g: np.ndarray) -> list[Face]:
                 x = g.shape[1] - x - w if flipped else x
                 found.append(Face((int(x), int(y), int(w), int(h)), profile=True, facing=1 if flipped else -1))
     found.sort(key=lambda f: -f.box[2] * f.box[3])
-    eyes_c = _cascade("haarcascade_eye_tree_eyeglasses.xml")
     for f in found:
-        x, y, w, h = f.box
-        roi = g[y:y + h // 2 + h // 8, x:x + w]
-        eyes = eyes_c.detectMultiScale(roi, 1.1, 4, minSize=(max(8, w // 10), max(8, w // 10)))
-        f.eyes = sorted([(x + ex + ew / 2, y + ey + eh / 2) for ex, ey, ew, eh in eyes], key=lambda e: e[0])[:2]
+        f.eyes = _eyes(g, f.box)
     return found
+
+
+#: Where an eye is looked for in each half of a face box (shares of its width and height).
+EYE_AT = ((0.3, 0.38), (0.7, 0.38))
+
+
+def _eyes(g: np.ndarray, box) -> list[tuple[float, float]]:
+    """A face's eyes, image-left first: at most one in each half of its ``box`` (an eye found
+    twice, or a nose bridge beside it, is not a second eye), the one nearest
+    :data:`EYE_AT` of those the eyeglasses cascade finds there, else of the plain eye cascade's."""
+    x, y, w, h = box
+    roi = g[y:y + h // 2 + h // 8, x:x + w]
+    least = (max(8, w // 10),) * 2
+    out: dict[int, tuple[float, float]] = {}
+    for name in ("haarcascade_eye_tree_eyeglasses.xml", "haarcascade_eye.xml"):
+        seen = [(ex + ew / 2, ey + eh / 2) for ex, ey, ew, eh in _cascade(name).detectMultiScale(roi, 1.1, 4, minSize=least)]
+        for side, (ax, ay) in enumerate(EYE_AT):
+            here = [e for e in seen if (e[0] >= w / 2) == bool(side)]
+            if side not in out and here:
+                ex, ey = min(here, key=lambda e: np.hypot(e[0] - ax * w, e[1] - ay * h))
+                out[side] = (x + ex, y + ey)
+    return [out[side] for side in sorted(out)]
 
 
 def _figure(rgb8: np.ndarray, face: Face | None) -> np.ndarray:
