@@ -48,10 +48,10 @@ parameters:
     unit: CIELAB ΔE
     doc: A finer layer paints only where the canvas so far differs this much from the photo seen at its brush size (Hertzmann's criterion), and layers.repaint_spare more where less detail is asked.
   layers.repaint_spare:
-    default: 6
+    default: 3
     range: [0, 40]
     unit: CIELAB ΔE at detail 0
-    doc: Where less detail is asked, a finer layer lets the planes the layers before laid stand that much more different from the photo before it repaints them, layers.repaint_delta_e + this x (1 - detail); away from the centre of interest the big planes are left simplified rather than broken up into small strokes (§1 simplify, §6 less detail away from the centre of interest).
+    doc: Where less detail is asked, a finer layer lets the planes the layers before laid stand that much more different from the photo before it repaints them, layers.repaint_delta_e + this x (1 - detail); away from the centre of interest the big planes are left simplified rather than broken up into small strokes (§1 simplify, §6 less detail away from the centre of interest). It trades against the likeness where the shadow side holds the face's shape; on the side-lit sitter (face mesh, median of seeds 0-11) the landmarks lie 2.39% of the inter-ocular distance off at 0, 2.60% at 3 and 2.71% at 6, while on the astronaut the finer layers lay 0.94 (3) and 0.89 (6) times as many strokes on the face's planes.
   layers.shadow_first:
     default: 1
     range: [0, 1]

@@ -314,9 +314,9 @@ def test_keeping_the_skin_out_of_a_dark_mass_brings_the_landmarks_nearer():
     """value_plan.skin_shadow_reach: on the half-shadowed side-lit face the dark ground
     dominates; massed into it like any value within 0.1, the shadowed cheek and jaw are
     painted in the ground's value and the mesh finds the jaw and the shadowed eye farther
-    off. Kept (0, the default): the median of seeds 0-11 3.5% -> 3.0% of the inter-ocular
-    distance (seeds 0-4 alone, 3.1% -> 3.0%, do not show it: the dark steps laid in again,
-    layers.step_cut_in, restore part of what the massing took)."""
+    off. Kept (0, the default): the median of seeds 0-11 2.97% -> 2.60% of the inter-ocular
+    distance (the dark steps laid in again, layers.step_cut_in, restore part of what the
+    massing took; with layers.repaint_spare 0, 3.25% -> 2.39%, at 6 2.86% -> 2.71%)."""
     import kbpaint
 
     a = analyze(read_photo(SHARED_PHOTOS / "side-lit-shadowed-cheek.jpg"), options=Options(faces="mesh"))
