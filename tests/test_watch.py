@@ -50,9 +50,12 @@ def test_a_save_repaints_and_an_error_does_not_end_the_loop(tmp_path):
     overlay = tmp_path / "mine.yaml"
     overlay.write_text(OVERLAY.format(drama=0))
     preview = tmp_path / "preview.png"
+    # started as from a terminal, Ctrl-C at its default: an ignored SIGINT is inherited, and a
+    # test run as a shell's background job (asynchronous commands ignore SIGINT) would hang here
     proc = subprocess.Popen([sys.executable, "-X", "faulthandler", "-m", "kbpaint.cli", "paint",
                              "--percepts", str(tmp_path / "an"), "-o", str(preview), "--watch", "--extend", str(overlay)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         out = Lines(proc.stdout)
         seen = out.wait("^watching")
