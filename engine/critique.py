@@ -110,10 +110,11 @@ def critique(photo_rgb: np.ndarray, painting_rgb: np.ndarray, percepts: dict[str
 
     c_photo, c_paint = np.hypot(photo[..., 1], photo[..., 2]), np.hypot(paint[..., 1], paint[..., 2])
     sp, lp = _mean(c_paint, shadow), _mean(c_paint, light)
-    if sp is not None and lp is not None and max(_mean(c_photo, shadow), _mean(c_photo, light)) >= COLOURED:
-        out.append(Check("chroma in the face's shadow - its light (C*)", "grey-the-shadows (§2, §3)",
-                         round(_mean(c_photo, shadow) - _mean(c_photo, light), 2), round(sp - lp, 2),
-                         "painting's < 0", sp < lp))
+    if sp is not None and lp is not None:
+        photo_sp, photo_lp = _mean(c_photo, shadow), _mean(c_photo, light)
+        if max(photo_sp, photo_lp) >= COLOURED:
+            out.append(Check("chroma in the face's shadow - its light (C*)", "grey-the-shadows (§2, §3)",
+                             round(photo_sp - photo_lp, 2), round(sp - lp, 2), "painting's < 0", sp < lp))
 
     t_photo, t_paint = photo[..., 1:] @ WARM_AXIS, paint[..., 1:] @ WARM_AXIS
     sign = {"warm": 1, "cool": -1, "neutral": 0}[plan["colour"]["light_temperature"]]

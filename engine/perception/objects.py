@@ -145,6 +145,8 @@ def _eyes(g: np.ndarray, box) -> list[tuple[float, float]]:
     least = (max(8, w // 10),) * 2
     out: dict[int, tuple[float, float]] = {}
     for name in ("haarcascade_eye_tree_eyeglasses.xml", "haarcascade_eye.xml"):
+        if len(out) == len(EYE_AT):  # both found already
+            break
         seen = [(ex + ew / 2, ey + eh / 2) for ex, ey, ew, eh in _cascade(name).detectMultiScale(roi, 1.1, 4, minSize=least)]
         for side, (ax, ay) in enumerate(EYE_AT):
             here = [e for e in seen if (e[0] >= w / 2) == bool(side)]
