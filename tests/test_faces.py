@@ -114,13 +114,15 @@ def test_an_unavailable_mesh_backend_is_a_clear_error(capsys):
 #: Least IoU (skin, hair, background) and most eye error (% of the inter-ocular distance) per
 #: photo and backend; measured values in docs/faces.md, these leave a margin of about 0.05.
 EXPECT = {
-    ("elderly-overcast-soft.jpg", "opencv"): (0.85, 0.25, 0.67, None),
+    ("elderly-overcast-soft.jpg", "opencv"): (0.85, 0.25, 0.7, None),
+    ("high-key-fair-skin.jpg", "opencv"): (0.74, 0.42, 0.58, 11),
     ("side-lit-shadowed-cheek.jpg", "opencv"): (0.66, 0.5, 0.7, 8),
     ("warm-key-light-dark-background.jpg", "opencv"): (0.77, 0.11, None, 20),
     ("profile-hat-directional-daylight.jpg", "opencv"): (0.65, 0.52, 0.75, None),
     ("studio-official-portrait.jpg", "opencv"): (0.8, 0.4, 0.52, None),
     ("frontal-flat-daylight-busy-background.jpg", "opencv"): (0.69, 0.42, 0.77, None),
     ("elderly-overcast-soft.jpg", "mesh"): (0.81, 0.3, 0.87, 8),
+    ("high-key-fair-skin.jpg", "mesh"): (0.75, 0.46, 0.79, 10),
     ("side-lit-shadowed-cheek.jpg", "mesh"): (0.65, 0.6, 0.83, 8),
     ("warm-key-light-dark-background.jpg", "mesh"): (0.76, 0.49, 0.29, 25),
     ("profile-hat-directional-daylight.jpg", "mesh"): (0.65, 0.54, 0.88, None),

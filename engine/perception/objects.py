@@ -64,6 +64,9 @@ GRABCUT_SIDE = 200  # the figure is separated on a copy this size
 GROUND_APART = 10   # CIELAB distance below which hair and background colours cannot be told apart
 HAIR_APART = 40     # the farthest (8-bit CIELAB) a colour lies from the hair's and is still read as hair
 HAIR_SHARE = 0.25   # the least share of the band above the face a colour covers to be taken for the hair
+TEXTURE_SCALE = 0.01  # the fine texture that tells hair from a plain ground, share of the face's width
+PLAIN_GROUND = 2.0   # 8-bit L, RMS: a ground whose texture (median along the frame) is below this is plain
+TEXTURED_OVER = 4.0  # texture this many times the plain ground's is the figure's
 
 
 def detect_faces(grey: np.ndarray) -> list[Face]:
@@ -186,6 +189,55 @@ def _figure(rgb8: np.ndarray, face: Face | None) -> np.ndarray:
     return cv2.ximgproc.guidedFilter(rgb8, up, r, 1e-2 * 255 * 255 / 64) > 0.5
 
 
+def _hair_texture(rgb8: np.ndarray, figure: np.ndarray, face: Face) -> tuple[np.ndarray, bool] | None:
+    """Where the photo is textured like the hair, on a plain ground, in the head's zone and the
+    hair's colour: pale hair on a pale studio ground lies near it in colour, and near fair skin,
+    but its strands and curls are textured where the ground (and such skin) is smooth.
+
+    The texture is the fine detail's strength (lightness less its blur at
+    :data:`TEXTURE_SCALE` of the face's width, RMS over three times that); the ground's is its
+    median along the frame's edge off the figure, the hair's its median in the band above the
+    face box. Textured is :data:`TEXTURED_OVER` times the ground's (at least 1). Returns where,
+    outside the face, and whether the face's skin is smooth next to it (wrinkled skin is as
+    textured as hair); None when the ground is not plain (above :data:`PLAIN_GROUND`) or the
+    hair is not textured."""
+    h, w = figure.shape
+    x, y, fw, fh = face.box
+    lab = cv2.cvtColor(rgb8, cv2.COLOR_RGB2Lab).astype(np.float32)
+    s = max(1.0, TEXTURE_SCALE * fw)
+    fine = lab[..., 0] - cv2.GaussianBlur(lab[..., 0], (0, 0), s)
+    texture = np.sqrt(cv2.GaussianBlur(fine * fine, (0, 0), 3 * s))
+    b = max(2, int(0.03 * max(h, w)))
+    edge = np.ones((h, w), bool)
+    edge[b:-b, b:-b] = False
+    ground = edge & ~figure
+    band = np.zeros((h, w), bool)
+    band[max(0, int(y - 0.3 * fh)):max(0, y), max(0, int(x + 0.2 * fw)):int(x + 0.8 * fw)] = True
+    band &= figure
+    if ground.sum() < 20 or band.sum() < 20:
+        return None
+    plain = float(np.median(texture[ground]))
+    over = TEXTURED_OVER * max(plain, 1.0)
+    if plain > PLAIN_GROUND or np.median(texture[band]) < over:
+        return None
+    k = max(3, int(3 * s) | 1)
+    textured = cv2.morphologyEx((texture > over).astype(np.uint8), cv2.MORPH_CLOSE,
+                                np.ones((2 * k + 1, 2 * k + 1), np.uint8))
+    textured = cv2.erode(textured, np.ones((k, k), np.uint8)).astype(bool)  # the blur's spill onto the ground taken back
+    ref = np.median(lab[band], axis=0)
+    d = np.linalg.norm(lab - ref, axis=2)
+    textured &= d < max(14.0, min(2.5 * float(np.median(d[band])), HAIR_APART))
+    textured &= _head_zone((h, w), face) & ~_face_ellipse((h, w), face, 0.9)
+    return textured, bool(np.median(texture[_face_ellipse((h, w), face, 0.8)]) < over)
+
+
+def _joined(patches: np.ndarray, to: np.ndarray) -> np.ndarray:
+    """The ``patches`` joined to ``to`` (8-connected), outside it."""
+    n, pieces = cv2.connectedComponents((patches | to).astype(np.uint8), connectivity=8)
+    joined = np.unique(pieces[to])
+    return np.isin(pieces, joined[joined > 0]) & ~to
+
+
 def _skin(rgb8: np.ndarray, face: Face | None, greyscale: bool) -> tuple[np.ndarray, np.ndarray | None]:
     """Skin by colour, and where the colour is on the warm side of the face's own skin hue
     (None without a face or colour)."""
@@ -248,8 +300,7 @@ def _hair(rgb8: np.ndarray, face: Face, skin: np.ndarray, figure: np.ndarray) ->
     h, w = skin.shape
     x, y, fw, fh = face.box
     yy, xx = np.ogrid[0:h, 0:w]
-    zone = ((xx - (x + fw / 2)) / (1.0 * fw)) ** 2 + ((yy - (y + 0.55 * fh)) / (1.05 * fh)) ** 2 < 1
-    zone &= ~skin & ~_face_ellipse((h, w), face)  # the face's own eyes, brows and lips are not hair
+    zone = _head_zone((h, w), face) & ~skin & ~_face_ellipse((h, w), face)  # the face's own eyes, brows and lips are not hair
     above = zone & (yy < y) & (yy > y - 0.45 * fh) & (np.abs(xx - (x + fw / 2)) < 0.45 * fw)
     if above.sum() < 20:
         return np.zeros(skin.shape, bool)
@@ -311,6 +362,14 @@ def _head(shape, face: Face) -> np.ndarray:
     return cv2.dilate(oval, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))).astype(bool)
 
 
+def _head_zone(shape, face: Face) -> np.ndarray:
+    """The head-sized zone around a face where its hair may lie."""
+    h, w = shape
+    x, y, fw, fh = face.box
+    yy, xx = np.ogrid[0:h, 0:w]
+    return ((xx - (x + fw / 2)) / fw) ** 2 + ((yy - (y + 0.55 * fh)) / (1.05 * fh)) ** 2 < 1
+
+
 def _face_ellipse(shape, face: Face, grow: float = 1.0) -> np.ndarray:
     """The face's ellipse (cheeks, forehead and chin), ``grow`` times the detected box."""
     h, w = shape
@@ -337,6 +396,9 @@ def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index
         person = face_mesh.person_mask(rgb8) > 0.5
     face = faces[face_index] if len(faces) > face_index else None
     figure = person if person is not None and person.any() else _figure(rgb8, face)
+    textured = _hair_texture(rgb8, figure, face) if person is None and face is not None else None
+    if textured is not None:  # what GrabCut left out, textured like the hair, joined to the figure
+        figure |= _joined(textured[0], figure)
     skin, warm = _skin(rgb8, face, greyscale)
     skin &= figure
     if face is not None:  # above the chin, skin is the face and its ears: skin-coloured hair or hat is not
@@ -358,6 +420,8 @@ def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index
                 out[region_mask(face, name, out.shape)] = code
             return out, faces
         out[skin] = SKIN
+        if textured is not None and textured[1]:  # pale hair taken for skin by its colour, told by its texture
+            out[textured[0] & (out == SKIN) & ~_below_chin(out.shape, face)] = HAIR
         # inside the face what is not skin-coloured is a feature of it (brows, nostrils, an open mouth),
         # or skin in shadow; not a hat's cool felt reaching in
         inside = _face_ellipse(out.shape, face, 0.8)
