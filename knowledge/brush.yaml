@@ -266,6 +266,11 @@ parameters:
     range: [1, 4]
     unit: times the photo's chroma
     doc: However chroma_scale and the core's emphasis combine, a stroke is never more saturated than this many times the photo's colour seen at its size (the lips and the core are intensified, not made garish; §2, §3).
+  colour.skin_chroma:
+    default: 0.75
+    range: [0, 1.3]
+    unit: times the photo's chroma
+    doc: On the skin, however the rules grey a colour and the temperature, the borrowed colour and a receding background move it, a stroke keeps at least this share of the photo's chroma seen at its size, or of the lit skin's if that is less, its hue kept (a greyed flesh shadow stays flesh rather than turning to a grey that reads as dirt or stubble, and is no stronger than the light; §2 greying with the complement, §3 no strong colour in shadows, respect for the sitter). 0 leaves the greying unbounded.
   colour.borrowing:
     default: 0.5
     range: [0, 1]

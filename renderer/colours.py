@@ -82,17 +82,21 @@ class Targets:
     ``colour.borrowing``: shadows on planes turning down, their chroma raised to at most
     ``colour.pulled_chroma`` times their own. ``background_treatment`` then
     moves the hue and chroma towards ``broad`` (:func:`broad_colours`) by
-    ``background.merge``: the background recedes, in the value the plan gave it.
+    ``background.merge``: the background recedes, in the value the plan gave it. On the
+    ``skin`` (a 0..1 map), a colour keeps at least ``colour.skin_chroma`` times the photo's
+    chroma, or of the lit skin's (its median where ``light`` > 0.5) if that is less, its
+    hue kept: a shadow is greyed, not dirtied, and no stronger than the light.
     """
 
     def __init__(self, rgb: np.ndarray, ann: Mapping[str, np.ndarray], b: Brush, borrow: np.ndarray | None,
-                 broad: np.ndarray):
+                 broad: np.ndarray, skin: np.ndarray | None = None, light: np.ndarray | None = None):
         self.rgb = rgb
         self.value = np.ascontiguousarray(ann["painted_value"], np.float32)
         self.chroma = np.minimum(np.asarray(ann["chroma_scale"]) * (1 + b.core_chroma * np.asarray(ann["core_emphasis"])),
                                  b.most_chroma)[..., None]
         shift = b.temperature_shift * np.asarray(ann["temperature"])[..., None] * WARM_AXIS
-        own = to_lab(rgb)[..., 1:] * self.chroma  # the bound is judged on each pixel's own colour, once
+        photo = to_lab(rgb)
+        own = photo[..., 1:] * self.chroma  # the bound is judged on each pixel's own colour, once
         self.shift = shifted(own, shift, b.shift_reach) - own
         self.borrow = None
         if borrow is not None:
@@ -101,6 +105,12 @@ class Targets:
         self.pulled_chroma = b.pulled_chroma
         t = b.merge * np.asarray(ann["background_treatment"], np.float32)[..., None]
         self.merge = (1 - t, t * broad)
+        self.least = None  # the skin's share, and the lit skin's chroma
+        on = np.zeros(rgb.shape[:2], bool) if skin is None or b.skin_chroma <= 0 else np.asarray(skin) > 0.5
+        if on.any():
+            lit = on & (np.asarray(light) > 0.5) if light is not None else on
+            chroma = np.hypot(photo[..., 1], photo[..., 2])
+            self.least = ((b.skin_chroma * on).astype(np.float32), float(np.median(chroma[lit if lit.any() else on])))
         self._last = None
 
     def at(self, sigma: float, *, borrowing: bool = True) -> np.ndarray:
@@ -118,8 +128,15 @@ class Targets:
             ab = [self.borrow[0][..., 0] * ab[i] + self.borrow[1][..., i] for i in (0, 1)]
             kept = _kept_below(*ab, most)
             ab = [x * kept for x in ab]
+        seen = np.hypot(lab[..., 1], lab[..., 2]) if self.least is not None else None  # the photo's chroma, this size
         for c in (1, 2):
             lab[..., c] = self.merge[0][..., 0] * ab[c - 1] + self.merge[1][..., c - 1]
+        if seen is not None:  # the skin keeps its flesh
+            share, lit = self.least
+            least = share * np.minimum(seen, lit)
+            raised = np.maximum(1, least / np.maximum(np.hypot(lab[..., 1], lab[..., 2]), 1e-3))
+            lab[..., 1] *= raised
+            lab[..., 2] *= raised
         return lab
 
     def photo_lightness(self, sigma: float) -> np.ndarray:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+import cv2
 import numpy as np
 import pytest
 
@@ -125,3 +126,25 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
         assert c > 1.2 * c_grey and abs(h - photo_hue) < abs(h_grey - photo_hue) - 2, (name, c, h, c_grey, h_grey)
         assert c_grey > 1.2 * c_free and abs(h_grey - photo_hue) < abs(h_free - photo_hue) - 3, \
             (name, c_grey, h_grey, c_free, h_free)
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_skins_shadows_are_greyed_not_dirtied():
+    """colour.skin_chroma: the studio sitter's skin in shadow (percepts skin and tone_shadow),
+    greyed by the rules, cooled and given the ground's colour, kept 0.66 of the photo's
+    chroma (C*, both seen at 0.6% of the long side) and read as grey stubble by his mouth;
+    bounded (0.75) it keeps 0.77, and stays greyer than his light (the critique's C*
+    difference -12.3, against the photo's -4.4)."""
+    a = shared_analysis("studio-official-portrait")
+    s = 0.006 * max(a.rgb.shape[:2])
+    shade = (a.percepts["skin"] > 0.5) & (a.percepts["tone_shadow"] > 0.5)
+
+    def chroma(rgb):
+        lab = cv2.GaussianBlur(_lab(rgb), (0, 0), s)
+        return float(np.hypot(lab[..., 1], lab[..., 2])[shade].mean())
+
+    photo = chroma(a.rgb)
+    kept, free = (default_painting(a, **values).image for values in ({}, {"colour.skin_chroma": 0}))
+    kept_share, free_share = (chroma(i[..., :3].astype(np.float32) / 255) / photo for i in (kept, free))
+    assert kept_share > 0.72 and kept_share > free_share + 0.07, (kept_share, free_share)
+    assert grey_the_shadows(a, kept) < -6
