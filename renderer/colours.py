@@ -11,6 +11,7 @@ from typing import Mapping
 import cv2
 import numpy as np
 
+from kbpaint.engine.annotations import IN_MASK
 from kbpaint.engine.colour import WARM_AXIS
 from kbpaint.engine.filters import blur
 
@@ -84,7 +85,7 @@ class Targets:
     moves the hue and chroma towards ``broad`` (:func:`broad_colours`) by
     ``background.merge``: the background recedes, in the value the plan gave it. On the
     ``skin`` (a 0..1 map), a colour keeps at least ``colour.skin_chroma`` times the photo's
-    chroma, or of the lit skin's (its median where ``light`` > 0.5) if that is less, its
+    chroma, or of the lit skin's (its median where ``light`` holds) if that is less, its
     hue kept: a shadow is greyed, not dirtied, and no stronger than the light.
     """
 
@@ -106,9 +107,9 @@ class Targets:
         t = b.merge * np.asarray(ann["background_treatment"], np.float32)[..., None]
         self.merge = (1 - t, t * broad)
         self.least = None  # the skin's share, and the lit skin's chroma
-        on = np.zeros(rgb.shape[:2], bool) if skin is None or b.skin_chroma <= 0 else np.asarray(skin) > 0.5
+        on = np.zeros(rgb.shape[:2], bool) if skin is None or b.skin_chroma <= 0 else np.asarray(skin) > IN_MASK
         if on.any():
-            lit = on & (np.asarray(light) > 0.5) if light is not None else on
+            lit = on & (np.asarray(light) > IN_MASK) if light is not None else on
             chroma = np.hypot(photo[..., 1], photo[..., 2])
             self.least = ((b.skin_chroma * on).astype(np.float32), float(np.median(chroma[lit if lit.any() else on])))
         self._last = None
