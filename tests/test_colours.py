@@ -104,9 +104,10 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
     than the lit skin's, is left at its chroma (quiet-shadows-keep-their-colour), so it has
     more chroma and a hue nearer the photo's than with every shadow greyed
     (colour.strong_shadow_chroma 0.35 and colour.shadow_colour_kept 0); and, greyed, the cool
-    shift bounded (colour.shift_reach 0.25) keeps more than the shift left free (10).
-    Measured: C* 9.8 and 6.4 kept, 4.9 and 4.0 greyed, 2.6 and 2.4 with the shift free too;
-    hue 39 and 21 degrees, 37 and 14, 30 and 10 (the photo's 43 and 47). The wet paint
+    shift bounded (colour.shift_reach 0.25) keeps more than the shift left free (10). The
+    skin's chroma floor (colour.skin_chroma) is off throughout: it would lift them all.
+    Measured: C* 9.7 and 6.3 kept, 4.9 and 4.0 greyed, 2.7 and 2.4 with the shift free too;
+    hue 40 and 21 degrees, 38 and 14, 31 and 10 (the photo's 43 and 47). The wet paint
     (brush.pickup) draws the free shift's hue back a little towards the strokes around it:
     without it 34 and 12 greyed, 25 and 5 free."""
     for name in ("elderly-overcast-soft", "frontal-flat-daylight-busy-background"):
@@ -118,10 +119,11 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
             return float(np.hypot(*ab)), float(np.degrees(np.arctan2(ab[1], ab[0])))
 
         photo_hue = colour(a.rgb)[1]
-        greyed = kbpaint.annotate(a, set={"colour.strong_shadow_chroma": 0.35, "colour.shadow_colour_kept": 0})
+        greyed = kbpaint.annotate(a, set={"colour.strong_shadow_chroma": 0.35, "colour.shadow_colour_kept": 0,
+                                          "colour.skin_chroma": 0})
         (c, h), (c_grey, h_grey), (c_free, h_free) = (
             colour(p.image[..., :3].astype(np.float32) / 255)
-            for p in (default_painting(a), kbpaint.render(greyed),
+            for p in (default_painting(a, **{"colour.skin_chroma": 0}), kbpaint.render(greyed),
                       kbpaint.render(replace(greyed, parameters={**greyed.parameters, "colour.shift_reach": 10}))))
         assert c > 1.2 * c_grey and abs(h - photo_hue) < abs(h_grey - photo_hue) - 2, (name, c, h, c_grey, h_grey)
         assert c_grey > 1.2 * c_free and abs(h_grey - photo_hue) < abs(h_free - photo_hue) - 3, \
