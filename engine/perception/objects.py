@@ -224,18 +224,25 @@ def _hair_texture(rgb8: np.ndarray, figure: np.ndarray, face: Face) -> tuple[np.
     textured = cv2.morphologyEx((texture > over).astype(np.uint8), cv2.MORPH_CLOSE,
                                 np.ones((2 * k + 1, 2 * k + 1), np.uint8))
     textured = cv2.erode(textured, np.ones((k, k), np.uint8)).astype(bool)  # the blur's spill onto the ground taken back
-    ref = np.median(lab[band], axis=0)
-    d = np.linalg.norm(lab - ref, axis=2)
-    textured &= d < max(14.0, min(2.5 * float(np.median(d[band])), HAIR_APART))
+    textured &= _near_hair(lab, band)[2]
     textured &= _head_zone((h, w), face) & ~_face_ellipse((h, w), face, 0.9)
     return textured, bool(np.median(texture[_face_ellipse((h, w), face, 0.8)]) < over)
 
 
-def _joined(patches: np.ndarray, to: np.ndarray) -> np.ndarray:
-    """The ``patches`` joined to ``to`` (8-connected), outside it."""
-    n, pieces = cv2.connectedComponents((patches | to).astype(np.uint8), connectivity=8)
-    joined = np.unique(pieces[to])
-    return np.isin(pieces, joined[joined > 0]) & ~to
+def _joined(patches: np.ndarray, seeds: np.ndarray) -> np.ndarray:
+    """The pieces of ``patches`` and ``seeds`` together (8-connected) that hold a seed."""
+    _, pieces = cv2.connectedComponents((patches | seeds).astype(np.uint8), connectivity=8)
+    joined = np.unique(pieces[seeds])
+    return np.isin(pieces, joined[joined > 0])
+
+
+def _near_hair(lab: np.ndarray, seen: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The hair's colour (the median where it is ``seen``), each pixel's CIELAB distance to it,
+    and where that is near enough to be hair: within 2.5 times the seen hair's own median
+    spread, at least 14, at most :data:`HAIR_APART`."""
+    ref = np.median(lab[seen], axis=0)
+    d = np.linalg.norm(lab - ref, axis=2)
+    return ref, d, d < max(14.0, min(2.5 * float(np.median(d[seen])), HAIR_APART))
 
 
 def _skin(rgb8: np.ndarray, face: Face | None, greyscale: bool) -> tuple[np.ndarray, np.ndarray | None]:
@@ -306,19 +313,14 @@ def _hair(rgb8: np.ndarray, face: Face, skin: np.ndarray, figure: np.ndarray) ->
         return np.zeros(skin.shape, bool)
     lab = cv2.cvtColor(rgb8, cv2.COLOR_RGB2Lab).astype(np.float32)
     above = _hair_seen(lab, above, face)
-    ref = np.median(lab[above], axis=0)
-    d = np.linalg.norm(lab - ref, axis=2)
-    spread = float(np.median(d[above]))
-    near = d < max(14.0, min(2.5 * spread, HAIR_APART))
+    ref, d, near = _near_hair(lab, above)
     ground = ~figure & ~zone
     if ground.sum() > 20:
         ground_ref = np.median(lab[ground], axis=0)
         if np.linalg.norm(ref - ground_ref) < GROUND_APART:  # hair the colour of the ground: only GrabCut's
             return zone & near & figure
         near &= figure | (d < np.linalg.norm(lab - ground_ref, axis=2))
-    n, pieces = cv2.connectedComponents((zone & near).astype(np.uint8), connectivity=8)
-    joined = np.unique(pieces[above & near])  # a patch of the ground in the hair's colour, apart from it, is not hair
-    return np.isin(pieces, joined[joined > 0])
+    return _joined(zone & near, above & near)  # a patch of the ground in the hair's colour, apart from it, is not hair
 
 
 def _hair_seen(lab: np.ndarray, above: np.ndarray, face: Face) -> np.ndarray:
@@ -398,7 +400,7 @@ def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index
     figure = person if person is not None and person.any() else _figure(rgb8, face)
     textured = _hair_texture(rgb8, figure, face) if person is None and face is not None else None
     if textured is not None:  # what GrabCut left out, textured like the hair, joined to the figure
-        figure |= _joined(textured[0], figure)
+        figure = _joined(textured[0], figure)
     skin, warm = _skin(rgb8, face, greyscale)
     skin &= figure
     if face is not None:  # above the chin, skin is the face and its ears: skin-coloured hair or hat is not
