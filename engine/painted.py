@@ -22,8 +22,8 @@ GROUPS = ("dark", "middle", "light")
 PARAMETERS = tuple(f"value_plan.{name}" for name in (
     "clothes_reach", "contrast", "dark_centre", "dark_range", "dominance", "drawn_gradation", "ground_dark_reach",
     "hair_dark_reach", "hair_light_reach", "hair_reach", "importance_cost", "kept_importance", "key_bias",
-    "key_dark_shift", "key_fallback", "key_follow", "key_reach", "massing_coherence", "massing_reach", "skin_cost",
-    "skin_reach", "skin_shadow_reach", "steps"))
+    "key_dark_shift", "key_fallback", "key_follow", "key_reach", "massing_coherence", "massing_reach",
+    "neck_light_reach", "neck_shadow_length", "skin_cost", "skin_reach", "skin_shadow_reach", "steps"))
 
 
 @dataclass(frozen=True)
@@ -241,8 +241,12 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     ``value_plan.hair_dark_reach``: white or fair hair turned from the light is not painted
     in the ground's dark. Where the light dominates, the hair moves
     into it from at most ``value_plan.hair_light_reach``: lifted into a light ground's value,
-    the head loses its shape against it. Whether the skin may be lightened into
-    the dominant group is judged on the photo's own lightness (``photo_value``, CIE L*/100,
+    the head loses its shape against it; and the skin below the jaw (the plan's face record's
+    ``jaw`` row: the chin's underside and the neck) from at most ``value_plan.neck_light_reach``,
+    back to its own reach ``value_plan.neck_shadow_length`` face heights down (:func:`_under_jaw`):
+    the neck in the shadow under the jaw, lifted into the face's light, loses the jaw's contour,
+    and kept whole it would make the massing lift the face's own modelling instead. Whether the
+    skin may be lightened into the dominant group is judged on the photo's own lightness (``photo_value``, CIE L*/100,
     where given) rather than on the value as corrected and scaled: massing may bring the skin
     up towards the value photographed, but a dark-skinned sitter is not painted lighter to
     make a light wall dominate. When the leading end of the scale can then cover less than
@@ -272,6 +276,10 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
         dark_reach = np.where(hair, np.minimum(dark_reach, parameters["value_plan.hair_dark_reach"]), dark_reach)
     light_reach = None if hair is None else np.where(
         hair, np.minimum(reach, parameters["value_plan.hair_light_reach"]), reach)
+    face = plan.get("face") or {}
+    if face.get("jaw") is not None and face.get("height"):  # the shadow under the jaw is not lit by the massing
+        light_reach = _under_jaw(skin, reach if light_reach is None else light_reach, face["jaw"], face["height"],
+                                 parameters["value_plan.neck_light_reach"], parameters["value_plan.neck_shadow_length"])
     ground = np.asarray(percepts["background"]) > IN_MASK if "background" in percepts else None
     if ground is not None:  # a light ground shows the shape of a dark figure; darkened, it merges with it
         dark_reach = np.where(ground, np.minimum(dark_reach, parameters["value_plan.ground_dark_reach"]), dark_reach)
@@ -291,6 +299,17 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          per_band=steps_per_band(parameters), dark_reach=dark_reach,
                          lifted=None if photo_value is None else np.where(skin, photo_value, np.nan),
                          fallback=parameters["value_plan.key_fallback"], light_reach=light_reach)
+
+
+def _under_jaw(skin: np.ndarray, reach: np.ndarray, jaw: float, height: float, nearest: float,
+               length: float) -> np.ndarray:
+    """``reach`` on the ``skin`` below the ``jaw`` row (a fraction of the picture's height; the
+    face ``height`` tall, likewise): ``nearest`` at the jaw, back to ``reach`` ``length`` face
+    heights below it (the shadow the jaw casts on the neck fades down it)."""
+    rows = np.arange(skin.shape[0], dtype=np.float32)[:, None] / max(skin.shape[0] - 1, 1)
+    t = np.clip((rows - jaw) / (length * height), 0, 1)
+    kept = nearest + t * (reach - nearest)
+    return np.where(skin & (rows >= jaw), np.minimum(reach, kept), reach).astype(np.float32)
 
 
 def steps_per_band(parameters: dict[str, float]) -> int:

@@ -40,6 +40,16 @@ parameters:
     range: [0, 1]
     unit: value (0..1)
     doc: Where the dark group dominates, massing moves a value of the skin into it only from this close (and no farther than value_plan.skin_reach); light and shadow do not borrow values from each other (§1), so at 0 the face's light and halftones are not painted in its shadows' values and the head keeps its silhouette against a dark ground. At value_plan.skin_reach (0.1) the skin is massed into a dark dominant as into a light one, and the side-lit sitter's shadowed cheek and jaw then go into the dark ground (the mesh's landmarks 3.0% -> 3.5% of the inter-ocular distance, median of seeds 0-11).
+  value_plan.neck_light_reach:
+    default: 0
+    range: [0, 1]
+    unit: value (0..1)
+    doc: Where the light group dominates, massing moves a value of the skin below the chin (the neck) into it only from this close (and no farther than value_plan.skin_reach); the neck in the shadow the jaw casts, lifted into the face's light, loses the jaw's contour that holds the head on the neck (§1 light and shadow do not borrow values, §3). At 0 the neck keeps its own value there; the smiling sitter's neck under her chin (photographed 0.46-0.50) is painted 0.42-0.50 instead of 0.61, her lit chin's value, and the face mesh finds the chin (the bottom quarter of the face's outline) 2.7/4.9/1.4% of the inter-ocular distance from the photo's rather than 4.8/6.8/3.7% (seeds 0-2).
+  value_plan.neck_shadow_length:
+    default: 0.3
+    range: [0.05, 2]
+    unit: face heights
+    doc: How far down the neck the shadow under the jaw reaches for the massing (value_plan.neck_light_reach at the jaw, the skin's own reach this many face heights below it); the body below it is massed as the rest of the figure, so that keeping the jaw's shadow does not make the massing lift the face's own modelling instead.
   value_plan.ground_dark_reach:
     default: 0.25
     range: [0, 1]

@@ -164,6 +164,32 @@ def test_the_clothes_keep_their_value_when_a_light_background_dominates():
     assert kept[coat].max() < 0.4 and 0.1 < (moved[coat] > 0.6).mean() < 0.3
 
 
+def test_the_shadow_under_the_jaw_is_not_lifted_into_a_dominant_light():
+    """A light ground, a lit face and below its jaw a neck in shadow just under the light band:
+    massing would lift the whole neck into the light and lose the jaw's contour; the shadow
+    under the jaw (value_plan.neck_light_reach 0) keeps its value near the jaw, and the neck
+    farther down than value_plan.neck_shadow_length face heights is massed as before."""
+    from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
+    from kbpaint.engine.painted import painted_value_of
+    from kbpaint.engine.perception.objects import BACKGROUND, SKIN
+
+    obj = np.full((100, 100), BACKGROUND, np.float32)
+    obj[10:90, 35:65] = SKIN
+    value = np.where(obj == BACKGROUND, 0.85, 0.7).astype(np.float32)
+    value[50:90, 35:65] = 0.55  # the neck below the jaw (row 50), in shadow
+    percepts = {"value": value, "object": obj, "skin": (obj == SKIN).astype(np.float32),
+                "background": (obj == BACKGROUND).astype(np.float32), "importance": np.zeros_like(value)}
+    face = {"jaw": 50 / 99, "height": 40 / 99}
+    plan = {"value_plan": {"thresholds": [0.4, 0.6], "key": "middle"}, "face": face}
+    params = {**shipped_parameters(), "value_plan.dominance": 0.95}
+    kept, _ = painted_value_of(percepts, np.ones_like(value), plan, params)
+    faceless, _ = painted_value_of(percepts, np.ones_like(value), {**plan, "face": {}}, params)
+    assert (faceless[50:56, 35:65] > 0.6).all()                       # without a jaw: lifted right under it
+    assert (kept[50:56, 35:65] < 0.6).all()                           # with it: the jaw's shadow kept
+    assert (kept[64:90, 35:65] > 0.6).mean() > 0.5                    # 0.3 face heights down: massed instead
+    assert np.array_equal(kept[10:50], faceless[10:50])               # and the face itself is not
+
+
 def test_moved_values_join_the_outer_step_of_the_dominant_band():
     v = np.linspace(0, 1, 1000).astype(np.float32)
     v = np.r_[v, np.full(100, 0.5, np.float32)]

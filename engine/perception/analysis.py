@@ -279,6 +279,8 @@ def analyze(photo: Photo, *, options: Options | None = None,
     step("percepts")
 
     face_info = {"backend": backend, "found": len(faces), "painted": opt.face_index if face else None,
+                 "jaw": None if face is None else round(objects.jaw_row(face) / max(shape[0] - 1, 1), 4),
+                 "height": None if face is None else round(face.box[3] / max(shape[0] - 1, 1), 4),
                  "planes": face_planes.source,
                  "light_direction": [round(float(c), 3) for c in light], "light_fit": round(light_fit, 3)}
     coi_info = {"x": round(c.point[0] / max(shape[1] - 1, 1), 4), "y": round(c.point[1] / max(shape[0] - 1, 1), 4),

@@ -66,6 +66,7 @@ HAIR_APART = 40     # the farthest (8-bit CIELAB) a colour lies from the hair's 
 HAIR_SHARE = 0.25   # the least share of the band above the face a colour covers to be taken for the hair
 TEXTURE_SCALE = 0.01  # the fine texture that tells hair from a plain ground, share of the face's width
 PLAIN_GROUND = 2.0   # 8-bit L, RMS: a ground whose texture (median along the frame) is below this is plain
+UNDER_CHIN = 0.1     # the chin turns under this share of the face's height above its lowest row
 TEXTURED_OVER = 4.0  # texture this many times the plain ground's is the figure's
 
 
@@ -346,6 +347,12 @@ def _chin(face: Face) -> float:
     """The chin's row: the mesh's oval ends there; a Haar box ends a little above it."""
     x, y, fw, fh = face.box
     return y + (1.0 if face.landmarks is not None else 1.05) * fh
+
+
+def jaw_row(face: Face) -> float:
+    """The row where the chin turns under, :data:`UNDER_CHIN` of the face's height above its
+    lowest row (:func:`_chin`); below it lie the chin's underside and the neck."""
+    return _chin(face) - UNDER_CHIN * face.box[3]
 
 
 def _below_chin(shape, face: Face) -> np.ndarray:
