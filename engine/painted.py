@@ -246,9 +246,10 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     back to its own reach ``value_plan.neck_shadow_length`` face heights down (:func:`_under_jaw`):
     the neck in the shadow under the jaw, lifted into the face's light, loses the jaw's contour,
     and kept whole it would make the massing lift the face's own modelling instead. Whether the
-    skin may be lightened into the dominant group is judged on the photo's own lightness (``photo_value``, CIE L*/100,
-    where given) rather than on the value as corrected and scaled: massing may bring the skin
-    up towards the value photographed, but a dark-skinned sitter is not painted lighter to
+    skin may be lightened into the dominant group is judged on the photo's own lightness
+    (``photo_value``, CIE L*/100, where given) rather than on the value as corrected and
+    scaled: massing may bring the skin up towards the value photographed, but a dark-skinned
+    sitter is not painted lighter to
     make a light wall dominate. When the leading end of the scale can then cover less than
     ``value_plan.key_fallback`` of the picture and the other end more, the other end
     dominates (:func:`unequal_dominance`).

@@ -44,7 +44,7 @@ parameters:
     default: 0
     range: [0, 1]
     unit: value (0..1)
-    doc: Where the light group dominates, massing moves a value of the skin below the chin (the neck) into it only from this close (and no farther than value_plan.skin_reach); the neck in the shadow the jaw casts, lifted into the face's light, loses the jaw's contour that holds the head on the neck (§1 light and shadow do not borrow values, §3). At 0 the neck keeps its own value there; the smiling sitter's neck under her chin (photographed 0.46-0.50) is painted 0.42-0.50 instead of 0.61, her lit chin's value, and the face mesh finds the chin (the bottom quarter of the face's outline) 2.7/4.9/1.4% of the inter-ocular distance from the photo's rather than 4.8/6.8/3.7% (seeds 0-2).
+    doc: Where the light group dominates, massing moves a value of the skin below the jaw (the chin's underside and the neck, below the plan's face record's jaw row) into it only from this close at the jaw (and no farther than value_plan.skin_reach); the neck in the shadow the jaw casts, lifted into the face's light, loses the jaw's contour that holds the head on the neck (§1 light and shadow do not borrow values, §3). At 0 the neck keeps its own value there; the smiling sitter's neck under her chin (photographed 0.46-0.50) is painted 0.42-0.50 instead of 0.61, her lit chin's value, and the face mesh finds the chin (the bottom quarter of the face's outline) 2.7/4.9/1.4% of the inter-ocular distance from the photo's rather than 4.8/6.8/3.7% (seeds 0-2).
   value_plan.neck_shadow_length:
     default: 0.3
     range: [0.05, 2]
