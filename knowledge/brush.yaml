@@ -245,6 +245,11 @@ parameters:
     range: [0, 2]
     unit: brush half-widths
     doc: A stroke laid in the figure's shadow (the percept tone_shadow 1 where it starts) has its outline melted this much more where its edges are soft, so the shadow's strokes merge into one quiet shape (§3, shadows have softer edges and no detail); found edges stay crisp, and so do the features to be drawn (the percept feature).
+  edges.most_melt:
+    default: 0.3
+    range: [0, 2]
+    unit: brush half-widths
+    doc: However many reasons a stroke has to melt (a lost edge, edges.melt; a receding background, background.melt; a mass laid in, layers.cut_in_melt; the shadow, edges.shadow_melt), its outline is melted at most this much, so that it stays a mark of paint, its edge softened and its body whole; the passage is blended by the strokes' overlap and their wet pickup, not blurred (§4, lost edges). Past about half a width the reasons add up to a stroke narrower than its own blur, and a dark ground or a shadow reads as an out-of-focus photograph. 2 leaves the sum unbounded (at most 1.9 with the shipped values).
   # -- colour ---------------------------------------------------------------
   colour.temperature_shift:
     default: 9

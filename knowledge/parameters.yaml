@@ -207,7 +207,7 @@ parameters:
     range: [-1, 1]
     unit: -1 .. +1
     doc: Looser painting, strokes that run on across colour changes and lost edges, melt and blend wet into wet more and leave more unrefined (+1), or tighter (-1) (a higher-level construct).
-    combines: {brush.stop_delta_e: 8, edges.lost_reach: 8, edges.melt: 0.1, edges.shadow_melt: 0.5, layers.last_detail: 0.25, brush.curvature_memory: 0.15, brush.pickup: 0.2}
+    combines: {brush.stop_delta_e: 8, edges.lost_reach: 8, edges.melt: 0.1, edges.shadow_melt: 0.5, edges.most_melt: 0.2, layers.last_detail: 0.25, brush.curvature_memory: 0.15, brush.pickup: 0.2}
   impasto:
     default: 0
     range: [-1, 1]

@@ -36,7 +36,7 @@ PARAMETERS = {
     "pickup": "brush.pickup", "pickup_length": "brush.pickup_length",
     "found_hardness": "edges.found_hardness", "found_strength": "edges.found_strength",
     "found_overlap": "edges.found_overlap",
-    "lost_reach": "edges.lost_reach", "melt": "edges.melt",
+    "lost_reach": "edges.lost_reach", "melt": "edges.melt", "most_melt": "edges.most_melt",
     "temperature_shift": "colour.temperature_shift", "shift_reach": "colour.shift_reach",
     "core_chroma": "colour.core_chroma",
     "borrowing": "colour.borrowing", "pulled_chroma": "colour.pulled_chroma", "most_chroma": "colour.most_chroma", "skin_chroma": "colour.skin_chroma", "palette_pull": "colour.palette_pull", "palette_window": "colour.palette_window",
@@ -123,6 +123,7 @@ class Brush:
     found_strength: float
     lost_reach: float
     melt: float
+    most_melt: float
     shadow_melt: float
     temperature_shift: float
     shift_reach: float

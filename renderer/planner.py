@@ -180,7 +180,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         marks = np.minimum(np.maximum((detail[sy0, sx0] * (1 + b.light_gain * lit[sy0, sx0])).astype(np.float64), 0.0), 1.0)
         texture = ((b.texture_floor + (1 - b.texture_floor) * marks)
                    * (1 - b.texture_loss * bt) * (1 - b.shadow_loss * shadow[sy0, sx0].astype(np.float64)))
-        softness = b.melt * soft + b.background_melt * bt + b.cut_in_melt * laying + b.shadow_melt * q * soft
+        softness = np.minimum(b.melt * soft + b.background_melt * bt + b.cut_in_melt * laying + b.shadow_melt * q * soft,
+                              b.most_melt)
         dryness = b.dry_end * lift * soft * (1 - (1 - b.shadow_dry) * q)
         for k in range(xs.size):
             if layer and not grew[k] and not bare[k] and detail[int(ys[k]), int(xs[k])] < b.admits(b.layers - 1):

@@ -321,6 +321,21 @@ def test_looseness_and_finish_show_in_the_painting(astronaut):
     assert d(finished) > d(rough)
 
 
+def test_a_melted_stroke_stays_a_mark_of_paint(astronaut):
+    """However many reasons a stroke has to melt, its outline is melted at most
+    edges.most_melt half-widths: the receding background keeps the marks of its strokes
+    (finer local contrast than with the melting unbounded) and still recedes."""
+    unbounded = kbpaint.paint(astronaut, set={"edges.most_melt": 2})
+    bounded = kbpaint.paint(astronaut)
+    assert max(s.softness for s in unbounded.strokes.strokes) > 1
+    assert max(s.softness for s in bounded.strokes.strokes) <= shipped_parameters()["edges.most_melt"] + 1e-3
+    bg = astronaut.percepts["background"] > 0.5
+    d = {k: detail(_lab(p.image[..., :3].astype(np.float32) / 255)[..., 0]) for k, p in
+         (("unbounded", unbounded), ("bounded", bounded))}
+    assert d["bounded"][bg].mean() > 1.2 * d["unbounded"][bg].mean()
+    assert d["bounded"][bg].mean() < 0.5 * d["bounded"][~bg].mean()
+
+
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 @pytest.mark.parametrize("name", ["side-lit-shadowed-cheek", "elderly-overcast-soft"])
 def test_found_edges_are_crisper_than_lost_ones_at_equal_photo_contrast(name):
