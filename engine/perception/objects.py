@@ -68,6 +68,9 @@ TEXTURE_SCALE = 0.01  # the fine texture that tells hair from a plain ground, sh
 PLAIN_GROUND = 2.0   # 8-bit L, RMS: a ground whose texture (median along the frame) is below this is plain
 UNDER_CHIN = 0.1     # the chin turns under this share of the face's height above its lowest row
 TEXTURED_OVER = 4.0  # texture this many times the plain ground's is the figure's
+SHADOWED_MATCH = 16.0  # below the chin, skin darker than the face's middle lies this near its colour (Mahalanobis, squared)
+SHADOWED_WARMTH = 0.5  # ... and at least this share of the face's own warmth along its hue
+SHADOWED_REACH = 1.5  # ... within this many face heights below the chin (the neck and chest)
 
 
 def detect_faces(grey: np.ndarray) -> list[Face]:
@@ -282,12 +285,19 @@ def _skin(rgb8: np.ndarray, face: Face | None, greyscale: bool) -> tuple[np.ndar
     # shadowed skin is greyer: a looser colour match inside the face's own ellipse
     skin = (((maha < 6.0) & (warmth > 0.25 * strength))
             | (_face_ellipse((h, w), face) & (maha < 30.0) & (ycc[..., 0] > 20) & (warmth > 0)))
+    darker = ycc[..., 0] < np.median(core[proper, 0])
+    rows = np.arange(h)[:, None]
     if face.landmarks is None:  # the mesh's oval holds the face's sides already
         # the sides, turned from the light, are darker and redder than the face's middle: in the
         # head beside the box (below its top, where hair falls over the forehead), a looser match
         # for what is darker than the middle and on the skin's own warm side
-        turned = (ycc[..., 0] < np.median(core[proper, 0])) & (np.arange(h) > y)[:, None]
-        skin |= _head((h, w), face) & turned & (maha < 12.0) & (warmth > 0.6 * strength)
+        skin |= _head((h, w), face) & darker & (rows > y) & (maha < 12.0) & (warmth > 0.6 * strength)
+    # the neck and chest in shadow, under the chin and the collar, darker and greyer than the
+    # face's middle: a looser match below the chin, still well on the skin's warm side, where
+    # it joins the skin found
+    chest = (rows >= _chin(face)) & (rows < _chin(face) + SHADOWED_REACH * fh)
+    shadowed = chest & darker & (maha < SHADOWED_MATCH) & (warmth > SHADOWED_WARMTH * strength)
+    skin = _joined(shadowed, skin)
     return skin, warmth > 0
 
 
