@@ -249,7 +249,7 @@ parameters:
     default: 0.3
     range: [0, 2]
     unit: brush half-widths
-    doc: However many reasons a stroke has to melt (a lost edge, edges.melt; a receding background, background.melt; a mass laid in, layers.cut_in_melt; the shadow, edges.shadow_melt), its outline is melted at most this much, so that it stays a mark of paint, its edge softened and its body whole; the passage is blended by the strokes' overlap and their wet pickup, not blurred (§4, lost edges). Past about half a width the reasons add up to a stroke narrower than its own blur, and a dark ground or a shadow reads as an out-of-focus photograph. 2 leaves the sum unbounded (at most 1.9 with the shipped values).
+    doc: However many reasons a stroke off the skin has to melt (a lost edge, edges.melt; a receding background, background.melt; a mass laid in, layers.cut_in_melt; the shadow, edges.shadow_melt), its outline is melted at most this much, so that it stays a mark of paint, its edge softened and its body whole; the passage is blended by the strokes' overlap and their wet pickup, not blurred (§4, lost edges). Past about half a width the reasons add up to a stroke narrower than its own blur, and a dark ground, the hair or the clothes' shadows read as an out-of-focus photograph. The flesh is blended smooth (its shadows one quiet shape, §3), its melting unbounded. 2 leaves the sum unbounded everywhere (at most 1.9 with the shipped values).
   # -- colour ---------------------------------------------------------------
   colour.temperature_shift:
     default: 9

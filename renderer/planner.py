@@ -89,8 +89,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     # its quiet planes: the shadow away from the features to be drawn, which keep their shape
     quiet = shadow * (1 - np.clip(percepts.get("feature", np.zeros(shape, np.float32)), 0, 1))
     # the lit skin, where the paint's texture goes
-    lit = (np.clip(percepts.get("tone_light", np.zeros(shape, np.float32)), 0, 1)
-           * (np.asarray(percepts.get("skin", np.zeros(shape, np.float32))) > IN_MASK))
+    skin = np.asarray(percepts.get("skin", np.zeros(shape, np.float32))) > IN_MASK
+    lit = np.clip(percepts.get("tone_light", np.zeros(shape, np.float32)), 0, 1) * skin
     detail, hardness = ann["detail"], ann["edge_hardness"]
     value = np.asarray(ann["painted_value"], np.float32) * 100
     plan = annotations.meta.get("value_plan", {})
@@ -180,8 +180,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         marks = np.minimum(np.maximum((detail[sy0, sx0] * (1 + b.light_gain * lit[sy0, sx0])).astype(np.float64), 0.0), 1.0)
         texture = ((b.texture_floor + (1 - b.texture_floor) * marks)
                    * (1 - b.texture_loss * bt) * (1 - b.shadow_loss * shadow[sy0, sx0].astype(np.float64)))
-        softness = np.minimum(b.melt * soft + b.background_melt * bt + b.cut_in_melt * laying + b.shadow_melt * q * soft,
-                              b.most_melt)
+        softness = b.melt * soft + b.background_melt * bt + b.cut_in_melt * laying + b.shadow_melt * q * soft
+        softness = np.where(skin[sy0, sx0], softness, np.minimum(softness, b.most_melt))  # flesh is blended smooth
         dryness = b.dry_end * lift * soft * (1 - (1 - b.shadow_dry) * q)
         for k in range(xs.size):
             if layer and not grew[k] and not bare[k] and detail[int(ys[k]), int(xs[k])] < b.admits(b.layers - 1):

@@ -322,13 +322,19 @@ def test_looseness_and_finish_show_in_the_painting(astronaut):
 
 
 def test_a_melted_stroke_stays_a_mark_of_paint(astronaut):
-    """However many reasons a stroke has to melt, its outline is melted at most
+    """However many reasons a stroke off the skin has to melt, its outline is melted at most
     edges.most_melt half-widths: the receding background keeps the marks of its strokes
     (finer local contrast than with the melting unbounded) and still recedes."""
     unbounded = kbpaint.paint(astronaut, set={"edges.most_melt": 2})
     bounded = kbpaint.paint(astronaut)
-    assert max(s.softness for s in unbounded.strokes.strokes) > 1
-    assert max(s.softness for s in bounded.strokes.strokes) <= shipped_parameters()["edges.most_melt"] + 1e-3
+    skin = astronaut.percepts["skin"] > 0.5
+    h, w = skin.shape
+
+    def off_skin(painting):
+        return [s.softness for s in painting.strokes.strokes
+                if not skin[min(h - 1, int(s.nodes[0][1] * max(h, w))), min(w - 1, int(s.nodes[0][0] * max(h, w)))]]
+    assert max(off_skin(unbounded)) > 1
+    assert max(off_skin(bounded)) <= shipped_parameters()["edges.most_melt"] + 1e-3
     bg = astronaut.percepts["background"] > 0.5
     d = {k: detail(_lab(p.image[..., :3].astype(np.float32) / 255)[..., 0]) for k, p in
          (("unbounded", unbounded), ("bounded", bounded))}
