@@ -31,7 +31,8 @@ warm-cool axis by ``temperature``, the background subdued by ``background_treatm
 (see :class:`.colours.Targets`). In the figure's shadow, away from the features to be
 drawn, strokes are quiet: no bristle marks, melted outlines, fewer dry ends
 (``texture.shadow_loss``, ``edges.shadow_melt``, ``brush.shadow_dry``); on the lit skin
-their marks show more (``texture.light_gain``). Then, value first, a stroke's hue and
+their marks show more (``texture.light_gain``). Off the skin a stroke melts at most
+``edges.most_melt`` half-widths, however its reasons add up: a mark, not a blur. Then, value first, a stroke's hue and
 chroma move towards the nearest colour of its mass's palette (the plan's, decided before
 painting), the less the farther that colour is. Highlights come last, few and small.
 """
