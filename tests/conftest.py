@@ -110,6 +110,14 @@ def default_painting(analysis, seed: int = 0, **brush: float):
     return paintings[key]
 
 
+def critique_checks(analysis, image, likeness=None):
+    """The critique's checks of ``image`` (as rendered) by rule name."""
+    from kbpaint.engine.critique import critique
+
+    return {c.checks.split(" ")[0]: c for c in critique(analysis.rgb, image[..., :3].astype(np.float32) / 255,
+                                                        analysis.percepts, analysis.plan, likeness=likeness)}
+
+
 @pytest.fixture
 def write(tmp_path):
     """Write a knowledge file into a temporary folder and return its path."""

@@ -20,7 +20,7 @@ from kbpaint.renderer.colours import to_lab as _lab
 from kbpaint.renderer.model import StrokeList
 from kbpaint.renderer.raster import render
 
-from conftest import SHARED_PHOTOS, default_painting, shared_analysis
+from conftest import SHARED_PHOTOS, critique_checks, default_painting, shared_analysis
 from hand_made import H, W, paint, scene
 
 def test_every_renderer_choice_is_a_documented_bounded_parameter():
@@ -93,7 +93,7 @@ def test_the_figures_shadows_are_painted_quiet():
 def _shadow_detail(analysis, seeds=range(3), **brush):
     """The critique's no-detail-in-shadow figure of the painting, the median of three seeds
     (one painting's figure moves by a tenth from seed to seed)."""
-    return float(np.median([_checks(analysis, default_painting(analysis, seed, **brush).image, likeness=False)[
+    return float(np.median([critique_checks(analysis, default_painting(analysis, seed, **brush).image, likeness=False)[
         "no-detail-in-shadow"].painting for seed in seeds]))
 
 
@@ -358,12 +358,6 @@ def test_found_edges_are_crisper_than_lost_ones_at_equal_photo_contrast(name):
     found, lost = edges & (hardness >= hi), edges & (hardness <= lo)
     assert abs(photo[found].mean() / photo[lost].mean() - 1) < 0.1  # equal photo contrast
     assert painting[found].mean() > 1.2 * painting[lost].mean()
-
-
-def _checks(analysis, image, likeness=None):
-    """The critique's checks of ``image`` (as rendered) by rule name."""
-    return {c.checks.split(" ")[0]: c for c in critique(analysis.rgb, image[..., :3].astype(np.float32) / 255,
-                                                        analysis.percepts, analysis.plan, likeness=likeness)}
 
 
 def test_svg_rendered_by_resvg_matches_the_png(tmp_path):

@@ -16,8 +16,7 @@ from kbpaint.cli.main import main
 from kbpaint.engine.fuzzy.knowledge_base import shipped_parameters
 from kbpaint.renderer.colours import to_lab as _lab
 
-from conftest import SHARED_PHOTOS, default_painting, shared_analysis
-from test_brush import _checks
+from conftest import SHARED_PHOTOS, critique_checks, default_painting, shared_analysis
 
 
 @pytest.fixture(scope="module")
@@ -34,12 +33,12 @@ def _obeys(analysis, image, dominance: float = 2 / 3):
     face with little shadow (the profile: 0.59-0.76 over seeds 0-3, on 5,640 px of slivers
     between the lights), as the median of seeds 0-2 against the bound itself; the dominant
     value's share against ``dominance``."""
-    checks = _checks(analysis, image)
+    checks = critique_checks(analysis, image)
     rel = lambda k: checks[k].painting / checks[k].photo  # noqa: E731
     assert rel("detail-at-centre") >= 1.5 * MARGIN, checks["detail-at-centre"]
     if "no-detail-in-shadow" in checks:  # at most 0.7 of the photo's ratio
-        others = [_checks(analysis, default_painting(analysis, seed).image, likeness=False)["no-detail-in-shadow"]
-                  for seed in (1, 2)]
+        others = [critique_checks(analysis, default_painting(analysis, seed).image,
+                                  likeness=False)["no-detail-in-shadow"] for seed in (1, 2)]
         shadow = np.median([c.painting / c.photo for c in (checks["no-detail-in-shadow"], *others)])
         assert shadow <= 0.7, (checks["no-detail-in-shadow"], others)
     if "grey-the-shadows" in checks:
