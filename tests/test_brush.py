@@ -325,8 +325,8 @@ def test_a_melted_stroke_stays_a_mark_of_paint(astronaut):
     """However many reasons a stroke off the skin has to melt, its outline is melted at most
     edges.most_melt half-widths: the receding background keeps the marks of its strokes
     (finer local contrast than with the melting unbounded) and still recedes."""
-    unbounded = kbpaint.paint(astronaut, set={"edges.most_melt": 2})
-    bounded = kbpaint.paint(astronaut)
+    unbounded = default_painting(astronaut, **{"edges.most_melt": 2})
+    bounded = default_painting(astronaut)
     skin = astronaut.percepts["skin"] > 0.5
     h, w = skin.shape
 

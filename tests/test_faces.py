@@ -13,7 +13,7 @@ from kbpaint.engine.perception.face import Face
 from kbpaint.engine.perception.photo import Photo, read_photo
 from kbpaint.renderer.tracing import along_planes
 
-from conftest import SHARED_PHOTOS, shared_analysis
+from conftest import SHARED_PHOTOS, default_painting, shared_analysis
 from face_masks import measure, specs
 
 needs_photos = pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
@@ -183,21 +183,21 @@ def test_the_skin_beside_the_face_box_is_painted_in_its_own_value():
 def test_the_shadowed_neck_and_chest_are_painted_as_skin_in_shadow():
     """Below the chin the skin in shadow is skin (objects.SHADOWED_MATCH), not the clothes it
     borders: on the side-lit sitter's hand-marked neck and chest below the chin, darker than
-    L* 50, 0.5% of the painting (both seen at a 3 px blur) is more than 10 L* darker than the
-    photo (measured; read as her white shirt, 4.3%: a dark brown stain across her chest)."""
+    L* 50, 0.5% of the default painting (both seen at a 3 px blur; under 0.1% with the mesh
+    backend) is more than 10 L* darker than the photo (measured; read as her white shirt,
+    4.3% and 3.5%: a dark brown stain across her chest)."""
     import cv2
-    import kbpaint
 
     from face_masks import hand_map
     from kbpaint.engine.perception.objects import _chin
 
     spec = next(s for s in specs() if s["photo"] == "side-lit-shadowed-cheek.jpg")
-    a = analyze(read_photo(SHARED_PHOTOS / spec["photo"]), options=Options(faces="opencv"))
+    a = shared_analysis("side-lit-shadowed-cheek")
     h, w = a.rgb.shape[:2]
     seen = lambda rgb: cv2.cvtColor(cv2.GaussianBlur(rgb, (0, 0), 3), cv2.COLOR_RGB2Lab)[..., 0]  # noqa: E731
     photo = seen(a.rgb.astype(np.float32))
     chest = (hand_map(spec, (h, w)) == 1) & (np.arange(h) >= _chin(a.faces[0]))[:, None] & (photo < 50)
-    d = (seen(kbpaint.paint(a).image[..., :3].astype(np.float32) / 255) - photo)[chest]
+    d = (seen(default_painting(a).image[..., :3].astype(np.float32) / 255) - photo)[chest]
     assert chest.sum() > 20000 and (d < -10).mean() < 0.02, (chest.sum(), (d < -10).mean())
 
 
