@@ -71,7 +71,9 @@ def _fits(lab: np.ndarray) -> np.ndarray:
 
 class Targets:
     """The colours to paint at any brush size (:meth:`at`): the photo seen at that size,
-    adjusted by the annotations (the part that does not depend on the size computed once).
+    adjusted by the annotations. Only the blurs are whole images; the adjustments are worked
+    out at the pixels a layer looks at (its strokes' starts and the nodes they grow through),
+    a few per cent of the image.
 
     Value: ``painted_value`` seen at that size. Chroma: times ``chroma_scale``, raised
     in the core by ``core_emphasis`` (``colour.core_chroma``), at most ``colour.most_chroma``
@@ -82,75 +84,128 @@ class Targets:
     moves a* and b* towards ``borrow`` (the clothing's colour, else the background's) by
     ``colour.borrowing``: shadows on planes turning down, their chroma raised to at most
     ``colour.pulled_chroma`` times their own. ``background_treatment`` then
-    moves the hue and chroma towards ``broad`` (:func:`broad_colours`) by
-    ``background.merge``: the background recedes, in the value the plan gave it. On the
+    moves the hue and chroma towards ``broad`` (:func:`broad_colours`, its chroma times
+    ``background.broad_chroma``) by ``background.merge``: the background recedes, in the value the plan gave it. On the
     ``skin`` (a 0..1 map), a colour keeps at least ``colour.skin_chroma`` times the photo's
     chroma, or of the lit skin's (its median where ``light`` holds) if that is less, its
     hue kept: a shadow is greyed, not dirtied, and no stronger than the light.
     """
 
     def __init__(self, rgb: np.ndarray, ann: Mapping[str, np.ndarray], b: Brush, borrow: np.ndarray | None,
-                 broad: np.ndarray, skin: np.ndarray | None = None, light: np.ndarray | None = None):
-        self.rgb = rgb
+                 broad: _Blurred, skin: np.ndarray | None = None, light: np.ndarray | None = None):
+        self.rgb, self.ann, self.b, self.broad = rgb, ann, b, broad
         self.value = np.ascontiguousarray(ann["painted_value"], np.float32)
-        self.chroma = np.minimum(np.asarray(ann["chroma_scale"]) * (1 + b.core_chroma * np.asarray(ann["core_emphasis"])),
-                                 b.most_chroma)[..., None]
-        shift = b.temperature_shift * np.asarray(ann["temperature"])[..., None] * WARM_AXIS
-        photo = to_lab(rgb)
-        own = photo[..., 1:] * self.chroma  # the bound is judged on each pixel's own colour, once
-        self.shift = shifted(own, shift, b.shift_reach) - own
-        self.borrow = None
-        if borrow is not None:
-            t = b.borrowing * np.asarray(ann["borrowed_colour"], np.float32)[..., None]
-            self.borrow = (1 - t, t * borrow)
-        self.pulled_chroma = b.pulled_chroma
-        t = b.merge * np.asarray(ann["background_treatment"], np.float32)[..., None]
-        self.merge = (1 - t, t * broad)
-        self.least = None  # the skin's share, and the lit skin's chroma
+        self.borrow = None if borrow is None else np.asarray(borrow, np.float32)
+        self.least = None  # the skin's share (a map), and the lit skin's chroma
         on = np.zeros(rgb.shape[:2], bool) if skin is None or b.skin_chroma <= 0 else np.asarray(skin) > IN_MASK
         if on.any():
             lit = on & (np.asarray(light) > IN_MASK) if light is not None else on
-            chroma = np.hypot(photo[..., 1], photo[..., 2])
-            self.least = ((b.skin_chroma * on).astype(np.float32), float(np.median(chroma[lit if lit.any() else on])))
-        self._last = None
+            lab = to_lab(rgb[lit if lit.any() else on][:, None])[:, 0]
+            self.least = ((b.skin_chroma * on).astype(np.float32), float(np.median(np.hypot(lab[:, 1], lab[:, 2]))))
+        self._last: tuple[float, _Blurred, np.ndarray] | None = None
 
-    def at(self, sigma: float, *, borrowing: bool = True) -> np.ndarray:
-        """CIELAB of the colours to paint with a brush that sees the photo blurred by ``sigma``
+    def at(self, sigma: float, *, borrowing: bool = True) -> "Colours":
+        """The CIELAB colours to paint with a brush that sees the photo blurred by ``sigma``
         pixels (:func:`~kbpaint.engine.filters.blur`: a wide blur is taken on a reduced copy, so
-        its cost stays linear in pixels); ``borrowing`` False leaves out the colour borrowed
-        from below (drawn features, highlights)."""
-        s = max(SHARPEST, sigma)
-        lab = self._seen(s).copy()
-        lab[..., 0] = blur(self.value, s) * 100
-        # a* and b* one at a time: numpy runs a long row much faster than pairs
-        ab = [lab[..., c] * self.chroma[..., 0] + self.shift[..., c - 1] for c in (1, 2)]
+        its cost stays linear in pixels), as :class:`Colours` (taken at the pixels asked
+        for); ``borrowing`` False leaves out the colour borrowed from below (drawn features,
+        highlights)."""
+        return Colours(self, *self._seen(max(SHARPEST, sigma)), borrowing)
+
+    def photo_lightness(self, sigma: float) -> "_Lightness":
+        """CIE L* of the photo itself, unadjusted, as a brush that sees it blurred by ``sigma``
+        pixels sees it (``[iy, ix]`` gives it at those pixels)."""
+        return _Lightness(self._seen(max(SHARPEST, sigma))[0])
+
+    def paint_at(self, iy, ix, photo: np.ndarray, value: np.ndarray, borrowing: bool) -> np.ndarray:
+        """CIELAB (n, 3) to paint at pixels ``iy``, ``ix``, the photo there seen as ``photo``
+        (CIELAB, n x 3) and the painted value seen as ``value`` (0..1)."""
+        b, ann = self.b, self.ann
+        chroma = np.minimum(ann["chroma_scale"][iy, ix] * (1 + b.core_chroma * ann["core_emphasis"][iy, ix]),
+                            b.most_chroma)
+        own = _lab_at(self.rgb, iy, ix)[:, 1:] * chroma[:, None]  # the bound is judged on each pixel's own colour
+        shift = shifted(own, b.temperature_shift * ann["temperature"][iy, ix][:, None] * WARM_AXIS, b.shift_reach) - own
+        lab = np.array(photo, np.float32)
+        lab[:, 0] = value * 100
+        ab = [lab[:, c] * chroma + shift[:, c - 1] for c in (1, 2)]
         if borrowing and self.borrow is not None:
-            most = self.pulled_chroma * np.hypot(*ab)
-            ab = [self.borrow[0][..., 0] * ab[i] + self.borrow[1][..., i] for i in (0, 1)]
+            most = b.pulled_chroma * np.hypot(*ab)
+            t = b.borrowing * np.asarray(ann["borrowed_colour"][iy, ix], np.float32)
+            ab = [(1 - t) * ab[i] + t * self.borrow[i] for i in (0, 1)]
             kept = _kept_below(*ab, most)
             ab = [x * kept for x in ab]
-        seen = np.hypot(lab[..., 1], lab[..., 2]) if self.least is not None else None  # the photo's chroma, this size
+        seen = np.hypot(lab[:, 1], lab[:, 2]) if self.least is not None else None  # the photo's chroma, this size
+        t = b.merge * np.asarray(ann["background_treatment"][iy, ix], np.float32)
+        broad = self.broad[iy, ix][:, 1:] * b.broad_chroma
         for c in (1, 2):
-            lab[..., c] = self.merge[0][..., 0] * ab[c - 1] + self.merge[1][..., c - 1]
+            lab[:, c] = (1 - t) * ab[c - 1] + t * broad[:, c - 1]
         if seen is not None:  # the skin keeps its flesh
             share, lit = self.least
-            least = share * np.minimum(seen, lit)
-            raised = np.maximum(1, least / np.maximum(np.hypot(lab[..., 1], lab[..., 2]), 1e-3))
-            lab[..., 1] *= raised
-            lab[..., 2] *= raised
+            least = share[iy, ix] * np.minimum(seen, lit)
+            raised = np.maximum(1, least / np.maximum(np.hypot(lab[:, 1], lab[:, 2]), 1e-3))
+            lab[:, 1] *= raised
+            lab[:, 2] *= raised
         return lab
 
-    def photo_lightness(self, sigma: float) -> np.ndarray:
-        """CIE L* of the photo itself, unadjusted, as a brush that sees it blurred by ``sigma``
-        pixels sees it."""
-        return self._seen(max(SHARPEST, sigma))[..., 0].copy()
-
-    def _seen(self, s: float) -> np.ndarray:
-        """CIELAB of the photo blurred by ``s`` pixels; the last one is kept, for a layer asks
-        for its brush's view twice (:meth:`at`, :meth:`photo_lightness`)."""
+    def _seen(self, s: float) -> tuple["_Blurred", np.ndarray]:
+        """The photo and the painted value blurred by ``s`` pixels; the last pair is kept, for
+        a layer asks for its brush's view twice (:meth:`at`, :meth:`photo_lightness`)."""
         if self._last is None or self._last[0] != s:
-            self._last = (s, to_lab(blur(self.rgb, s)))
-        return self._last[1]
+            self._last = (s, _Blurred(blur(self.rgb, s)), blur(self.value, s))
+        return self._last[1:]
+
+
+def _lab_at(rgb: np.ndarray, iy, ix) -> np.ndarray:
+    """CIELAB (n, 3) of float sRGB ``rgb`` at pixel rows ``iy`` and columns ``ix``."""
+    picked = rgb[np.atleast_1d(iy), np.atleast_1d(ix)]
+    return to_lab(picked[:, None])[:, 0] if len(picked) else np.zeros((0, 3), np.float32)
+
+
+class _Blurred:
+    """A blurred photo (float sRGB): ``[iy, ix]`` is its CIELAB (n, 3) at those pixels."""
+
+    def __init__(self, rgb: np.ndarray):
+        self.rgb = rgb
+
+    def __getitem__(self, where) -> np.ndarray:
+        return _lab_at(self.rgb, *where)
+
+
+class _Lightness:
+    """``[iy, ix]``: CIE L* of a :class:`_Blurred` photo at those pixels."""
+
+    def __init__(self, photo: _Blurred):
+        self.photo = photo
+
+    def __getitem__(self, where) -> np.ndarray:
+        return self.photo[where][:, 0]
+
+
+class Colours:
+    """The colours to paint with one brush (:meth:`Targets.at`), worked out only at the
+    pixels asked for: ``colours[iy, ix]`` is CIELAB (n, 3) at pixel rows ``iy`` and columns
+    ``ix`` (integer arrays). :meth:`capped` caps the lightness at some pixels."""
+
+    def __init__(self, targets: Targets, photo: _Blurred, value: np.ndarray, borrowing: bool,
+                 caps: tuple[np.ndarray, np.ndarray] | None = None):
+        self.targets, self.photo, self.value, self.borrowing, self.caps = targets, photo, value, borrowing, caps
+
+    def __getitem__(self, where) -> np.ndarray:
+        iy, ix = (np.atleast_1d(np.asarray(i, np.intp)) for i in where)
+        lab = self.targets.paint_at(iy, ix, self.photo[iy, ix], self.value[iy, ix], self.borrowing)
+        if self.caps is not None:
+            flat, most = self.caps
+            at = np.minimum(np.searchsorted(flat, iy * self.value.shape[1] + ix), len(flat) - 1)
+            hit = flat[at] == iy * self.value.shape[1] + ix
+            lab[hit, 0] = np.minimum(lab[hit, 0], most[at[hit]])
+        return lab
+
+    def capped(self, iy, ix, lightness) -> "Colours":
+        """These colours (uncapped) with L* at most ``lightness`` at pixels ``iy``, ``ix``."""
+        flat, first = np.unique(np.asarray(iy, np.intp) * self.value.shape[1] + np.asarray(ix, np.intp),
+                                return_index=True)
+        return Colours(self.targets, self.photo, self.value, self.borrowing,
+                       (flat, np.asarray(lightness, np.float32)[first]) if flat.size else None)
 
 
 def _kept_below(a: np.ndarray, b: np.ndarray, most: np.ndarray) -> np.ndarray:
@@ -170,12 +225,13 @@ def shifted(ab: np.ndarray, shift: np.ndarray, reach: float) -> np.ndarray:
     return (ab + shift + (kept - along) * hue).astype(ab.dtype)
 
 
-def broad_colours(rgb: np.ndarray, b: Brush) -> np.ndarray:
-    """The hue and chroma (CIELAB a*, b*) of the photo seen at ``background.merge_sees`` radii of
-    the largest brush, the chroma reduced to ``background.broad_chroma``: what a receding background merges into. Its
-    value stays the plan's: the background greys and simplifies, the one dominant value holds."""
+def broad_colours(rgb: np.ndarray, b: Brush) -> _Blurred:
+    """The photo seen at ``background.merge_sees`` radii of the largest brush: what a receding
+    background merges into, its hue and chroma (:class:`Targets` reduces the chroma to
+    ``background.broad_chroma``). Its value stays the plan's: the background greys and
+    simplifies, the one dominant value holds."""
     s = max(SHARPEST, b.radius(0, max(rgb.shape[:2])) * b.merge_sees)
-    return to_lab(blur(rgb, s))[..., 1:] * b.broad_chroma
+    return _Blurred(blur(rgb, s))
 
 
 def palette_colours(lab: np.ndarray, choices: np.ndarray, pull: float, window: float,

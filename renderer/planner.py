@@ -138,7 +138,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             py = np.minimum((iy * painted.shape[0]) // h, painted.shape[0] - 1)
             px = np.minimum((ix * painted.shape[1]) // w, painted.shape[1] - 1)
             tolerated = b.repaint_delta_e + b.repaint_spare * (1 - np.clip(detail[iy, ix], 0, 1))
-            differs = np.linalg.norm(target[iy, ix] - painted[py, px], axis=1) > tolerated
+            aim = target[iy, ix]
+            differs = np.linalg.norm(aim - painted[py, px], axis=1) > tolerated
             # no ground left glinting through the shadow's quiet passages
             calm = quiet[iy, ix] * (1 - np.clip(detail[iy, ix], 0, 1))
             bare = (cover[py, px] < b.cover + (b.shadow_cover - b.cover) * calm) & differs
@@ -148,7 +149,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
                           & (np.abs(painted[py, px, 0] - value[iy, ix]) > b.repaint_delta_e) & ~keep)
                 keep |= laying
             if cuts and len(steps) and layer <= b.step_cut_in:  # in the dark, painted a step off what this brush sees
-                seen, now = target[iy, ix, 0], painted[py, px, 0]  # and that step nearer the photo
+                seen, now = aim[:, 0], painted[py, px, 0]  # and that step nearer the photo
                 photo, own = targets.photo_lightness(r * b.sees)[iy, ix], _nearest_step(seen, steps)
                 off = ((seen < 100 * cuts[0]) & ~keep & (_nearest_step(now, steps) != own)
                        & (np.abs(steps[own] - photo) < np.abs(now - photo)))
