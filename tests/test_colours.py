@@ -99,7 +99,8 @@ def test_the_cool_shift_cools_a_greyed_colour_without_greying_it_through():
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
-def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
+@pytest.mark.parametrize("name", ["elderly-overcast-soft", "frontal-flat-daylight-busy-background"])
+def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey(name):
     """On the elderly and the frontal-flat sitters' shadowed skin (percepts skin and
     tone_shadow) the painting's median colour keeps its flesh: the shadow's colour, quieter
     than the lit skin's, is left at its chroma (quiet-shadows-keep-their-colour), so it has
@@ -113,24 +114,22 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey():
     hues within 2 degrees of each other; on his face above the chin they are 22 and 18. The
     wet paint (brush.pickup) draws the free shift's hue back a little towards the strokes
     around it."""
-    for name in ("elderly-overcast-soft", "frontal-flat-daylight-busy-background"):
-        a = shared_analysis(name)
-        shade = (a.percepts["skin"] > 0.5) & (a.percepts["tone_shadow"] > 0.5)
+    a = shared_analysis(name)
+    shade = (a.percepts["skin"] > 0.5) & (a.percepts["tone_shadow"] > 0.5)
 
-        def colour(rgb):
-            ab = np.median(_lab(rgb)[shade][:, 1:], axis=0)
-            return float(np.hypot(*ab)), float(np.degrees(np.arctan2(ab[1], ab[0])))
+    def colour(rgb):
+        ab = np.median(_lab(rgb)[shade][:, 1:], axis=0)
+        return float(np.hypot(*ab)), float(np.degrees(np.arctan2(ab[1], ab[0])))
 
-        photo_hue = colour(a.rgb)[1]
-        greyed = kbpaint.annotate(a, set={"colour.strong_shadow_chroma": 0.35, "colour.shadow_colour_kept": 0,
-                                          "colour.skin_chroma": 0})
-        (c, h), (c_grey, h_grey), (c_free, h_free) = (
-            colour(p.image[..., :3].astype(np.float32) / 255)
-            for p in (default_painting(a, **{"colour.skin_chroma": 0}), kbpaint.render(greyed),
-                      kbpaint.render(replace(greyed, parameters={**greyed.parameters, "colour.shift_reach": 10}))))
-        assert c > 1.2 * c_grey and abs(h - photo_hue) < abs(h_grey - photo_hue) - 2, (name, c, h, c_grey, h_grey)
-        assert c_grey > 1.2 * c_free and abs(h_grey - photo_hue) < abs(h_free - photo_hue) - 1, \
-            (name, c_grey, h_grey, c_free, h_free)
+    photo_hue = colour(a.rgb)[1]
+    greyed = kbpaint.annotate(a, set={"colour.strong_shadow_chroma": 0.35, "colour.shadow_colour_kept": 0,
+                                      "colour.skin_chroma": 0})
+    (c, h), (c_grey, h_grey), (c_free, h_free) = (
+        colour(p.image[..., :3].astype(np.float32) / 255)
+        for p in (default_painting(a, **{"colour.skin_chroma": 0}), kbpaint.render(greyed),
+                  kbpaint.render(replace(greyed, parameters={**greyed.parameters, "colour.shift_reach": 10}))))
+    assert c > 1.2 * c_grey and abs(h - photo_hue) < abs(h_grey - photo_hue) - 2, (c, h, c_grey, h_grey)
+    assert c_grey > 1.2 * c_free and abs(h_grey - photo_hue) < abs(h_free - photo_hue) - 1, (c_grey, h_grey, c_free, h_free)
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
