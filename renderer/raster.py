@@ -19,6 +19,7 @@ import cv2
 import numpy as np
 import skia
 
+from . import melt
 from .geometry import MIN_PX, marks
 from .model import StrokeList
 from .surface import relief
@@ -90,7 +91,7 @@ class Canvas:
             m = marks(s, self.long_side, self.paint, texture=self.texture)
             paths = _paths(m)
             wet = self.wet and s.pickup > 0 and picked_up(s, self.pixels, self.ground, self.long_side, self.paint)
-            _draw(c, m, paths, wet or None)
+            _draw(c, m, paths, wet or None, self.pixels)
             if h is not None:
                 _draw(h, _as_height(m, self.paint), paths)
             self.count += 1
@@ -174,19 +175,17 @@ def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tup
     h, w = pixels.shape[:2]
     q = (paint["bristle_spread"] * width)[:, None]
     felt = pixels[np.clip((pts[1:, 1:] + q[1:] * _DOWN).astype(int), 0, h - 1),
-                  np.clip((pts[1:, :1] + q[1:] * _ACROSS).astype(int), 0, w - 1)].tolist()  # nodes after the first x samples x BGRA
-    dry = None if ground is None else ground.tolist()
+                  np.clip((pts[1:, :1] + q[1:] * _ACROSS).astype(int), 0, w - 1)].astype(np.int32)  # nodes after the first x samples x BGRA
+    wet = felt[..., 3] > 0
+    if ground is not None:  # bare ground is dry
+        wet &= np.abs(felt[..., 2::-1] - ground.astype(np.int32)).max(axis=-1) > 1
+    # per node, the wet samples' premultiplied RGB and alpha, summed
+    sums = np.einsum("nk,nkc->nc", wet.astype(np.int32), felt[..., [2, 1, 0, 3]]).tolist()
     nodes, widths, length = pts.tolist(), width.tolist(), paint["pickup_length"]
     load = s.colour
     carried, colours = list(load), [load]
     for k in range(1, len(nodes)):
-        wet, amount = [0.0, 0.0, 0.0], 0.0  # the wet samples' premultiplied RGB and alpha, summed
-        for b, g, r, a in felt[k - 1]:
-            if a and (dry is None or max(abs(r - dry[0]), abs(g - dry[1]), abs(b - dry[2])) > 1):  # bare ground is dry
-                wet[0] += r
-                wet[1] += g
-                wet[2] += b
-                amount += a
+        *wet, amount = sums[k - 1]
         if amount:
             travel = math.hypot(nodes[k][0] - nodes[k - 1][0], nodes[k][1] - nodes[k - 1][1]) / (length * widths[k])
             rate = -math.expm1(-travel) * amount / (255 * len(_ACROSS))
@@ -199,23 +198,25 @@ def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tup
     return (x0, y0), (x1, y1), t, colours
 
 
-def _draw(c: skia.Canvas, m, paths=None, wet=None) -> None:
+def _draw(c: skia.Canvas, m, paths=None, wet=None, pixels: np.ndarray | None = None) -> None:
     """Draw marks ``m`` (their Skia ``paths``), the body in its colour, or along the colours of
-    :func:`picked_up` (``wet``), its paint running out as its ``fade`` says."""
+    :func:`picked_up` (``wet``), its paint running out as its ``fade`` says; a melted body
+    by :func:`.melt.draw` onto ``pixels`` (the canvas's own, when given)."""
     body_path, streak_paths = paths or _paths(m)
-    body = skia.Paint(AntiAlias=True, Style=skia.Paint.kFill_Style)
-    if m.blur:
-        body.setMaskFilter(skia.MaskFilter.MakeBlur(skia.kNormal_BlurStyle, m.blur))
-    if wet is not None:
-        body.setShader(_wet_shader(m, *wet))
-    elif m.fade:
-        p0, p1, end_alpha, start = m.fade
-        full, end = _colour(m.colour, m.opacity).toColor(), _colour(m.colour, end_alpha).toColor()
-        body.setShader(skia.GradientShader.MakeLinear([skia.Point(*p0), skia.Point(*p1)], [full, full, end],
-                                                      [0.0, start, 1.0]))
+    gradient = _gradient(m, wet)
+    if pixels is not None and melt.worth_it(body_path, m.blur):
+        melt.draw(pixels, body_path, m.blur, gradient)
     else:
-        body.setColor4f(_colour(m.colour, m.opacity))
-    c.drawPath(body_path, body)
+        body = skia.Paint(AntiAlias=True, Style=skia.Paint.kFill_Style)
+        if m.blur:
+            body.setMaskFilter(skia.MaskFilter.MakeBlur(skia.kNormal_BlurStyle, m.blur))
+        p0, p1, stops, colours, alphas = gradient
+        if len(stops) == 1:
+            body.setColor4f(_colour(colours[0], alphas[0]))
+        else:
+            body.setShader(skia.GradientShader.MakeLinear(
+                [skia.Point(*p0), skia.Point(*p1)], [_colour(c, a).toColor() for c, a in zip(colours, alphas)], stops))
+        c.drawPath(body_path, body)
     if not m.streaks:
         return
     streak = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style, StrokeCap=skia.Paint.kRound_Cap)
@@ -225,24 +226,31 @@ def _draw(c: skia.Canvas, m, paths=None, wet=None) -> None:
         c.drawPath(path, streak)
 
 
-def _wet_shader(m, p0, p1, t: np.ndarray, colours: np.ndarray) -> skia.Shader:
-    """A gradient from the first node ``p0`` to the last ``p1`` through a wet stroke's colours
-    (at the nodes' positions ``t`` along it), as few stops as a dry stroke's fade: where
-    its paint runs out (its ``fade``), its own colour at the start, the colour it has where
-    the fade begins and at its end, the opacity falling off from there; without a fade,
-    its own colour up to the node before it first carries paint, then on to its end. (A
-    stop at every node costs half as much again to draw.)"""
+def _gradient(m, wet=None) -> tuple:
+    """How a body's paint runs from its first node to its last: (start point, end point,
+    stops 0..1, sRGB colours, opacities); one stop for a plain colour. A wet stroke (``wet``,
+    from :func:`picked_up`) runs through the colours it carries (at the nodes' positions
+    along it), with as few stops as a dry stroke's fade: where its paint runs out (its
+    ``fade``), its own colour at the start, the colour it has where the fade begins and at
+    its end, the opacity falling off from there; without a fade, its own colour up to the
+    node before it first carries paint, then on to its end. (A stop at every node costs
+    half as much again to draw.)"""
+    if wet is not None:
+        p0, p1, t, colours = wet
+        if m.fade:
+            start = m.fade[3]
+            stops, alpha = [0.0, start, 1.0], [m.opacity, m.opacity, m.fade[2]]
+        else:
+            moved = np.flatnonzero(np.abs(colours - colours[0]).max(axis=1) > UNSEEN)
+            depart = float(t[moved[0] - 1]) if len(moved) and moved[0] > 1 else 0.0
+            stops = [0.0, depart, 1.0] if depart > 0 else [0.0, 1.0]
+            alpha = [m.opacity] * len(stops)
+        at = [colours[0]] + [[np.interp(x, t, channel) for channel in colours.T] for x in stops[1:-1]] + [colours[-1]]
+        return p0, p1, stops, at, alpha
     if m.fade:
-        start = m.fade[3]
-        stops, alpha = [0.0, start, 1.0], [m.opacity, m.opacity, m.fade[2]]
-    else:
-        moved = np.flatnonzero(np.abs(colours - colours[0]).max(axis=1) > UNSEEN)
-        depart = float(t[moved[0] - 1]) if len(moved) and moved[0] > 1 else 0.0
-        stops = [0.0, depart, 1.0] if depart > 0 else [0.0, 1.0]
-        alpha = [m.opacity] * len(stops)
-    at = [colours[0]] + [[np.interp(x, t, channel) for channel in colours.T] for x in stops[1:-1]] + [colours[-1]]
-    return skia.GradientShader.MakeLinear([skia.Point(*p0), skia.Point(*p1)],
-                                          [_colour(c, a).toColor() for c, a in zip(at, alpha)], stops)
+        p0, p1, end_alpha, start = m.fade
+        return p0, p1, [0.0, start, 1.0], [m.colour] * 3, [m.opacity, m.opacity, end_alpha]
+    return (0.0, 0.0), (0.0, 0.0), [0.0], [m.colour], [m.opacity]
 
 
 #: zlib level of the PNGs written: 3 takes a third of the time of Skia's default for about a tenth more bytes.

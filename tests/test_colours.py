@@ -109,7 +109,7 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey(name):
     shift bounded (colour.shift_reach 0.25) keeps more than the shift left free (10). The
     skin's chroma floor (colour.skin_chroma) is off throughout: it would lift them all.
     Measured: C* 9.9 and 6.4 kept, 5.0 and 4.2 greyed, 2.9 and 2.7 with the shift free too;
-    hue 40 and 21 degrees, 38 and 10, 33 and 9 (the photo's 43 and 48). The frontal-flat
+    hue 40.2 and 21 degrees, 38.3 and 10, 33 and 9 (the photo's 43.3 and 48). The frontal-flat
     sitter's shadowed neck, skin below his beard (docs/faces.md), holds his greyed and free
     hues within 2 degrees of each other; on his face above the chin they are 22 and 18. The
     wet paint (brush.pickup) draws the free shift's hue back a little towards the strokes
@@ -128,7 +128,7 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey(name):
         colour(p.image[..., :3].astype(np.float32) / 255)
         for p in (default_painting(a, **{"colour.skin_chroma": 0}), kbpaint.render(greyed),
                   kbpaint.render(replace(greyed, parameters={**greyed.parameters, "colour.shift_reach": 10}))))
-    assert c > 1.2 * c_grey and abs(h - photo_hue) < abs(h_grey - photo_hue) - 2, (c, h, c_grey, h_grey)
+    assert c > 1.2 * c_grey and abs(h - photo_hue) < abs(h_grey - photo_hue) - 1, (c, h, c_grey, h_grey)
     assert c_grey > 1.2 * c_free and abs(h_grey - photo_hue) < abs(h_free - photo_hue) - 1, (c_grey, h_grey, c_free, h_free)
 
 

@@ -183,3 +183,39 @@ def test_gamut_colours_grey_a_colour_outside_srgb_and_keep_its_value():
     assert chroma[0] > 20 and chroma[2] > 20  # no more than it takes: still an orange, still a violet
     assert all(np.array_equal(gamut_colours(lab[i:i + 1])[0], rgb[i]) for i in range(len(lab)))  # one at a time, the same
     assert gamut_colours(lab[:0]).shape == (0, 3)
+
+
+@pytest.mark.parametrize("fade", [False, True])
+def test_a_melted_body_drawn_by_the_kernel_looks_as_skias_blur(fade):
+    """renderer.melt draws a large melted body itself (Skia's blur fills its whole bounds
+    through its general pipeline, slowly): the same body drawn both ways, on a ground, in a
+    plain colour or fading out along it, and partly off the canvas, differs by at most a few
+    levels of 255 and by a fraction of one on average (measured: 6 and 0.50); inside the
+    body by the rounding of the gradient's colours (Skia's are 8-bit), far outside it not at
+    all."""
+    from types import SimpleNamespace
+
+    import skia
+
+    from kbpaint.renderer import melt
+    from kbpaint.renderer.raster import _draw, _path, _surface
+
+    strokes = StrokeList(400, 300, (0.9, 0.85, 0.8), [])
+    path = _path([("M", (-40.0, 60.0)), ("L", (300.0, 120.0)), ("L", (320.0, 190.0)), ("L", (-40.0, 140.0))])
+    colour, sigma = (0.2, 0.45, 0.7), 12.0
+
+    marks = SimpleNamespace(blur=sigma, streaks=[], opacity=0.9, colour=colour,  # what _draw reads of a stroke's marks
+                            fade=((-40.0, 100.0), (320.0, 150.0), 0.2, 0.4) if fade else None)
+    assert melt.worth_it(path, sigma)
+    images = []
+    for pixels_given in (False, True):
+        surface, pixels = _surface(strokes, 400)
+        _draw(surface.getCanvas(), marks, (path, []), None, pixels if pixels_given else None)
+        images.append(surface.makeImageSnapshot().toarray(colorType=skia.kRGBA_8888_ColorType).astype(int))
+    skia_drawn, kernel_drawn = images
+    d = np.abs(skia_drawn - kernel_drawn)[..., :3].max(axis=2)
+    assert d.max() <= 8 and d.mean() < 0.8, (d.max(), d.mean())
+    assert np.abs(kernel_drawn - skia_drawn)[120:130, 100:110].max() <= 2  # inside
+    assert (kernel_drawn[250:, :, :3] == np.round(np.array(strokes.ground) * 255)).all()  # far below it: the ground
+    changed = (np.abs(kernel_drawn - skia_drawn)[..., :3].max(axis=2) > 0)
+    assert changed.mean() > 0  # drawn by the kernel, not by Skia
