@@ -39,7 +39,7 @@ parameters:
     default: 0
     range: [0, 1]
     unit: value (0..1)
-    doc: Where the dark group dominates, massing moves a value of the skin into it only from this close (and no farther than value_plan.skin_reach); light and shadow do not borrow values from each other (§1), so at 0 the face's light and halftones are not painted in its shadows' values and the head keeps its silhouette against a dark ground. At value_plan.skin_reach (0.1) the skin is massed into a dark dominant as into a light one, and the side-lit sitter's shadowed cheek and jaw then go into the dark ground (the mesh's landmarks 3.0% -> 3.5% of the inter-ocular distance, median of seeds 0-11).
+    doc: Where the dark group dominates, massing moves a value of the skin into it only from this close (and no farther than value_plan.skin_reach); light and shadow do not borrow values from each other (§1), so at 0 the face's light and halftones are not painted in its shadows' values and the head keeps its silhouette against a dark ground. At value_plan.skin_reach (0.1) the skin is massed into a dark dominant as into a light one, and the side-lit sitter's shadowed cheek and jaw then go into the dark ground (the mesh's landmarks 2.58% -> 2.75% of the inter-ocular distance, median of seeds 0-11).
   value_plan.neck_light_reach:
     default: 0
     range: [0, 1]
