@@ -33,11 +33,20 @@ def plan_strokes(rgb, percepts, values, **kw):
     return plan(Annotations.of(rgb, values, percepts), **kw)
 
 
-def test_same_seed_same_strokes_other_seed_other_strokes():
+def _melted():
+    """:func:`_fields` on skin, edges lost and the background receding (few fine strokes): the
+    first layer's bodies melted enough at 800 px to be drawn by renderer.melt's kernel."""
     rgb, p, a = _fields()
-    one, two = plan_strokes(rgb, p, a, seed=3), plan_strokes(rgb, p, a, seed=3)
+    soft = {**a, "detail": 0.6 * a["detail"], "edge_hardness": np.zeros_like(a["detail"]),
+            "background_treatment": np.ones_like(a["detail"])}
+    return Annotations.of(rgb, soft, {**p, "skin": np.ones_like(a["detail"])})
+
+
+def test_same_seed_same_strokes_other_seed_other_strokes():
+    annotations = _melted()
+    one, two = plan(annotations, seed=3), plan(annotations, seed=3)
     assert one.to_json() == two.to_json()
-    assert plan_strokes(rgb, p, a, seed=4).to_json() != one.to_json()
+    assert plan(annotations, seed=4).to_json() != one.to_json()
 
 
 def test_coarse_to_fine_and_detail_where_asked():
@@ -62,8 +71,7 @@ def test_strokes_follow_the_orientation():
 
 
 def test_json_round_trip_renders_the_same_pixels():
-    rgb, p, a = _fields()
-    s = plan_strokes(rgb, p, a, seed=1)
+    s = plan(_melted(), seed=1)
     back = StrokeList.from_json(s.to_json())
     assert back.to_json() == s.to_json()
     assert np.array_equal(render(s, 200), render(back, 200))
@@ -72,22 +80,24 @@ def test_json_round_trip_renders_the_same_pixels():
 
 
 def test_strokes_drawn_while_they_are_planned_give_the_same_pixels(monkeypatch):
-    from kbpaint.renderer import pipelined
+    """:func:`_melted`: the kernel draws too, in the forked process as here."""
+    from kbpaint.renderer import melt, pipelined
+    from kbpaint.renderer.geometry import marks
+    from kbpaint.renderer.raster import _path
 
-    rgb, p, a = _fields()
-    annotations = Annotations.of(rgb, a, p)
-    strokes, image = pipelined.plan_and_render(annotations, 400, seed=1)
+    annotations = _melted()
+    strokes, image = pipelined.plan_and_render(annotations, 800, seed=1)
     assert strokes.to_json() == plan(annotations, seed=1).to_json()
-    assert np.array_equal(image, render(strokes, 400))           # drawn in a forked process
+    assert sum(melt.worth_it(_path((m := marks(s, 800, strokes.paint)).body), m.blur) for s in strokes.strokes) > 100
+    assert np.array_equal(image, render(strokes, 800))           # drawn in a forked process
     monkeypatch.setattr(pipelined, "can_fork", lambda: False)
-    assert np.array_equal(pipelined.plan_and_render(annotations, 400, seed=1)[1], image)  # drawn here
+    assert np.array_equal(pipelined.plan_and_render(annotations, 800, seed=1)[1], image)  # drawn here
 
 
 def test_a_failing_drawing_process_is_reported():
     from kbpaint.renderer.pipelined import PipelinedRaster
 
-    rgb, p, a = _fields()
-    raster = PipelinedRaster(plan_strokes(rgb, p, a), 200)
+    raster = PipelinedRaster(plan(_melted()), 200)
     raster.add(["not a stroke"])
     with pytest.raises(RuntimeError, match="drawing process failed: AttributeError"):
         raster.image()
@@ -134,8 +144,7 @@ def test_timelapse_and_xml(tmp_path):
     from kbpaint.renderer.timelapse import write_timelapse
     from kbpaint.renderer.xml_export import to_xml
 
-    rgb, p, a = _fields()
-    s = plan_strokes(rgb, p, a, seed=2)
+    s = plan(_melted(), seed=2)
     assert write_timelapse(s, tmp_path / "t.gif", long_side=120, count=6) == 6
     gif = Image.open(tmp_path / "t.gif")
     assert gif.n_frames == 6
