@@ -164,7 +164,7 @@ def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tup
     ``s.pickup`` of the way to what it carries.
     Returns (the first node, the last, in pixels; the nodes' positions along the line between
     them, 0..1; their sRGB colours), or None where that changes nothing (a dab, a dry place).
-    A handful of nodes and samples: plain floats are quicker than arrays here."""
+    The samples are summed with numpy; the handful of nodes after that in plain floats, quicker than arrays here."""
     pts = s.nodes * long_side
     (x0, y0), (x1, y1) = pts[0].tolist(), pts[-1].tolist()
     cx, cy = x1 - x0, y1 - y0
