@@ -100,7 +100,7 @@ class Targets:
         on = np.zeros(rgb.shape[:2], bool) if skin is None or b.skin_chroma <= 0 else np.asarray(skin) > IN_MASK
         if on.any():
             lit = on & (np.asarray(light) > IN_MASK) if light is not None else on
-            lab = to_lab(rgb[lit if lit.any() else on][:, None])[:, 0]
+            lab = _lab_at(rgb, *np.nonzero(lit if lit.any() else on))
             self.least = ((b.skin_chroma * on).astype(np.float32), float(np.median(np.hypot(lab[:, 1], lab[:, 2]))))
         self._last: tuple[float, _Blurred, np.ndarray] | None = None
 
@@ -112,10 +112,10 @@ class Targets:
         highlights)."""
         return Colours(self, *self._seen(max(SHARPEST, sigma)), borrowing)
 
-    def photo_lightness(self, sigma: float) -> "_Lightness":
-        """CIE L* of the photo itself, unadjusted, as a brush that sees it blurred by ``sigma``
-        pixels sees it (``[iy, ix]`` gives it at those pixels)."""
-        return _Lightness(self._seen(max(SHARPEST, sigma))[0])
+    def photo_lightness(self, sigma: float, iy, ix) -> np.ndarray:
+        """CIE L* of the photo itself, unadjusted, at pixels ``iy``, ``ix``, as a brush that sees
+        it blurred by ``sigma`` pixels sees it."""
+        return self._seen(max(SHARPEST, sigma))[0][iy, ix][:, 0]
 
     def paint_at(self, iy, ix, photo: np.ndarray, value: np.ndarray, borrowing: bool) -> np.ndarray:
         """CIELAB (n, 3) to paint at pixels ``iy``, ``ix``, the photo there seen as ``photo``
@@ -169,16 +169,6 @@ class _Blurred:
 
     def __getitem__(self, where) -> np.ndarray:
         return _lab_at(self.rgb, *where)
-
-
-class _Lightness:
-    """``[iy, ix]``: CIE L* of a :class:`_Blurred` photo at those pixels."""
-
-    def __init__(self, photo: _Blurred):
-        self.photo = photo
-
-    def __getitem__(self, where) -> np.ndarray:
-        return self.photo[where][:, 0]
 
 
 class Colours:

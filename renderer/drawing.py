@@ -90,7 +90,7 @@ def feature_strokes(ann, percepts, look, b: Brush, d: Drawing, long: int,
     ph, pw = painted_so_far.shape[:2]
     py, px = np.minimum((iy * ph) // h, ph - 1), np.minimum((ix * pw) // w, pw - 1)
     # the lit skin where a mark left it darker than the photo's own light: restored to that light
-    photo_l = targets.photo_lightness(r * d.sees)[iy, ix]
+    photo_l = targets.photo_lightness(r * d.sees, iy, ix)
     dark = lit[iy, ix] & ~where[iy, ix] & (photo_l - painted_so_far[py, px, 0] > d.restore)
     lab = lab.capped(iy[dark], ix[dark], photo_l[dark])
     misses = ((np.linalg.norm(lab[iy, ix] - painted_so_far[py, px], axis=1) > d.delta_e) & where[iy, ix]) | dark

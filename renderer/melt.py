@@ -67,9 +67,9 @@ def draw(pixels: np.ndarray, path: skia.Path, sigma: float, gradient) -> None:
     at = np.linspace(0.0, 1.0, n)
     colours, alphas = np.clip(np.asarray(colours, np.float64), 0, 1), np.clip(np.asarray(alphas, np.float64), 0, 1)
     lut = np.empty((n, 4))
-    alpha = np.interp(at, stops, alphas) if n > 1 else alphas[:1]
+    alpha = np.interp(at, stops[:n], alphas[:n])
     for c, channel in enumerate((2, 1, 0)):  # B, G, R, premultiplied
-        lut[:, c] = (np.interp(at, stops, colours[:, channel]) if n > 1 else colours[:1, channel]) * alpha * 255
+        lut[:, c] = np.interp(at, stops[:n], colours[:n, channel]) * alpha * 255
     lut[:, 3] = alpha * 255
     inv = 1 / span2 if n > 1 else 0.0  # the position at pixel centres, as Skia's
     kernel()(pixels, mask, bx0, by0, x0, y0, x1, y1, ((0.5 - px) * cx + (0.5 - py) * cy) * inv, cx * inv, cy * inv, lut)

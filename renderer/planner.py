@@ -150,7 +150,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
                 keep |= laying
             if cuts and len(steps) and layer <= b.step_cut_in:  # in the dark, painted a step off what this brush sees
                 seen, now = aim[:, 0], painted[py, px, 0]  # and that step nearer the photo
-                photo, own = targets.photo_lightness(r * b.sees)[iy, ix], _nearest_step(seen, steps)
+                photo, own = targets.photo_lightness(r * b.sees, iy, ix), _nearest_step(seen, steps)
                 off = ((seen < 100 * cuts[0]) & ~keep & (_nearest_step(now, steps) != own)
                        & (np.abs(steps[own] - photo) < np.abs(now - photo)))
                 laying |= off
