@@ -27,6 +27,8 @@ FROM_AREA = 25_000
 REACH = 3.0
 #: Points at which a gradient's colour is worked out beforehand (the nearest is taken).
 LUT_SIZE = 1024
+#: Mask values below this (half a level of 255) change no pixel once rounded: the kernel skips them.
+UNSEEN = 0.5 / 255
 
 
 def worth_it(path: skia.Path, sigma: float) -> bool:
@@ -79,13 +81,21 @@ def _over(pixels, mask, mx, my, x0, y0, x1, y1, t0, tx, ty, lut):  # pragma: no 
     """Source-over of the colours of ``lut`` (n, 4: premultiplied B, G, R, A, 0..255; the
     gradient's position 0..1 at ``n`` evenly spaced points) through ``mask`` (its pixel (0, 0)
     at canvas pixel (``mx``, ``my``), 0..1) onto ``pixels[y0:y1, x0:x1]``, BGRA premultiplied;
-    the gradient's position is ``t0 + tx * x + ty * y`` at pixel (x, y), clamped."""
+    the gradient's position is ``t0 + tx * x + ty * y`` at pixel (x, y), clamped. Pixels where
+    the mask is below half a level (:data:`UNSEEN`) are left as they are, which is what laying
+    the colour over them would give after rounding; each row's run is trimmed to the first
+    and last it changes."""
     top = lut.shape[0] - 1
     for y in range(y0, y1):
         row = mask[y - my]
         out = pixels[y]
-        t = (t0 + tx * x0 + ty * y) * top
-        for x in range(x0, x1):
+        a, b = x0, x1
+        while a < b and row[a - mx] < UNSEEN:
+            a += 1
+        while b > a and row[b - 1 - mx] < UNSEEN:
+            b -= 1
+        t = (t0 + tx * a + ty * y) * top
+        for x in range(a, b):
             i = int(min(float(top), max(0.0, t)) + 0.5)
             t += tx * top
             m = row[x - mx]
