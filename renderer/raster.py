@@ -253,13 +253,16 @@ def _gradient(m, wet=None) -> tuple:
     return (0.0, 0.0), (0.0, 0.0), [0.0], [m.colour], [m.opacity]
 
 
-#: zlib level of the PNGs written: 3 takes a third of the time of Skia's default for about a tenth more bytes.
+#: How the PNGs written are compressed: zlib's run-length strategy after PNG's row filters. A
+#: painting's grain leaves the usual string matching little to find: on portraits at 500 and
+#: 1000 px this wrote files 10-20 % smaller than its level 3, in 60 % of the time.
 PNG_COMPRESSION = 3
+PNG_STRATEGY = cv2.IMWRITE_PNG_STRATEGY_RLE
 
 
 def encode_png(rgba: np.ndarray) -> bytes:
     ok, data = cv2.imencode(".png", cv2.cvtColor(np.ascontiguousarray(rgba), cv2.COLOR_RGBA2BGRA),
-                            [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION])
+                            [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION, cv2.IMWRITE_PNG_STRATEGY, PNG_STRATEGY])
     if not ok:
         raise ValueError("the painting could not be encoded as PNG")
     return data.tobytes()
