@@ -125,6 +125,34 @@ def load_knowledge(paths, *, style: str | None = None, params: Mapping[str, floa
     return check.knowledge_base
 
 
+class Inputs(Mapping):
+    """The inputs as the rules read them: float64, clipped to their variables' ranges,
+    flattened. :meth:`at` converts one chunk (in the process that infers it); indexing by
+    name the whole input, converted on first use."""
+
+    def __init__(self, raw: dict[str, np.ndarray], bounds: dict[str, tuple | None]):
+        self._raw, self._bounds, self._whole = raw, bounds, {}
+
+    def at(self, sl: slice) -> dict[str, np.ndarray]:
+        return {name: self._converted(name, a[sl]) for name, a in self._raw.items()}
+
+    def _converted(self, name: str, a: np.ndarray) -> np.ndarray:
+        a = np.asarray(a, dtype=np.float64)  # no copy when already float64
+        b = self._bounds[name]
+        return a if b is None else np.clip(a, *b)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        if name not in self._whole:
+            self._whole[name] = self._converted(name, self._raw[name])
+        return self._whole[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._raw)
+
+    def __len__(self) -> int:
+        return len(self._raw)
+
+
 @dataclass
 class InputReport:
     """What happened to one percept on its way in."""
@@ -190,7 +218,7 @@ class KnowledgeBase:
 
         def run(start):
             sl = slice(start, min(start + chunk, n))
-            return sl, self._chunk({k: v[sl] for k, v in x.items()}, sl.stop - sl.start)
+            return sl, self._chunk(x.at(sl), sl.stop - sl.start)
 
         workers = workers or min(os.cpu_count() or 1, max(len(starts), 1))
         if workers > 1 and n >= FORK_FROM and can_fork():
@@ -273,12 +301,14 @@ class KnowledgeBase:
         return int(np.clip(CHUNK_BYTES // per_sample, 1024, 262144))
 
     def _inputs(self, percepts: Mapping[str, np.ndarray]):
+        """The percepts the rules read, checked (real numbers, one shape, no NaN) and counted
+        against their variables' ranges, as :class:`Inputs` (converted a chunk at a time)."""
         missing = [n for n in self.compiled.inputs if n not in percepts]
         if missing:
             raise KbpaintError(f"missing percept(s): {', '.join(missing)}",
                                hint=f"the rules read: {', '.join(self.compiled.inputs)}")
         shape = None
-        x, reports = {}, []
+        raw, bounds, reports = {}, {}, []
         for name in self.compiled.inputs:
             a = np.asarray(percepts[name])
             if not np.issubdtype(a.dtype, np.number) or np.iscomplexobj(a):
@@ -288,20 +318,19 @@ class KnowledgeBase:
             elif a.shape != shape:
                 raise KbpaintError(f"percept '{name}' has shape {a.shape}, others have {shape}",
                                    hint="all percepts describe the same pixels")
-            a = np.asarray(a, dtype=np.float64).ravel()  # no copy when already float64 and contiguous
+            a = a.ravel()
             nan = int(np.count_nonzero(np.isnan(a)))
             if nan:
                 raise KbpaintError(f"percept '{name}' has {nan} NaN value(s) (first at flat index "
                                    f"{int(np.flatnonzero(np.isnan(a))[0])})", hint="fill or mask them before inference")
-            lo, hi = self.knowledge.variables[name].range
+            lo, hi = (np.float64(b) for b in self.knowledge.variables[name].range)  # compared as float64
             rep = InputReport(name, int(np.count_nonzero(a < lo)), int(np.count_nonzero(a > hi)))
-            if rep.clipped_low or rep.clipped_high:
-                a = np.clip(a, lo, hi)
-            x[name] = a
+            raw[name] = a
+            bounds[name] = (lo, hi) if rep.clipped_low or rep.clipped_high else None
             reports.append(rep)
         if shape is None:  # no rule reads anything: constant conditions
             shape = np.asarray(next(iter(percepts.values()))).shape if percepts else ()
-        return x, shape, reports
+        return Inputs(raw, bounds), shape, reports
 
     def _chunk(self, x: dict[str, np.ndarray], n: int):
         """Every output's values on one chunk, how many of its samples some rule fired for,
@@ -399,7 +428,7 @@ class Inference:
 
     knowledge_base: KnowledgeBase
     outputs: dict[str, np.ndarray]
-    inputs: dict[str, np.ndarray]
+    inputs: Inputs
     shape: tuple
     clipped: list[InputReport]
     unfired: dict[str, int]
