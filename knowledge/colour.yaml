@@ -69,6 +69,12 @@ blocks:
         then: chroma_scale is natural
         source: docs/painter-knowledge.md §3
         why: What the shadows must not have is strong colour, stronger than the flesh in the light; a shadow already quieter than the light is greyed no further (the temperature shift still cools it), or flesh in shadow turns to the grey of the ground behind the head and the face loses its shadow side.
+      - id: features-keep-their-colour
+        if: (object is eyes or object is lips) and not coi_distance is far
+        then: chroma_scale is natural
+        weight: colour.feature_colour_kept
+        source: docs/painter-knowledge.md §6
+        why: The lips and the eyes of a face looked at keep their own colour in their darks (the line between the lips, the corners of the mouth, the lids' shadow) against grey-the-shadows, which is for the shadow masses; greyed like a mass the mouth turns to a dead grey line. Intense colour is left out away from the centre, not at it.
       - id: strongest-colour-in-the-core
         if: tone_halftone is high and skin is present and form_turn is gradual
         then: chroma_scale is intense

@@ -45,7 +45,7 @@ facts:
   # §6 Centre of interest
   - {id: personality, section: §6, fact: "A chosen centre of interest (a smirk, a gaze) carries the sitter's personality.", rules: [eyes-and-lips-get-detail, features-drawn-at-centre, detail-at-centre]}
   - {id: edges-lead-to-centre, section: §6, fact: "Less sharp edges lead the eye towards the centre; softest where the eye should glide.", rules: [soft-away-from-centre, found-where-values-differ]}
-  - {id: away-reduce, section: §6, fact: "Away from it: soften edges, reduce contrast, brightness and detail, leave out intense colour.", rules: [soft-away-from-centre, less-detail-far-away, far-values-recede, quiet-colour-far-away]}
+  - {id: away-reduce, section: §6, fact: "Away from it: soften edges, reduce contrast, brightness and detail, leave out intense colour.", rules: [soft-away-from-centre, less-detail-far-away, far-values-recede, quiet-colour-far-away, features-keep-their-colour]}
   # §7 Brush strokes
   - {id: follow-the-plane, section: §7, fact: "The form guides the stroke: paint in the direction of the surface plane.", rules: [long-strokes-along-clear-forms, medium-strokes-on-skin]}
   - {id: opposing-strokes, section: §7, fact: "Strokes all one way are monotonous: break them with strokes in roughly the opposite direction.", rules: [break-monotony-on-skin, scattered-structure-few-opposing]}

@@ -160,6 +160,11 @@ parameters:
     range: [0, 1]
     unit: rule weight
     doc: Weight of the rule that keeps part of a quiet colour (chroma not vivid) in the deepest shadow (value deep) against the greying (colour.shadow_greying); 0 greys it like every shadow.
+  colour.feature_colour_kept:
+    default: 1
+    range: [0, 1]
+    unit: rule weight
+    doc: Weight of the rule that keeps the lips' and the eyes' own colour in their darks near the centre of interest against the greying of the shadows (colour.shadow_greying); 0 greys them like every shadow.
   colour.strong_shadow_chroma:
     default: 1.15
     range: [0.35, 1.65]

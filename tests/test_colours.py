@@ -133,6 +133,26 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey(name):
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_lips_keep_their_colour_in_their_darks():
+    """features-keep-their-colour (colour.feature_colour_kept): the high-key sitter's lips in
+    shadow (objects lips, percept tone_shadow), the line between her parted lips, keep their
+    red against grey-the-shadows, at their value. Measured: C* 25 kept, 15 greyed (0), the
+    photo's 51; L* 43 both."""
+    from kbpaint.engine.perception.objects import LIPS
+
+    a = shared_analysis("high-key-fair-skin")
+    dark = (np.round(a.percepts["object"]) == LIPS) & (a.percepts["tone_shadow"] > 0.5)
+
+    def colour(image):
+        lab = np.median(_lab(image[..., :3].astype(np.float32) / 255)[dark], axis=0)
+        return float(lab[0]), float(np.hypot(*lab[1:]))
+
+    (l_kept, kept), (l_grey, greyed) = (colour(p.image) for p in (
+        default_painting(a), kbpaint.render(kbpaint.annotate(a, set={"colour.feature_colour_kept": 0}))))
+    assert dark.sum() > 500 and kept > 1.4 * greyed and abs(l_kept - l_grey) < 3, (kept, greyed, l_kept, l_grey)
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 def test_the_skins_shadows_are_greyed_not_dirtied():
     """colour.skin_chroma: the studio sitter's skin in shadow (percepts skin and tone_shadow),
     greyed by the rules, cooled and given the ground's colour, kept 0.66 of the photo's
