@@ -82,6 +82,43 @@ def default_painting(analysis, seed: int = 0, **brush: float):
     once per analysis and process with the embedded defaults: ``brush`` may only name the
     renderer's own parameters (``renderer.brush.PARAMETERS``, ``renderer.drawing.PARAMETERS``),
     which the rules do not read."""
+    import kbpaint
+
+    asked, paintings, key, name, digest = _asked(analysis, seed, brush)
+    if key not in paintings:
+        def make():
+            p = kbpaint.render(asked, seed=seed)
+            return p.image, p.strokes
+
+        image, strokes = make() if name is None else _made_once(f"painting-{name}-{digest}", make)
+        paintings[key] = kbpaint.Painting(image, strokes, asked)
+    return paintings[key]
+
+
+def default_strokes(analysis, seed: int = 0, **brush: float):
+    """The stroke list of :func:`default_painting` with the same arguments (the same
+    strokes), planned without drawing the picture unless that painting is made already:
+    for a test that reads only the strokes."""
+    from kbpaint.renderer.brush import Brush
+    from kbpaint.renderer.planner import plan_strokes
+
+    asked, paintings, key, name, digest = _asked(analysis, seed, brush)
+    if key in paintings:
+        return paintings[key].strokes
+    planned = _STROKES.setdefault(id(analysis), {})
+    if key not in planned:
+        def make():
+            strokes = plan_strokes(asked, seed=seed, brush=Brush.from_parameters(asked.parameters))
+            strokes.meta["style"] = asked.meta.get("style") or "default"
+            return strokes
+
+        planned[key] = make() if name is None else _made_once(f"strokes-{name}-{digest}", make)
+    return planned[key]
+
+
+def _asked(analysis, seed: int, brush: dict):
+    """The annotations a default painting is made from (``brush`` over the defaults), the
+    paintings made of them so far, their key, and the shared name and digest to cache under."""
     from dataclasses import replace
 
     import kbpaint
@@ -96,18 +133,11 @@ def default_painting(analysis, seed: int = 0, **brush: float):
         _ANNOTATIONS[id(analysis)] = (analysis, ann, {})
     _, ann, paintings = _ANNOTATIONS[id(analysis)]
     key = (seed, tuple(sorted(brush.items())))
-    if key not in paintings:
-        asked = replace(ann, parameters={**ann.parameters, **brush})
+    asked = replace(ann, parameters={**ann.parameters, **brush})
+    return asked, paintings, key, _SHARED_NAMES.get(id(analysis)), hashlib.sha256(repr(key).encode()).hexdigest()[:16]
 
-        def make():
-            p = kbpaint.render(asked, seed=seed)
-            return p.image, p.strokes
 
-        name = _SHARED_NAMES.get(id(analysis))
-        digest = hashlib.sha256(repr(key).encode()).hexdigest()[:16]
-        image, strokes = make() if name is None else _made_once(f"painting-{name}-{digest}", make)
-        paintings[key] = kbpaint.Painting(image, strokes, asked)
-    return paintings[key]
+_STROKES: dict[int, dict] = {}  # id(analysis) -> {(seed, brush): stroke list planned alone}
 
 
 def critique_checks(analysis, image, likeness=None):

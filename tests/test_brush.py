@@ -20,7 +20,7 @@ from kbpaint.renderer.colours import to_lab as _lab
 from kbpaint.renderer.model import StrokeList
 from kbpaint.renderer.raster import render
 
-from conftest import SHARED_PHOTOS, critique_checks, default_painting, shared_analysis
+from conftest import SHARED_PHOTOS, critique_checks, default_painting, default_strokes, shared_analysis
 from hand_made import H, W, paint, scene
 
 def test_every_renderer_choice_is_a_documented_bounded_parameter():
@@ -514,7 +514,7 @@ def test_flat_filbert_and_round_brushes_leave_their_own_ends():
 
 def test_the_layers_use_flat_then_filbert_then_round_brushes(astronaut):
     kinds = {}
-    for s in default_painting(astronaut).strokes.strokes:
+    for s in default_strokes(astronaut).strokes:
         kinds.setdefault(s.layer, set()).add(s.brush)
     assert kinds[0] == {"flat"} and kinds[2] == {"filbert"} and "round" in kinds[4]
 
@@ -569,8 +569,9 @@ def test_a_finer_layer_does_not_lay_the_same_stroke_twice(astronaut):
     602 -> 498 and 505 -> 361 per 10,000 px²)."""
     from kbpaint.renderer.stats import stroke_stats
 
-    every, economic = ([stroke_stats(default_painting(astronaut, seed, **{"layers.economy": e}).strokes,
-                                     astronaut.percepts)[-1] for seed in (0, 1, 2)] for e in (0, 8))
+    assert shipped_parameters()["layers.economy"] == 8
+    every, economic = ([stroke_stats(default_strokes(astronaut, seed, **values), astronaut.percepts)[-1]
+                        for seed in (0, 1, 2)] for values in ({"layers.economy": 0}, {}))
     assert sum(r["plane_density"] for r in economic) < 0.92 * sum(r["plane_density"] for r in every)
     assert sum(r["strokes"] for r in economic) < 0.92 * sum(r["strokes"] for r in every)
 
