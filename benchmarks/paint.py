@@ -98,7 +98,7 @@ def main() -> None:
         planner, raster = base
         ann = kept["annotations"]
         t = time.perf_counter()
-        if "annotations" in inspect.signature(planner.plan_strokes).parameters:  # a renderer of annotations
+        if next(iter(inspect.signature(planner.plan_strokes).parameters)) == "annotations":  # a renderer of annotations
             old = planner.plan_strokes(ann, seed=0)
         else:  # the renderer before the annotations data model
             old = planner.plan_strokes(ann.rgb, kept["analysis"].percepts, ann.values, seed=0)
