@@ -51,6 +51,22 @@ def _made_once(key: str, make):
         return value
 
 
+def shared_folder(key: str, fill) -> Path:
+    """A folder that ``fill(folder)`` writes, made once per run (:func:`_made_once`: the first
+    test process to ask fills it, the others wait and read the same files); tests only read it."""
+    share = os.environ.get(SHARE)
+    root = Path(share) if share and Path(share).is_dir() else Path(tempfile.mkdtemp(prefix="kbpaint-tests-"))
+
+    def make():
+        folder = root / key
+        shutil.rmtree(folder, ignore_errors=True)  # what a failed fill left
+        folder.mkdir()
+        fill(folder)
+        return folder
+
+    return _made_once(key + ".folder", make)
+
+
 def _frozen(arrays) -> None:
     for a in arrays:
         if isinstance(a, np.ndarray):

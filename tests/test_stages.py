@@ -19,21 +19,25 @@ from kbpaint.engine.annotations import Annotations
 from kbpaint.engine.files import bundle_bytes
 from kbpaint.engine.perception.analysis import Analysis
 
+from conftest import shared_folder
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
-def staged(tmp_path_factory):
-    """The demo painted in one go, and through analyze -> infer -> paint --annotations."""
-    d = tmp_path_factory.mktemp("stages")
-    out = lambda name: str(d / name)  # noqa: E731
-    assert main(["paint", "--demo", "-o", out("once.png"), "--strokes", out("once.json"), "--svg", out("once.svg")]) == 0
-    assert main(["analyze", "--demo", "-o", out("an")]) == 0
-    assert main(["infer", "--percepts", out("an"), "-o", out("ann.npz")]) == 0
-    assert main(["paint", "--annotations", out("ann.npz"), "-o", out("replay.png"), "--strokes", out("replay.json"),
-                 "--svg", out("replay.svg")]) == 0
-    assert main(["paint", "--percepts", out("an"), "-o", out("from-percepts.png")]) == 0
-    return d
+def staged():
+    """The demo painted in one go, and through analyze -> infer -> paint --annotations (made
+    once per run: the tests only read these files)."""
+    def fill(d):
+        out = lambda name: str(d / name)  # noqa: E731
+        assert main(["paint", "--demo", "-o", out("once.png"), "--strokes", out("once.json"), "--svg", out("once.svg")]) == 0
+        assert main(["analyze", "--demo", "-o", out("an")]) == 0
+        assert main(["infer", "--percepts", out("an"), "-o", out("ann.npz")]) == 0
+        assert main(["paint", "--annotations", out("ann.npz"), "-o", out("replay.png"), "--strokes", out("replay.json"),
+                     "--svg", out("replay.svg")]) == 0
+        assert main(["paint", "--percepts", out("an"), "-o", out("from-percepts.png")]) == 0
+
+    return shared_folder("stages", fill)
 
 
 def test_a_replayed_stage_gives_byte_identical_outputs(staged):
