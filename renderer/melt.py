@@ -10,11 +10,12 @@ compiled kernel. The edge's profile is Gaussian, as Skia's is, within a few leve
 from __future__ import annotations
 
 import math
-import threading
 
 import cv2
 import numpy as np
 import skia
+
+from kbpaint.engine.jit import LoadedOnce
 
 #: The blur (Gaussian sigma, pixels) left to do on the reduced copy of the outline.
 REDUCED_SIGMA = 2.0
@@ -27,7 +28,9 @@ FROM_AREA = 25_000
 REACH = 3.0
 #: Points at which a gradient's colour is worked out beforehand (the nearest is taken).
 LUT_SIZE = 1024
-#: Mask values below this (half a level of 255) change no pixel once rounded: the kernel skips them.
+#: Half a level of 8-bit output, in units of 0..1: a colour change or a mask value below it
+#: rounds away (the kernel skips such mask values; a wet stroke's colours that move less
+#: than it are its own).
 UNSEEN = 0.5 / 255
 
 
@@ -104,32 +107,8 @@ def _over(pixels, mask, mx, my, x0, y0, x1, y1, t0, tx, ty, lut):  # pragma: no 
                 out[x, c] = np.uint8(lut[i, c] * m + out[x, c] * keep + 0.5)
 
 
-_lock = threading.Lock()
-_compiled = None
-_loading: threading.Thread | None = None
-
-
-def kernel():
-    """The compiled :func:`_over`, its machine code loaded from numba's cache (compiled the
-    first time) in this process on first call; later calls, and calls from other threads
-    while it loads, wait for it and return the same function."""
-    global _compiled
-    with _lock:
-        if _compiled is None:
-            from numba import njit
-
-            k = njit(cache=True, nogil=True)(_over)
-            k(np.zeros((1, 1, 4), np.uint8), np.zeros((1, 1), np.float32), 0, 0, 0, 0, 1, 1, 0.0, 0.0, 0.0,
-              np.zeros((1, 4)))
-            _compiled = k
-        return _compiled
-
-
-def warm_up() -> None:
-    """Start loading :func:`kernel` in a background thread, once (numba and the machine code
-    take a few tenths of a second to load), while the caller goes on."""
-    global _loading
-    with _lock:
-        if _compiled is None and _loading is None:
-            _loading = threading.Thread(target=kernel, name="kbpaint-melt", daemon=True)
-            _loading.start()
+#: The compiled :func:`_over`: ``kernel()`` loads it on first use (see
+#: :class:`~kbpaint.engine.jit.LoadedOnce`), ``warm_up()`` beforehand in a thread.
+kernel = LoadedOnce(_over, lambda: (np.zeros((1, 1, 4), np.uint8), np.zeros((1, 1), np.float32), 0, 0, 0, 0, 1, 1,
+                                    0.0, 0.0, 0.0, np.zeros((1, 4))), "kbpaint-melt", nogil=True)
+warm_up = kernel.warm_up

@@ -21,6 +21,7 @@ import skia
 
 from . import melt
 from .geometry import MIN_PX, marks
+from .melt import UNSEEN
 from .model import StrokeList
 from .surface import relief
 
@@ -150,8 +151,6 @@ def _paths(m) -> tuple[skia.Path, list[skia.Path]]:
 
 #: Where a stroke feels the paint beneath it: at each node, a 3 x 3 grid as wide as its bristles spread.
 _ACROSS, _DOWN = np.array([-1.0, 0.0, 1.0] * 3), np.repeat([-1.0, 0.0, 1.0], 3)
-#: A colour change smaller than this (sRGB 0..1) does not show in 8-bit output: half a step.
-UNSEEN = 0.5 / 255
 
 
 def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tuple | None:

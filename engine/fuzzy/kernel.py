@@ -17,9 +17,9 @@ while the caller prepares the inputs.
 """
 from __future__ import annotations
 
-import threading
-
 import numpy as np
+
+from ..jit import LoadedOnce
 
 #: Codes of the implication and aggregation operators, as the kernel reads them.
 IMPLICATION = {"min": 0, "product": 1}
@@ -121,36 +121,17 @@ def _sampled_centroids(acts, entry_output, entry_shape, entry_imp, shared, share
     return out
 
 
-_compiled = None
-_lock = threading.Lock()
-_loading: threading.Thread | None = None
+def _example() -> tuple:
+    i1, f1 = np.zeros(1, np.int64), np.zeros(1)
+    return (np.zeros((0, 1)), i1[:0], i1[:0], i1[:0], np.zeros((0, 1), np.bool_), i1[:0], np.zeros(2, np.int64),
+            np.zeros((1, 1)), i1, i1, np.zeros((1, 1)), i1, f1, np.zeros((1, 1)), i1.copy())
 
 
-def kernel():
-    """The compiled :func:`_sampled_centroids`, its machine code loaded from numba's cache
-    (or compiled) in this process on first call; later calls, and calls from other
-    threads while it loads, wait for it and return the same function."""
-    global _compiled
-    with _lock:
-        if _compiled is None:
-            from numba import njit
-
-            k = njit(cache=True, nogil=True, error_model="numpy", fastmath={"nnan", "ninf", "nsz"})(_sampled_centroids)
-            i1, f1 = np.zeros(1, np.int64), np.zeros(1)
-            k(np.zeros((0, 1)), i1[:0], i1[:0], i1[:0], np.zeros((0, 1), np.bool_), i1[:0], np.zeros(2, np.int64),
-              np.zeros((1, 1)), i1, i1, np.zeros((1, 1)), i1, f1, np.zeros((1, 1)), i1.copy())
-            _compiled = k
-    return _compiled
-
-
-def warm_up() -> None:
-    """Start loading :func:`kernel` in a background thread, once; the caller goes on (with
-    work that mostly runs outside the interpreter, such as OpenCV calls)."""
-    global _loading
-    with _lock:
-        if _compiled is None and _loading is None:
-            _loading = threading.Thread(target=kernel, name="kbpaint-kernel", daemon=True)
-            _loading.start()
+#: The compiled :func:`_sampled_centroids`: ``kernel()`` loads it on first use (see
+#: :class:`~kbpaint.engine.jit.LoadedOnce`), ``warm_up()`` beforehand in a thread.
+kernel = LoadedOnce(_sampled_centroids, _example, "kbpaint-kernel", nogil=True, error_model="numpy",
+                    fastmath={"nnan", "ninf", "nsz"})
+warm_up = kernel.warm_up
 
 
 class SampledCentroids:
