@@ -20,7 +20,7 @@ import numpy as np
 import skia
 
 from . import melt
-from .geometry import MIN_PX, marks
+from .geometry import MIN_PX, marks_all
 from .melt import UNSEEN
 from .model import StrokeList
 from .surface import relief
@@ -34,17 +34,25 @@ def _colour(rgb, alpha: float) -> skia.Color4f:
                         float(alpha))
 
 
-def _path(commands) -> skia.Path:
+#: Skia's verb for each of :class:`.geometry.Shape`'s.
+_VERBS = {"M": 0, "L": 1, "Q": 2, "A": 3}
+_FRAMES: dict[str, tuple[bytes, bytes]] = {}  # verbs -> what comes before and after the points in Skia's serial form
+
+
+def _path(shape) -> skia.Path:
+    """A :class:`.geometry.Shape` as a Skia path, read from Skia's serial form (a header,
+    the points as float32, the conic weights, the verbs padded to four bytes): one call,
+    the same path as built verb by verb."""
+    frame = _FRAMES.get(shape.verbs)
+    if frame is None:
+        conics = shape.verbs.count("A")
+        verbs = bytes(_VERBS[v] for v in shape.verbs)
+        head = np.array([5, len(shape.points), conics, len(verbs)], "<i4").tobytes()  # version 5, winding fill
+        tail = np.full(conics, CONIC, "<f4").tobytes() + verbs + bytes(-len(verbs) % 4)
+        frame = _FRAMES[shape.verbs] = (head, tail)
     path = skia.Path()
-    for op, *args in commands:
-        if op == "M":
-            path.moveTo(*args[0])
-        elif op == "L":
-            path.lineTo(*args[0])
-        elif op == "Q":
-            path.quadTo(*args[0], *args[1])
-        else:  # "A": a quarter circle through its corner
-            path.conicTo(*args[0], *args[1], CONIC)
+    if not path.readFromMemory(frame[0] + shape.points.astype("<f4").tobytes() + frame[1]):
+        raise ValueError(f"not a path: {shape.verbs}")
     return path
 
 
@@ -88,8 +96,8 @@ class Canvas:
     def add(self, strokes) -> None:
         c = self.surface.getCanvas()
         h = self.height.getCanvas() if self.height is not None else None
-        for s in strokes:
-            m = marks(s, self.long_side, self.paint, texture=self.texture)
+        strokes = list(strokes)
+        for s, m in zip(strokes, marks_all(strokes, self.long_side, self.paint, texture=self.texture)):
             paths = _paths(m)
             wet = self.wet and s.pickup > 0 and picked_up(s, self.pixels, self.ground, self.long_side, self.paint)
             _draw(c, m, paths, wet or None, self.pixels)
@@ -131,7 +139,7 @@ def _as_height(m, paint: dict):
     full = max(paint.get("bristle_opacity", 0.0) * m.opacity, 1e-6)
     body = paint["body"]
     return replace(m, colour=(body,) * 3, opacity=1.0, blur=0.0, fade=None,
-                   streaks=[(cmd, width, (body + paint["ridge"],) * 3, min(1.0, alpha / full) ** 2) for cmd, width, _, alpha in m.streaks])
+                   streaks=[(shape, width, (min(1.0, body + paint["ridge"]),) * 3, min(1.0, alpha / full) ** 2) for shape, width, _, alpha in m.streaks])
 
 
 def frames(strokes: StrokeList, long_side: int, count: int = 30):
@@ -146,7 +154,7 @@ def frames(strokes: StrokeList, long_side: int, count: int = 30):
 
 def _paths(m) -> tuple[skia.Path, list[skia.Path]]:
     """The Skia paths of a stroke's body and streaks, built once for the paint and its relief."""
-    return _path(m.body), [_path(commands) for commands, *_ in m.streaks]
+    return _path(m.body), [_path(shape) for shape, *_ in m.streaks]
 
 
 #: Where a stroke feels the paint beneath it: at each node, a 3 x 3 grid as wide as its bristles spread.
@@ -221,7 +229,7 @@ def _draw(c: skia.Canvas, m, paths=None, wet=None, pixels: np.ndarray | None = N
     streak = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style, StrokeCap=skia.Paint.kRound_Cap)
     for path, (_, width, colour, alpha) in zip(streak_paths, m.streaks):
         streak.setStrokeWidth(width)
-        streak.setColor4f(_colour(colour, alpha))
+        streak.setColor4f(skia.Color4f(*colour, alpha))  # streak colours lie in 0..1 (geometry, _as_height)
         c.drawPath(path, streak)
 
 

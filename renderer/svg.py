@@ -17,18 +17,32 @@ def _hex(rgb) -> str:
     return "#" + "".join(f"{int(round(float(np.clip(c, 0, 1)) * 255)):02x}" for c in rgb)
 
 
-def _d(commands, closed: bool = False) -> str:
+def _d(shape, closed: bool = False) -> str:
+    """A :class:`.geometry.Shape` as SVG path data."""
     f = lambda p: f"{p[0]:.2f},{p[1]:.2f}"  # noqa: E731
-    out = []
-    for op, *args in commands:
+    out, pts, k = [], shape.points.tolist(), 0
+    for op in shape.verbs:
         if op in "ML":
-            out.append(f"{op}{f(args[0])}")
+            out.append(f"{op}{f(pts[k])}")
+            k += 1
         elif op == "Q":
-            out.append(f"Q{f(args[0])} {f(args[1])}")
-        else:  # a quarter circle: the caps turn against SVG's positive angle direction (sweep flag 0)
-            r = args[2]
-            out.append(f"A{r:.2f},{r:.2f} 0 0 0 {f(args[1])}")
+            out.append(f"Q{f(pts[k])} {f(pts[k + 1])}")
+            k += 2
+        else:  # a quarter circle (its corner, then its end): the caps turn against SVG's positive angle direction (sweep flag 0)
+            r = float(np.hypot(pts[k + 1][0] - pts[k][0], pts[k + 1][1] - pts[k][1]))
+            out.append(f"A{r:.2f},{r:.2f} 0 0 0 {f(pts[k + 1])}")
+            k += 2
     return "".join(out) + ("Z" if closed else "")
+
+
+def _extent(shape) -> np.ndarray:
+    """The points that bound a shape: its ends and its quadratic controls (not an arc's corner)."""
+    corners, k = [], 0
+    for op in shape.verbs:
+        if op == "A":
+            corners.append(k)
+        k += 1 if op in "ML" else 2
+    return np.delete(shape.points, corners, axis=0)
 
 
 def to_svg(strokes: StrokeList, long_side: int = 1024) -> str:
@@ -57,7 +71,7 @@ def to_svg(strokes: StrokeList, long_side: int = 1024) -> str:
                         f'stop-opacity="{end:.3f}"/></linearGradient>')
             attrs = f'fill="url(#g{s.id})"'
         if m.blur:  # the filter region: the outline's box and four sigmas around it
-            pts = np.array([c[-2] if c[0] == "A" else c[-1] for c in m.body] + [c[1] for c in m.body if c[0] == "Q"], float)
+            pts = _extent(m.body)
             (x0, y0), (x1, y1) = pts.min(axis=0) - 4 * m.blur, pts.max(axis=0) + 4 * m.blur
             defs.append(f'<filter id="b{s.id}" filterUnits="userSpaceOnUse" x="{x0:.1f}" y="{y0:.1f}" '
                         f'width="{x1 - x0:.1f}" height="{y1 - y0:.1f}"><feGaussianBlur stdDeviation="{m.blur:.2f}"/>'

@@ -207,10 +207,11 @@ def test_a_melted_body_drawn_by_the_kernel_looks_as_skias_blur(fade):
     import skia
 
     from kbpaint.renderer import melt
+    from kbpaint.renderer.geometry import Shape
     from kbpaint.renderer.raster import _draw, _path, _surface
 
     strokes = StrokeList(400, 300, (0.9, 0.85, 0.8), [])
-    path = _path([("M", (-40.0, 60.0)), ("L", (300.0, 120.0)), ("L", (320.0, 190.0)), ("L", (-40.0, 140.0))])
+    path = _path(Shape("MLLL", np.array([(-40.0, 60.0), (300.0, 120.0), (320.0, 190.0), (-40.0, 140.0)])))
     colour, sigma = (0.2, 0.45, 0.7), 12.0
 
     marks = SimpleNamespace(blur=sigma, streaks=[], opacity=0.9, colour=colour,  # what _draw reads of a stroke's marks
@@ -228,3 +229,34 @@ def test_a_melted_body_drawn_by_the_kernel_looks_as_skias_blur(fade):
     assert (kernel_drawn[250:, :, :3] == np.round(np.array(strokes.ground) * 255)).all()  # far below it: the ground
     changed = (np.abs(kernel_drawn - skia_drawn)[..., :3].max(axis=2) > 0)
     assert changed.mean() > 0  # drawn by the kernel, not by Skia
+
+
+def test_marks_made_together_are_each_strokes_own_and_read_into_skia_as_drawn_verb_by_verb():
+    """The marks of a batch (grouped by node count and brush) are those of each stroke alone,
+    and a shape read from Skia's serial form is the path its verbs would build one by one."""
+    import skia
+
+    from kbpaint.renderer.geometry import marks, marks_all
+    from kbpaint.renderer.raster import CONIC, _path
+
+    strokes = plan_strokes(*_fields(), seed=3)
+    assert len({len(s.nodes) for s in strokes.strokes}) >= 3 and len({s.brush for s in strokes.strokes}) >= 2
+    together = marks_all(strokes.strokes, 700, strokes.paint)
+    assert sum(bool(m.streaks) for m in together[::7]) > 20
+    for s, m in zip(strokes.strokes[::7], together[::7]):
+        alone = marks(s, 700, strokes.paint)
+        assert alone.body.verbs == m.body.verbs and np.array_equal(alone.body.points, m.body.points)
+        assert [(a.verbs, a.points.tolist(), *rest) for a, *rest in alone.streaks] == \
+               [(a.verbs, a.points.tolist(), *rest) for a, *rest in m.streaks]
+        for shape in [m.body, *(st[0] for st in m.streaks)]:
+            built, pts = skia.Path(), iter(shape.points.tolist())
+            for v in shape.verbs:
+                if v == "M":
+                    built.moveTo(*next(pts))
+                elif v == "L":
+                    built.lineTo(*next(pts))
+                elif v == "Q":
+                    built.quadTo(*next(pts), *next(pts))
+                else:
+                    built.conicTo(*next(pts), *next(pts), CONIC)
+            assert _path(shape) == built, shape.verbs
