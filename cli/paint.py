@@ -82,7 +82,7 @@ def paint(args) -> int:
 
 
 def _paint(args, out) -> int:
-    from kbpaint.renderer import melt
+    from kbpaint.renderer import melt, pickup
     from kbpaint.renderer.brush import Brush
     from kbpaint.renderer.pipelined import plan_and_render
     from kbpaint.renderer.raster import encode_png
@@ -91,6 +91,7 @@ def _paint(args, out) -> int:
     from kbpaint.renderer.xml_export import to_xml
 
     melt.warm_up()  # the renderer's compiled code loads while the photo is perceived
+    pickup.warm_up()
     annotations = annotations_for(args)
 
     def progress(layer, layers, count):

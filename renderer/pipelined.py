@@ -19,7 +19,7 @@ import numpy as np
 
 from kbpaint.engine.processes import can_fork
 
-from . import melt
+from . import melt, pickup
 from .brush import Brush
 from .model import StrokeList
 from .planner import plan_strokes
@@ -50,7 +50,8 @@ class PipelinedRaster:
         if not can_fork():
             self._local = Canvas(canvas, long_side, relief=True)
             return
-        melt.kernel()  # loaded here, before the fork, so that the drawing process has it (and no lock held)
+        melt.kernel()  # loaded here, before the fork, so that the drawing process has them (and no lock held)
+        pickup.kernel()
         aw, ah = canvas.aspect
         self._shape = (max(1, round(ah * long_side)), max(1, round(aw * long_side)), 4)
         self._shm = shared_memory.SharedMemory(create=True, size=int(np.prod(self._shape)))

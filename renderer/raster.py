@@ -12,7 +12,6 @@ size; the same stroke list gives the same pixels every time.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 
 import cv2
@@ -20,7 +19,8 @@ import numpy as np
 import skia
 
 from . import melt
-from .geometry import MIN_PX, marks_all
+from .pickup import picked_up
+from .geometry import marks_all
 from .melt import UNSEEN
 from .model import StrokeList
 from .surface import relief
@@ -155,54 +155,6 @@ def frames(strokes: StrokeList, long_side: int, count: int = 30):
 def _paths(m) -> tuple[skia.Path, list[skia.Path]]:
     """The Skia paths of a stroke's body and streaks, built once for the paint and its relief."""
     return _path(m.body), [_path(shape) for shape, *_ in m.streaks]
-
-
-#: Where a stroke feels the paint beneath it: at each node, a 3 x 3 grid as wide as its bristles spread.
-_ACROSS, _DOWN = np.array([-1.0, 0.0, 1.0] * 3), np.repeat([-1.0, 0.0, 1.0], 3)
-
-
-def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tuple | None:
-    """Stroke ``s`` dragging the wet paint of ``pixels`` (the canvas before it, BGRA
-    premultiplied; ``ground`` its bare ground's RGB, 0..255, None for a transparent one)
-    along: the brush starts with its own colour and, as it travels, the paint it carries
-    turns towards the paint beneath (the mean of what it feels around each node after the
-    first, as far out as its bristles spread), two thirds of the way in ``pickup_length``
-    stroke widths; bare ground gives nothing. Its colour at each node is its own moved
-    ``s.pickup`` of the way to what it carries.
-    Returns (the first node, the last, in pixels; the nodes' positions along the line between
-    them, 0..1; their sRGB colours), or None where that changes nothing (a dab, a dry place).
-    The samples are summed with numpy; the handful of nodes after that in plain floats, quicker than arrays here."""
-    pts = s.nodes * long_side
-    (x0, y0), (x1, y1) = pts[0].tolist(), pts[-1].tolist()
-    cx, cy = x1 - x0, y1 - y0
-    span2 = cx * cx + cy * cy
-    if span2 < 1:
-        return None
-    width = np.maximum(s.widths * long_side, MIN_PX)
-    h, w = pixels.shape[:2]
-    q = (paint["bristle_spread"] * width)[:, None]
-    felt = pixels[np.clip((pts[1:, 1:] + q[1:] * _DOWN).astype(int), 0, h - 1),
-                  np.clip((pts[1:, :1] + q[1:] * _ACROSS).astype(int), 0, w - 1)].astype(np.int32)  # nodes after the first x samples x BGRA
-    wet = felt[..., 3] > 0
-    if ground is not None:  # bare ground is dry
-        wet &= np.abs(felt[..., 2::-1] - ground.astype(np.int32)).max(axis=-1) > 1
-    # per node, the wet samples' premultiplied RGB and alpha, summed
-    sums = np.einsum("nk,nkc->nc", wet.astype(np.int32), felt[..., [2, 1, 0, 3]]).tolist()
-    nodes, widths, length = pts.tolist(), width.tolist(), paint["pickup_length"]
-    load = s.colour
-    carried, colours = list(load), [load]
-    for k in range(1, len(nodes)):
-        *wet, amount = sums[k - 1]
-        if amount:
-            travel = math.hypot(nodes[k][0] - nodes[k - 1][0], nodes[k][1] - nodes[k - 1][1]) / (length * widths[k])
-            rate = -math.expm1(-travel) * amount / (255 * len(_ACROSS))
-            carried = [c + rate * (x / amount - c) for c, x in zip(carried, wet)]
-        colours.append(tuple(o + s.pickup * (c - o) for o, c in zip(load, carried)))
-    colours = np.array(colours)
-    if np.abs(colours - colours[0]).max() < UNSEEN:
-        return None
-    t = np.maximum.accumulate(np.clip(((pts[:, 0] - x0) * cx + (pts[:, 1] - y0) * cy) / span2, 0, 1))
-    return (x0, y0), (x1, y1), t, colours
 
 
 def _draw(c: skia.Canvas, m, paths=None, wet=None, pixels: np.ndarray | None = None) -> None:
