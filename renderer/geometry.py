@@ -124,7 +124,8 @@ def marks_all(strokes, scale: float, paint: dict, *, texture: bool = True) -> li
         pts = np.stack([s.nodes for s in group]) * scale
         widths = np.maximum(np.stack([s.widths for s in group]) * scale, MIN_PX)
         tangents = directions(pts)
-        verbs, bodies = outlines(pts, widths, tangents, brush, paint.get(f"{brush}_end", 1.0))
+        end = paint.get(f"{brush}_end", 1.0)  # how far a flat or filbert brush's end reaches
+        verbs, bodies = outlines(pts, widths, tangents, brush, end)
         across = widths.mean(axis=1)
         spans = np.sqrt(((pts[:, -1] - pts[:, 0]) ** 2).sum(axis=1))
         streaky = texture and brush != "highlight" and count > 0

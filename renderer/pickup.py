@@ -15,6 +15,7 @@ from .melt import UNSEEN
 
 #: Where a stroke feels the paint beneath it: at each node, a 3 x 3 grid as wide as its bristles spread.
 _ACROSS, _DOWN = np.array([-1.0, 0.0, 1.0] * 3), np.repeat([-1.0, 0.0, 1.0], 3)
+_SAMPLES = len(_ACROSS)
 
 
 def picked_up(s, pixels: np.ndarray, ground, long_side: int, paint: dict) -> tuple | None:
@@ -55,7 +56,7 @@ def _carry(pts, width, pixels, ground, dry_ground, spread, length, pickup, load,
     for k in range(1, n):
         q = spread * width[k]
         wet[:] = 0.0
-        for j in range(9):
+        for j in range(_SAMPLES):
             y = min(h - 1, max(0, int(pts[k, 1] + q * _DOWN[j])))
             x = min(w - 1, max(0, int(pts[k, 0] + q * _ACROSS[j])))
             b, g, r, a = pixels[y, x, 0], pixels[y, x, 1], pixels[y, x, 2], pixels[y, x, 3]
@@ -70,7 +71,7 @@ def _carry(pts, width, pixels, ground, dry_ground, spread, length, pickup, load,
         amount = wet[3]
         if amount:
             travel = math.hypot(pts[k, 0] - pts[k - 1, 0], pts[k, 1] - pts[k - 1, 1]) / (length * width[k])
-            rate = -math.expm1(-travel) * amount / (255.0 * 9)
+            rate = -math.expm1(-travel) * amount / (255 * _SAMPLES)
             for c in range(3):
                 carried[c] += rate * (wet[c] / amount - carried[c])
         for c in range(3):
@@ -82,5 +83,5 @@ def _carry(pts, width, pixels, ground, dry_ground, spread, length, pickup, load,
 #: The compiled :func:`_carry`: ``kernel()`` loads it on first use (see
 #: :class:`~kbpaint.engine.jit.LoadedOnce`), ``warm_up()`` beforehand in a thread.
 kernel = LoadedOnce(_carry, lambda: (np.zeros((2, 2)), np.ones(2), np.zeros((1, 1, 4), np.uint8), np.zeros(3), True,
-                                     0.1, 1.0, 0.5, np.zeros(3), np.zeros((2, 3))), "kbpaint-pickup", nogil=True)
+                                     1.0, 1.0, 0.5, np.zeros(3), np.zeros((2, 3))), "kbpaint-pickup", nogil=True)
 warm_up = kernel.warm_up
