@@ -19,10 +19,10 @@ import numpy as np
 import skia
 
 from . import melt
-from .pickup import picked_up
 from .geometry import marks_all
 from .melt import UNSEEN
 from .model import StrokeList
+from .pickup import picked_up
 from .surface import relief
 
 CONIC = 0.7071067811865476  # the weight of a conic that is a quarter circle

@@ -9,7 +9,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from .geometry import marks
+from .geometry import marks_all
 from .model import StrokeList
 
 
@@ -54,13 +54,12 @@ def to_svg(strokes: StrokeList, long_side: int = 1024) -> str:
     defs: list[str] = []
     body: list[str] = []
     layer = None
-    for s in strokes.strokes:
+    for s, m in zip(strokes.strokes, marks_all(strokes.strokes, long_side, strokes.paint)):
         if s.layer != layer:
             if layer is not None:
                 body.append("</g>")
             layer = s.layer
             body.append(f'<g id="layer-{layer}" inkscape:groupmode="layer" inkscape:label="layer {layer}">')
-        m = marks(s, long_side, strokes.paint)
         attrs = f'fill="{_hex(m.colour)}" fill-opacity="{m.opacity:.3f}"'
         if m.fade:
             (x0, y0), (x1, y1), end, start = m.fade
