@@ -9,3 +9,17 @@ def can_fork() -> bool:
     """Forked processes are possible: the platform forks, and this process is no daemon (a
     ``multiprocessing.Pool`` worker, say, which may not have children)."""
     return "fork" in mp.get_all_start_methods() and not mp.current_process().daemon
+
+
+def started(procs) -> None:
+    """Start forked ``procs`` with the interpreter's objects frozen out of the collector's
+    reach (:func:`gc.freeze`): a child's collections would otherwise write to every object
+    it inherited, copying the parent's pages one by one."""
+    import gc
+
+    gc.freeze()
+    try:
+        for proc in procs:
+            proc.start()
+    finally:
+        gc.unfreeze()

@@ -17,7 +17,7 @@ from multiprocessing.reduction import ForkingPickler
 
 import numpy as np
 
-from kbpaint.engine.processes import can_fork
+from kbpaint.engine.processes import can_fork, started
 
 from . import melt, pickup
 from .brush import Brush
@@ -59,7 +59,7 @@ class PipelinedRaster:
         self._conn, child = ctx.Pipe()
         self._proc = ctx.Process(target=_draw_all, args=(canvas, long_side, child, self._shm, self._shape),
                                  daemon=True)
-        self._proc.start()
+        started([self._proc])
         child.close()
         self._outbox: queue.SimpleQueue = queue.SimpleQueue()
         self._stopped = False  # the drawing process stopped reading: the pipe is broken

@@ -176,6 +176,24 @@ def test_forked_workers_give_the_same_numbers(monkeypatch):
     assert one.unfired == forked.unfired
 
 
+def test_forked_children_start_with_the_inherited_objects_frozen():
+    """A child started by processes.started finds what it inherited frozen out of the
+    collector's reach (its collections do not touch, and so copy, the parent's pages);
+    the parent's own collector is as it was."""
+    import gc
+    import multiprocessing as mp
+
+    from kbpaint.engine.processes import started
+
+    queue = mp.get_context("fork").Queue()
+    child = mp.get_context("fork").Process(target=lambda: queue.put(gc.get_freeze_count()), daemon=True)
+    before = gc.get_freeze_count()
+    started([child])
+    frozen = queue.get(timeout=30)
+    child.join()
+    assert frozen > 1000 and gc.get_freeze_count() == before
+
+
 @pytest.mark.parametrize("agg", ["max", "sum", "probor"])
 @pytest.mark.parametrize("imp", ["min", "product"])
 def test_compiled_sampled_centroid_equals_the_array_path(tmp_path, agg, imp):

@@ -20,7 +20,7 @@ from typing import Iterator
 import numpy as np
 
 from ..errors import KbpaintError, Problem, ProblemLog
-from ..processes import can_fork
+from ..processes import can_fork, started
 from .compiled import Compiled
 from .defuzzify import defuzzify, reduce_contributions
 from .kernel import warm_up
@@ -263,8 +263,7 @@ class KnowledgeBase:
                 queue.put(("error", f"{type(exc).__name__}: {exc}"))
 
         procs = [ctx.Process(target=work, args=(starts[i::workers],), daemon=True) for i in range(workers)]
-        for proc in procs:
-            proc.start()
+        started(procs)
         results = []
         while len(results) < len(procs):
             try:
