@@ -61,7 +61,7 @@ parameters:
     default: 0.5
     range: [0, 4]
     unit: brush radii
-    doc: Each layer squints at the painted value (perception's squint) over this many of its brush radii, never finer than perception.fine_size, and sees its masses (dark, middle, light) with smaller islands merged into their surroundings; its strokes stay inside those masses (§1, the tone maps recomputed at each level's squint).
+    doc: Each layer squints at the painted value (perception's squint) over this many of its brush radii, never finer than perception.fine_size, and sees its masses (dark, middle, light) with smaller islands merged into their surroundings; its strokes stay inside those masses and take the step of theirs nearest to the value seen at that squint, so that a lit cheek beside dark hair and the eye is painted in the cheek's value, not in the darker step the brush's blur of them would choose (§1, the tone maps recomputed at each level's squint; finer gradations sit inside the masses).
   layers.cover:
     default: 0.5
     range: [0, 1]
@@ -173,7 +173,7 @@ parameters:
     default: 0.5
     range: [0.1, 2]
     unit: brush radii
-    doc: A brush sees the photo blurred by this share of its radius (Gaussian sigma); its colour and its masses are what it sees.
+    doc: A brush sees the photo blurred by this share of its radius (Gaussian sigma); its colour is what it sees. Its value is not that blur's, which mixes in the darks and lights around it, but the step of its level mass nearest to the painted value at the level's own squint (layers.mass_merge), which keeps a plane's value to its edges.
   brush.stops_at:
     default: 0.166667
     range: [0.05, 1]

@@ -4,7 +4,9 @@ a knowledge parameter (:mod:`.brush`, knowledge/brush.yaml).
 
 Layers go from a large brush to a small one, each painting inside the gross masses seen at
 its own squint (:func:`level_masses_at`): a stroke takes the step of its level mass nearest
-to the value its brush sees, and grows only inside that mass.
+to the painted value at that squint (edge-keeping, so a plane keeps its value up to the
+darks and lights around it, which the brush's own blur would mix in), and grows only
+inside that mass.
 The first layer covers the canvas:
 background strokes first, then the figure's gross masses one by one, shadow to light;
 each finer layer adds strokes only where the ``detail`` annotation admits that brush
@@ -114,11 +116,11 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         # levels squint no finer than perception.fine_size: the same masses as the level before)
         mass = _mass_size(r, long, b)
         if seen is None or seen[0] != mass:
-            bands = level_masses_at(ann["painted_value"], cuts, r, long, b) if cuts else np.zeros(shape, np.uint8)
+            level, bands = _level(ann["painted_value"], cuts, r, long, b)
             reach = np.stack([np.minimum(cv2.distanceTransform((bands == k).astype(np.uint8), cv2.DIST_L2, 3), long)
                               for k in range(3)])
-            seen = (mass, bands, reach)
-        bands, reach = seen[1:]
+            seen = (mass, bands, reach, level)
+        bands, reach, level = seen[1:]
         # and no wider than its distance to a found edge: it is laid against the edge, not across it
         found = (hardness > b.found_hardness) & (edge > b.found_strength)
         to_found = cv2.distanceTransform((~found).astype(np.uint8), cv2.DIST_L2, 3) if found.any() else None
@@ -149,9 +151,9 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
                           & (np.abs(painted[py, px, 0] - value[iy, ix]) > b.repaint_delta_e) & ~keep)
                 keep |= laying
             if cuts and len(steps) and layer <= b.step_cut_in:  # in the dark, painted a step off what this brush sees
-                seen, now = aim[:, 0], painted[py, px, 0]  # and that step nearer the photo
-                photo, own = targets.photo_lightness(r * b.sees, iy, ix), _nearest_step(seen, steps)
-                off = ((seen < 100 * cuts[0]) & ~keep & (_nearest_step(now, steps) != own)
+                sees, now = aim[:, 0], painted[py, px, 0]  # and that step nearer the photo
+                photo, own = targets.photo_lightness(r * b.sees, iy, ix), _nearest_step(sees, steps)
+                off = ((sees < 100 * cuts[0]) & ~keep & (_nearest_step(now, steps) != own)
                        & (np.abs(steps[own] - photo) < np.abs(now - photo)))
                 laying |= off
                 keep |= off
@@ -170,7 +172,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         paths, alive_len, grew = trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b, drawn)
         laid = np.full((int(h // step) + 1, int(w // step) + 1, 3), np.nan, np.float32)  # this layer's colours
         sx0, sy0 = paths[:, 0, 0].astype(int), paths[:, 0, 1].astype(int)
-        labs = _colours(target[sy0, sx0], bands[sy0, sx0], None if gross is None else gross[sy0, sx0],
+        labs = _colours(target[sy0, sx0], 100 * level[sy0, sx0], bands[sy0, sx0], None if gross is None else gross[sy0, sx0],
                         steps, mass_lab, pal_lab, b)
         colours = gamut_colours(labs)
         index = (np.argmin(np.linalg.norm(pal_lab[None] - labs[:, None], axis=2), axis=1) if len(pal_lab)
@@ -217,16 +219,17 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     return StrokeList(w, h, b.ground, strokes, {"seed": seed, "layers": b.layers}, paint=b.marks())
 
 
-def _colours(lab, band, mass, steps, mass_lab, pal_lab, b: Brush) -> np.ndarray:
+def _colours(lab, value, band, mass, steps, mass_lab, pal_lab, b: Brush) -> np.ndarray:
     """The CIELAB colours of strokes seeing ``lab`` where they start, in their level mass
     ``band`` and gross mass ``mass`` (None: no masses): the value first, the step of the
-    level mass nearest to what the brush sees, then the hue and chroma pulled towards the
-    gross mass's palette (``mass_lab``; the overall ``pal_lab`` for any other)."""
+    level mass nearest to ``value`` (L*, the painted value at the level's squint), then the
+    hue and chroma pulled towards the gross mass's palette (``mass_lab``; the overall
+    ``pal_lab`` for any other)."""
     lab = np.array(lab, np.float32)
     if len(steps):
         per_band = len(steps) // 3  # the plan's steps, as many in each of the dark, middle and light bands
         own = steps[:3 * per_band].reshape(3, per_band)[band]
-        lab[:, 0] = own[np.arange(len(own)), np.argmin(np.abs(own - lab[:, :1]), axis=1)]
+        lab[:, 0] = own[np.arange(len(own)), np.argmin(np.abs(own - np.asarray(value)[:, None]), axis=1)]
     if mass is not None:
         mass = mass.astype(int)
         for m in np.unique(mass):
@@ -297,8 +300,15 @@ def level_masses_at(value: np.ndarray, cuts, r: float, long: int, b: Brush) -> n
     finer than ``perception.fine_size``, the finest squint), cut into dark, middle and light
     (0, 1, 2) by the value plan's ``cuts``, smaller islands merged
     (:func:`~kbpaint.engine.masses.gross_masses`)."""
+    return _level(value, cuts, r, long, b)[1]
+
+
+def _level(value: np.ndarray, cuts, r: float, long: int, b: Brush) -> tuple[np.ndarray, np.ndarray]:
+    """A level's squint of the painted ``value`` (0..1) and its masses (:func:`level_masses_at`;
+    all one mass without ``cuts``)."""
     mass = _mass_size(r, long, b)
-    return gross_masses(squint(value, mass), tuple(cuts), mass_size=mass)
+    seen = squint(np.asarray(value, np.float32), mass)
+    return seen, (gross_masses(seen, tuple(cuts), mass_size=mass) if cuts else np.zeros(seen.shape, np.uint8))
 
 
 def _mass_size(r: float, long: int, b: Brush) -> float:

@@ -546,22 +546,44 @@ def _dark_thirds(analysis, image):
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
-def test_the_dark_steps_a_broad_brush_averaged_are_laid_in_again():
-    """layers.step_cut_in: on the frontal-flat sitter a broad brush averages his black beard
-    (photo L* 7) with the shadowed skin around it into the dark group's upper step; the dark
-    steps lie closer together than the finer layers' repaint criterion, so without laying
-    them in again the beard stays painted in the upper steps, near the shadowed skin. Measured
-    on seeds 0 and 1, the figure's darkest third of its darks (photo L* 7.3): painted L*
-    11.4-12.0 without, 8.4-9.1 with; its separation from the lightest third 11.0-11.8 ->
-    13.8-13.9 (photo 15.3)."""
+def test_the_dark_steps_a_broad_brush_would_average_are_kept_apart():
+    """On the frontal-flat sitter a broad brush's blur mixes his black beard (photo L* 7)
+    with the shadowed skin around it into the dark group's upper step; the dark steps lie
+    closer together than the finer layers' repaint criterion, which would not restore them.
+    A stroke's value is the step nearest to the painted value at its level's squint, which
+    keeps the beard's edge, and the finer layers lay in a step the brush sees nearer the
+    photo (layers.step_cut_in): the figure's darkest third of its darks is painted L* 7.9-8.0
+    on seeds 0 and 1 (photo 7.1; with the value of the brush's blur and no laying in,
+    11.4-12.0), 13.4-13.5 below its lightest third (photo 14.6; averaged, 11.0-11.8)."""
     a = shared_analysis("frontal-flat-daylight-busy-background")
     for seed in (0, 1):
-        laid, averaged = (_dark_thirds(a, default_painting(a, seed, **values).image)
-                          for values in ({}, {"layers.step_cut_in": 0}))
-        photo_deep = laid["deep"][0]
-        assert laid["deep"][1] < averaged["deep"][1] - 2 and laid["deep"][1] - photo_deep < 4, (laid, averaged)
-        spread = {k: v["upper"][1] - v["deep"][1] for k, v in (("laid", laid), ("averaged", averaged))}
-        assert spread["laid"] > spread["averaged"] + 1.5, spread
+        thirds = _dark_thirds(a, default_painting(a, seed).image)
+        assert thirds["deep"][1] - thirds["deep"][0] < 2, thirds
+        assert thirds["upper"][1] - thirds["deep"][1] > 12.5, thirds
+
+
+def test_a_plane_beside_darks_is_painted_in_its_own_value_not_in_the_blur_of_both():
+    """A stroke takes the step of its level mass nearest to the painted value at the level's
+    squint (edge-keeping), not the value its brush's blur sees: on a light plane (L* 79, a
+    step of the plan) beside a dark band (hair) and dotted with small darks (an eye, a
+    freckle), the first, broad layer's strokes starting on the plane are painted in the
+    plane's step. The blur of the plane with the darks near it chooses the band's lower
+    step (65) for the strokes within a brush of them: dabs of the wrong value on the plane,
+    the mosaic of a lit cheek."""
+    steps = [0.078, 0.147, 0.216, 0.342, 0.438, 0.534, 0.652, 0.791, 0.930]  # the astronaut's value plan
+    value = np.full((H, W), 0.791, np.float32)
+    value[:, :36] = 0.078
+    for y, x in ((50, 90), (80, 120), (110, 70), (130, 130)):
+        value[y - 2:y + 3, x - 2:x + 3] = 0.078
+    rgb, percepts = scene()
+    _, strokes = paint({"painted_value": value}, rgb, percepts,
+                       meta={"value_plan": {"cuts": [0.2943, 0.582], "steps": steps}})
+    on = [s for s in strokes.strokes if s.layer == 0 and value[tuple(np.clip((s.nodes[0] * W).astype(int)[::-1], 0, W - 1))] > 0.5]
+    near = [s for s in on if (s.nodes[0][0] * W < 36 + 12) or any(abs(s.nodes[0][0] * W - x) < 10 and abs(s.nodes[0][1] * H - y) < 10
+                                                                  for y, x in ((50, 90), (80, 120), (110, 70), (130, 130)))]
+    lightness = [float(_lab(np.array([[s.colour]], np.float32))[0, 0, 0]) for s in on]
+    assert len(near) >= 5 and len(on) >= 20, (len(near), len(on))
+    assert all(abs(v - 79.1) < 2 for v in lightness), sorted(lightness)
 
 
 def test_a_finer_layer_does_not_lay_the_same_stroke_twice(astronaut):

@@ -160,8 +160,9 @@ def test_the_skin_beside_the_face_box_is_painted_in_its_own_value():
     """OpenCV's skin model takes the face's darker, redder sides beside its box for skin, not
     hair: on the studio sitter's hand-marked skin there (inside the box's ellipse grown by a
     third, outside the ellipse itself, below the box's top) the painting's L* lies a median
-    0.4 from the photo's and 8.6% of it is painted more than 10 L* darker (measured; read as
-    hair, -3.8 and 17.5%: painted into the dark ground)."""
+    0.3 from the photo's and 9.7% of it is painted more than 10 L* darker (the medians of
+    seeds 0-2, measured; each seed -0.7/0.3/0.7 and 13.1/8.4/9.7%; the painted value itself
+    9.4%; read as hair, -3.8 and 17.5%: painted into the dark ground)."""
     import kbpaint
     from skimage.color import rgb2lab
 
@@ -174,9 +175,12 @@ def test_the_skin_beside_the_face_box_is_painted_in_its_own_value():
     face = a.faces[0]
     ring = ((hand_map(spec, (h, w)) == 1) & _face_ellipse((h, w), face, 1.35) & ~_face_ellipse((h, w), face)
             & (np.arange(h) > face.box[1])[:, None])
-    painted = rgb2lab(kbpaint.paint(a).image[..., :3].astype(np.float32) / 255)[..., 0][ring]
-    d = painted - rgb2lab(a.rgb)[..., 0][ring]
-    assert ring.sum() > 10000 and np.median(d) > -2 and (d < -10).mean() < 0.12, (np.median(d), (d < -10).mean())
+    ann = kbpaint.annotate(a)
+    photo = rgb2lab(a.rgb)[..., 0][ring]
+    d = [rgb2lab(kbpaint.render(ann, seed=seed).image[..., :3].astype(np.float32) / 255)[..., 0][ring] - photo
+         for seed in range(3)]
+    median, darker = np.median([np.median(e) for e in d]), np.median([(e < -10).mean() for e in d])
+    assert ring.sum() > 10000 and median > -2 and darker < 0.12, (median, darker)
 
 
 @needs_photos

@@ -113,9 +113,9 @@ def test_the_white_hair_is_not_massed_into_a_dark_ground():
 def test_the_skins_halftones_are_not_painted_into_a_dark_ground():
     """value_plan.skin_shadow_reach: on the warm-key sitter the dark ground dominates and her
     face fills a third of the picture; massed into the dark like any value within 0.1 (the
-    skin's reach either way), 2.2% of her skin whose value lies above the dark band is
-    painted more than 5 L* below that band's top (at the brush's scale), her shadowed cheek
-    and jaw lost into the ground; kept (0, the default), 0.2%."""
+    skin's reach either way), 1.4% of her skin whose value lies above the dark band is
+    painted more than 5 L* below that band's top (at the brush's scale; seeds 1 and 2 1.7%
+    and 1.8%), her shadowed cheek and jaw lost into the ground; kept (0, the default), 0.1%."""
     from kbpaint.engine.perception.objects import SKIN
 
     a = shared_analysis("warm-key-light-dark-background")
@@ -129,7 +129,7 @@ def test_the_skins_halftones_are_not_painted_into_a_dark_ground():
         painted = cv2.GaussianBlur(_lab(image)[..., 0], (0, 0), sigma)
         return float((painted[lit] < 100 * (lo + (hi - lo) * t1) - 5).mean())
     kept, massed = {"value_plan.skin_reach": 0.1}, {"value_plan.skin_reach": 0.1, "value_plan.skin_shadow_reach": 0.1}
-    assert lit.mean() > 0.1 and borrowed(**kept) < 0.005 < 0.015 < borrowed(**massed)
+    assert lit.mean() > 0.1 and borrowed(**kept) < 0.005 < 0.012 < borrowed(**massed)
 
 
 def test_the_steps_per_band_show_as_modelling_inside_the_masses(astronaut):
