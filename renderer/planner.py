@@ -172,8 +172,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         paths, alive_len, grew = trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b, drawn)
         laid = np.full((int(h // step) + 1, int(w // step) + 1, 3), np.nan, np.float32)  # this layer's colours
         sx0, sy0 = paths[:, 0, 0].astype(int), paths[:, 0, 1].astype(int)
-        labs = _colours(target[sy0, sx0], 100 * level[sy0, sx0], bands[sy0, sx0], None if gross is None else gross[sy0, sx0],
-                        steps, mass_lab, pal_lab, b)
+        labs = _colours(target[sy0, sx0], 100 * level[sy0, sx0], bands[sy0, sx0],
+                        None if gross is None else gross[sy0, sx0], steps, mass_lab, pal_lab, b)
         colours = gamut_colours(labs)
         index = (np.argmin(np.linalg.norm(pal_lab[None] - labs[:, None], axis=2), axis=1) if len(pal_lab)
                  else np.full(xs.size, -1))

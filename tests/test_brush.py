@@ -573,14 +573,16 @@ def test_a_plane_beside_darks_is_painted_in_its_own_value_not_in_the_blur_of_bot
     steps = [0.078, 0.147, 0.216, 0.342, 0.438, 0.534, 0.652, 0.791, 0.930]  # the astronaut's value plan
     value = np.full((H, W), 0.791, np.float32)
     value[:, :36] = 0.078
-    for y, x in ((50, 90), (80, 120), (110, 70), (130, 130)):
+    spots = ((50, 90), (80, 120), (110, 70), (130, 130))
+    for y, x in spots:
         value[y - 2:y + 3, x - 2:x + 3] = 0.078
     rgb, percepts = scene()
     _, strokes = paint({"painted_value": value}, rgb, percepts,
                        meta={"value_plan": {"cuts": [0.2943, 0.582], "steps": steps}})
-    on = [s for s in strokes.strokes if s.layer == 0 and value[tuple(np.clip((s.nodes[0] * W).astype(int)[::-1], 0, W - 1))] > 0.5]
-    near = [s for s in on if (s.nodes[0][0] * W < 36 + 12) or any(abs(s.nodes[0][0] * W - x) < 10 and abs(s.nodes[0][1] * H - y) < 10
-                                                                  for y, x in ((50, 90), (80, 120), (110, 70), (130, 130)))]
+    starts = {s.id: np.clip(s.nodes[0] * W, 0, W - 1) for s in strokes.strokes if s.layer == 0}
+    on = [s for s in strokes.strokes if s.id in starts and value[int(starts[s.id][1]), int(starts[s.id][0])] > 0.5]
+    near = [s for s in on if starts[s.id][0] < 48
+            or any(abs(starts[s.id][0] - x) < 10 and abs(starts[s.id][1] - y) < 10 for y, x in spots)]
     lightness = [float(_lab(np.array([[s.colour]], np.float32))[0, 0, 0]) for s in on]
     assert len(near) >= 5 and len(on) >= 20, (len(near), len(on))
     assert all(abs(v - 79.1) < 2 for v in lightness), sorted(lightness)
