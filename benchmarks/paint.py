@@ -93,9 +93,7 @@ def main() -> None:
     serial = kept["plan"] + kept["render"]
     print(f"1024 px plan + render, drawn while planned (the paint command's way): {drawn_while:.2f} s "
           f"against {serial:.2f} s one after the other (ratio {drawn_while / serial:.2f})")
-    t = time.perf_counter()
-    encode_png(render(kept["strokes"], 3840))
-    big = time.perf_counter() - t
+    big = _timed(lambda: encode_png(render(kept["strokes"], 3840)))
     print(f"re-render the 1024 px stroke list at 3840 px: {big:.2f} s")
     base = baseline_renderer(rev)
     if base is None:
@@ -118,9 +116,7 @@ def main() -> None:
         our_plan = min(kept["plan"], _timed(lambda: plan_strokes(ann, seed=0)))
         t_render = min(_timed(lambda: raster.encode_png(raster.render(old, 1024))) for _ in range(2))
         ours = min(kept["render"], _timed(lambda: encode_png(render(kept["strokes"], 1024))))
-        t = time.perf_counter()
-        raster.encode_png(raster.render(old, 3840))
-        t_big = time.perf_counter() - t
+        t_big = _timed(lambda: raster.encode_png(raster.render(old, 3840)))
         print(f"baseline renderer {rev} on the same 1024 px annotations: plan {t_plan:.2f} s, render {t_render:.2f} s, "
               f"3840 px {t_big:.2f} s ({len(old.strokes):,} strokes)")
         print(f"ratio this / baseline: plan {our_plan / t_plan:.2f} (this code's faster of two), render "

@@ -307,8 +307,9 @@ def _level(value: np.ndarray, cuts, r: float, long: int, b: Brush) -> tuple[np.n
     """A level's squint of the painted ``value`` (0..1) and its masses (:func:`level_masses_at`;
     all one mass without ``cuts``)."""
     mass = _mass_size(r, long, b)
-    seen = squint(np.asarray(value, np.float32), mass)
-    return seen, (gross_masses(seen, tuple(cuts), mass_size=mass) if cuts else np.zeros(seen.shape, np.uint8))
+    squinted = squint(np.asarray(value, np.float32), mass)
+    return squinted, (gross_masses(squinted, tuple(cuts), mass_size=mass) if cuts else
+                      np.zeros(squinted.shape, np.uint8))
 
 
 def _mass_size(r: float, long: int, b: Brush) -> float:
