@@ -194,6 +194,33 @@ def test_forked_children_start_with_the_inherited_objects_frozen():
     assert frozen > 1000 and gc.get_freeze_count() == before
 
 
+def test_forked_children_start_with_no_opencv_worker_to_wait_for():
+    """A child inherits OpenCV's locks but not its worker threads (a lock a worker held at
+    the fork is never released, and the child's next parallel call waits on it for ever):
+    processes.started stops the workers for the fork, the child runs OpenCV on its one
+    thread, and the parent gets its threads back."""
+    import multiprocessing as mp
+
+    import cv2
+
+    from kbpaint.engine.processes import started
+
+    threads = cv2.getNumThreads()
+    cv2.setNumThreads(2)
+    try:
+        image = np.random.default_rng(0).random((600, 600, 3), np.float32)
+        cv2.GaussianBlur(image, (0, 0), 3)  # the workers are running
+        queue = mp.get_context("fork").Queue()
+        child = mp.get_context("fork").Process(daemon=True, target=lambda: queue.put(
+            (cv2.getNumThreads(), float(cv2.resize(image, (300, 300)).mean()))))
+        started([child])
+        seen, mean = queue.get(timeout=30)
+        child.join()
+        assert seen == 1 and abs(mean - float(image.mean())) < 0.01 and cv2.getNumThreads() == 2
+    finally:
+        cv2.setNumThreads(threads)
+
+
 @pytest.mark.parametrize("agg", ["max", "sum", "probor"])
 @pytest.mark.parametrize("imp", ["min", "product"])
 def test_compiled_sampled_centroid_equals_the_array_path(tmp_path, agg, imp):
