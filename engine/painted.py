@@ -20,7 +20,7 @@ GROUPS = ("dark", "middle", "light")
 
 #: The knowledge's parameters the value plan reads (:func:`painted_value_of`).
 PARAMETERS = tuple(f"value_plan.{name}" for name in (
-    "clothes_reach", "contrast", "dark_centre", "dark_range", "dominance", "drawn_gradation", "ground_dark_reach",
+    "clothes_reach", "contrast", "dark_centre", "dark_range", "dominance", "drawn_gradation", "feature_reach", "ground_dark_reach",
     "hair_dark_reach", "hair_light_reach", "hair_reach", "importance_cost", "kept_importance", "key_bias",
     "key_dark_shift", "key_fallback", "key_follow", "key_reach", "massing_coherence", "massing_reach",
     "neck_light_reach", "neck_shadow_length", "skin_cost", "skin_reach", "skin_shadow_reach", "steps"))
@@ -231,8 +231,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     times its distance: the centre of interest and the skin keep their modelling longest; a
     value moves at most ``value_plan.massing_reach`` (on the skin and where ``importance``
     exceeds ``value_plan.kept_importance``, ``value_plan.skin_reach``; on the hair and the clothes
-    at most ``value_plan.hair_reach`` and ``value_plan.clothes_reach``): the sitter's face, hair
-    and clothes are not repainted in another key. Where the dark dominates, the skin moves at
+    at most ``value_plan.hair_reach`` and ``value_plan.clothes_reach``, on the features to be
+    drawn (percept ``feature``) ``value_plan.feature_reach``): the sitter's face, hair, clothes
+    and features are not repainted in another key. Where the dark dominates, the skin moves at
     most ``value_plan.skin_shadow_reach`` (0: not at all): light and shadow do not borrow
     values from each other, and the face's halftones are not painted in the dark ground's
     value (its silhouette, the jaw and the ear, kept); the background moves into it from at
@@ -272,6 +273,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
         hair = obj == HAIR
         for code, name in ((HAIR, "value_plan.hair_reach"), (CLOTHES, "value_plan.clothes_reach")):
             reach = np.where(obj == code, np.minimum(reach, parameters[name]), reach)
+    if "feature" in percepts:  # the drawn features keep their values: the sitter's likeness
+        reach = np.where(np.asarray(percepts["feature"]) > IN_MASK,
+                         np.minimum(reach, parameters["value_plan.feature_reach"]), reach)
     dark_reach = np.where(skin, np.minimum(reach, parameters["value_plan.skin_shadow_reach"]), reach)
     if hair is not None:  # light hair in half shadow is not painted in a dark ground's value
         dark_reach = np.where(hair, np.minimum(dark_reach, parameters["value_plan.hair_dark_reach"]), dark_reach)

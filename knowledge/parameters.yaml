@@ -75,6 +75,11 @@ parameters:
     range: [0, 1]
     unit: value (0..1)
     doc: Where the light group dominates, massing lifts the hair into it only from this close (judged on the hair seen whole, as value_plan.hair_reach is); a light ground shows the shape of the head, while the hair lifted into the ground's value merges with it (§8). At 0.2 (value_plan.hair_reach) the smiling sitter's blond hair (photo value 0.36-0.60 at its quartiles) is painted 0.64, the value of the ground beside it; at 0 it keeps 0.35-0.64, and the light covers 0.67 of her painting instead of 0.76.
+  value_plan.feature_reach:
+    default: 0.05
+    range: [0, 1]
+    unit: value (0..1)
+    doc: On the features to be drawn (the percept feature, the eyes and lids, brows, nose and mouth) massing moves a value only from this close to the dominant group; the brow, the lid and the nose's shadow side keep their values and the face its likeness rather than being lifted into a dominant light or sunk into a dominant dark (§1, §6). Where the light dominates, at 1 (massed like the rest of the face) 13.5% of the busy-background sitter's features are painted more than 10 L* lighter than the photo, his lit brow ridge a golden patch over the brows; at 0.05 3.0%, at 0 1.0%. The face mesh finds the features of the paintings of the five light-dominant shared photos a mean 2.14% of the inter-ocular distance from the photo's at 1, 2.00% at 0.05 (median of seeds 0-2). At 0 the lifted halftones no longer set the features off, and the glasses sitter's detail at the centre of interest falls to 1.49-1.52 times the photo's ratio (1.52-1.59 at 0.05).
   value_plan.clothes_reach:
     default: 0.15
     range: [0, 1]

@@ -23,8 +23,8 @@ def astronaut():
 def test_a_high_key_photo_is_painted_in_a_light_key():
     """value_plan.key_follow on the high-key sitter, her values as the clumping correction
     leaves them when it does not keep her complexion (perception.complexion_kept 0): the
-    key followed keeps her lit skin light (0.01% painted > 15 L* darker than the photo,
-    against 10.6% with the key ignored; by default 0 against 0.26%)."""
+    key followed keeps her lit skin light (0.7% painted > 15 L* darker than the photo,
+    against 5.1% with the key ignored)."""
     kept = {"perception.complexion_kept": 0}
     a = kbpaint.analyze(SHARED_PHOTOS / "high-key-fair-skin.jpg", set=kept)
     assert a.plan["value_plan"]["key"] == "high"
@@ -37,7 +37,7 @@ def test_a_high_key_photo_is_painted_in_a_light_key():
     followed, ignored = checks(**alone), checks(**alone, **{"value_plan.key_follow": 0})
     darker = "respect for the sitter"
     assert followed[darker].painting <= 0.02 < 0.05 <= ignored[darker].painting   # lit skin kept light
-    tone = "skin tone kept"  # measured 3.3 followed, 6.3 ignored (ΔE2000 of the lit skin's median)
+    tone = "skin tone kept"  # measured 3.2 followed, 5.0 ignored (ΔE2000 of the lit skin's median)
     assert followed[tone].ok and followed[tone].painting < ignored[tone].painting - 0.5
 
 
@@ -84,6 +84,25 @@ def test_the_black_hair_is_not_massed_into_a_light_background():
         return float(np.median(np.abs(_lab(image)[..., 0] - photo)[hair]))
     massed = off(**{"value_plan.hair_reach": 1, "value_plan.hair_light_reach": 1})
     assert hair.mean() > 0.03 and off() < 15 < 20 < massed
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_features_are_not_lifted_into_a_dominant_light():
+    """value_plan.feature_reach: on the busy-background sitter the light dominates; massed
+    like the rest of the face (1), 13.5% of his features (brows, lids, the nose's shadow
+    side, the mouth; percept feature) are painted more than 10 L* lighter than the photo
+    (seen at 1.5 px; 14.8% on seed 1), the brow ridge a golden patch over the brows; by
+    default (0.05) 3.0% (3.1%)."""
+    a = shared_analysis("frontal-flat-daylight-busy-background")
+    feature = a.percepts["feature"] > 0.5
+    photo = cv2.GaussianBlur(_lab(a.rgb)[..., 0], (0, 0), 1.5)
+
+    def lifted(painting):
+        image = painting.image[..., :3].astype(np.float32) / 255
+        return float(((cv2.GaussianBlur(_lab(image)[..., 0], (0, 0), 1.5) - photo)[feature] > 10).mean())
+    massed = kbpaint.paint(a, set={"value_plan.feature_reach": 1})
+    assert massed.annotations.meta["value_plan"]["dominant"] == "light"
+    assert feature.mean() > 0.01 and lifted(default_painting(a)) < 0.05 < 0.1 < lifted(massed)
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
