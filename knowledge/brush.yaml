@@ -276,6 +276,11 @@ parameters:
     range: [0, 1.3]
     unit: times the photo's chroma
     doc: On the skin, however the rules grey a colour and the temperature, the borrowed colour and a receding background move it, a stroke keeps at least this share of the photo's chroma seen at its size, or of the lit skin's if that is less, its hue kept (a greyed flesh shadow stays flesh rather than turning to a grey that reads as dirt or stubble, and is no stronger than the light; §2 greying with the complement, §3 no strong colour in shadows, respect for the sitter). 0 leaves the greying unbounded.
+  colour.feature_chroma:
+    default: 0.9
+    range: [0, 1.3]
+    unit: times the photo's chroma
+    doc: On the features to be drawn (the percept feature, the eyes and lids, brows, nose and mouth), a stroke keeps at least this share of the photo's own chroma seen at its size, whatever the lit skin's (colour.skin_chroma elsewhere on the skin); a lid's colour, the eye's make-up and the nostril's warm dark are local colours drawn as they are, not a shadow plane greyed (§2, §3 the shadows' colour; §6 the features drawn). 0 leaves them to colour.skin_chroma.
   colour.borrowing:
     default: 0.5
     range: [0, 1]

@@ -88,20 +88,26 @@ class Targets:
     ``background.broad_chroma``) by ``background.merge``: the background recedes, in the value the plan gave it. On the
     ``skin`` (a 0..1 map), a colour keeps at least ``colour.skin_chroma`` times the photo's
     chroma, or of the lit skin's (its median where ``light`` holds) if that is less, its
-    hue kept: a shadow is greyed, not dirtied, and no stronger than the light.
+    hue kept: a shadow is greyed, not dirtied, and no stronger than the light. On the
+    features to be drawn (``feature``, a 0..1 map) the share is at least ``colour.feature_chroma``
+    of the photo's own chroma, whatever the lit skin's: a lid's colour is drawn, not greyed.
     """
 
     def __init__(self, rgb: np.ndarray, ann: Mapping[str, np.ndarray], b: Brush, borrow: np.ndarray | None,
-                 broad: _Blurred, skin: np.ndarray | None = None, light: np.ndarray | None = None):
+                 broad: _Blurred, skin: np.ndarray | None = None, light: np.ndarray | None = None,
+                 feature: np.ndarray | None = None):
         self.rgb, self.ann, self.b, self.broad = rgb, ann, b, broad
         self.value = np.ascontiguousarray(ann["painted_value"], np.float32)
         self.borrow = None if borrow is None else np.asarray(borrow, np.float32)
-        self.least = None  # the skin's share (a map), and the lit skin's chroma
+        self.least = None  # the skin's share (a map), where it is the features', and the lit skin's chroma
         on = np.zeros(rgb.shape[:2], bool) if skin is None or b.skin_chroma <= 0 else np.asarray(skin) > IN_MASK
         if on.any():
             lit = on & (np.asarray(light) > IN_MASK) if light is not None else on
             lab = _lab_at(rgb, *np.nonzero(lit if lit.any() else on))
-            self.least = ((b.skin_chroma * on).astype(np.float32), float(np.median(np.hypot(lab[:, 1], lab[:, 2]))))
+            drawn = (on & (np.asarray(feature) > IN_MASK) if feature is not None and b.feature_chroma > 0
+                     else np.zeros_like(on))
+            share = np.where(drawn, max(b.feature_chroma, b.skin_chroma), b.skin_chroma * on).astype(np.float32)
+            self.least = (share, drawn, float(np.median(np.hypot(lab[:, 1], lab[:, 2]))))
         self._last: tuple[float, _Blurred, np.ndarray] | None = None
 
     def at(self, sigma: float, *, borrowing: bool = True) -> "Colours":
@@ -140,8 +146,8 @@ class Targets:
         for c in (1, 2):
             lab[:, c] = (1 - t) * ab[c - 1] + t * broad[:, c - 1]
         if seen is not None:  # the skin keeps its flesh
-            share, lit = self.least
-            least = share[iy, ix] * np.minimum(seen, lit)
+            share, drawn, lit = self.least  # a drawn feature keeps its share of the photo's own chroma
+            least = share[iy, ix] * np.where(drawn[iy, ix], seen, np.minimum(seen, lit))
             raised = np.maximum(1, least / np.maximum(np.hypot(lab[:, 1], lab[:, 2]), 1e-3))
             lab[:, 1] *= raised
             lab[:, 2] *= raised

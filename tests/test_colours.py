@@ -136,8 +136,9 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey(name):
 def test_the_lips_keep_their_colour_in_their_darks():
     """features-keep-their-colour (colour.feature_colour_kept): the high-key sitter's lips in
     shadow (objects lips, percept tone_shadow), the line between her parted lips, keep their
-    red against grey-the-shadows, at their value. Measured: C* 25 kept, 15 greyed (0), the
-    photo's 51; L* 43 both."""
+    red against grey-the-shadows, at their value; measured with the drawn features' chroma
+    floor off (colour.feature_chroma 0), which by default keeps more of it (C* 44): C* 25
+    kept, 15 greyed (0), the photo's 51; L* 42-43 both."""
     from kbpaint.engine.perception.objects import LIPS
 
     a = shared_analysis("high-key-fair-skin")
@@ -147,9 +148,29 @@ def test_the_lips_keep_their_colour_in_their_darks():
         lab = np.median(_lab(image[..., :3].astype(np.float32) / 255)[dark], axis=0)
         return float(lab[0]), float(np.hypot(*lab[1:]))
 
+    floor = {"colour.feature_chroma": 0}
     (l_kept, kept), (l_grey, greyed) = (colour(p.image) for p in (
-        default_painting(a), kbpaint.render(kbpaint.annotate(a, set={"colour.feature_colour_kept": 0}))))
+        default_painting(a, **floor), kbpaint.paint(a, set={**floor, "colour.feature_colour_kept": 0})))
     assert dark.sum() > 500 and kept > 1.4 * greyed and abs(l_kept - l_grey) < 3, (kept, greyed, l_kept, l_grey)
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_features_are_drawn_in_their_own_colour():
+    """colour.feature_chroma: the high-key sitter's lids and the make-up around her eyes
+    (percept feature, on the skin) are cooled and greyed like shadow planes, and bounded only
+    by her pale lit skin's chroma: 11.9% of them painted more than 8 C* below the photo (both
+    seen at 1.5 px), the sockets a blue-grey ring; kept at 0.9 of the photo's own chroma,
+    1.3%, and the face's shadows stay greyer than its light."""
+    a = shared_analysis("high-key-fair-skin")
+    drawn = (a.percepts["feature"] > 0.5) & (a.percepts["skin"] > 0.5)
+
+    def greyed(image):
+        lab = [cv2.GaussianBlur(_lab(x), (0, 0), 1.5) for x in (a.rgb, image[..., :3].astype(np.float32) / 255)]
+        photo, paint = (np.hypot(x[..., 1], x[..., 2])[drawn] for x in lab)
+        return float((paint < photo - 8).mean())
+    kept, free = (default_painting(a, **values).image for values in ({}, {"colour.feature_chroma": 0}))
+    assert drawn.mean() > 0.01 and greyed(kept) < 0.03 < 0.08 < greyed(free)
+    assert grey_the_shadows(a, kept) < -3
 
 
 @pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
