@@ -100,7 +100,8 @@ class Targets:
         self.value = np.ascontiguousarray(ann["painted_value"], np.float32)
         self.borrow = None if borrow is None else np.asarray(borrow, np.float32)
         self.least = None  # the skin's share (a map), where it is the features', and the lit skin's chroma
-        on = np.zeros(rgb.shape[:2], bool) if skin is None or b.skin_chroma <= 0 else np.asarray(skin) > IN_MASK
+        floors = b.skin_chroma > 0 or (b.feature_chroma > 0 and feature is not None)
+        on = np.zeros(rgb.shape[:2], bool) if skin is None or not floors else np.asarray(skin) > IN_MASK
         if on.any():
             lit = on & (np.asarray(light) > IN_MASK) if light is not None else on
             lab = _lab_at(rgb, *np.nonzero(lit if lit.any() else on))

@@ -107,7 +107,8 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey(name):
     more chroma and a hue nearer the photo's than with every shadow greyed
     (colour.strong_shadow_chroma 0.35 and colour.shadow_colour_kept 0); and, greyed, the cool
     shift bounded (colour.shift_reach 0.25) keeps more than the shift left free (10). The
-    skin's chroma floor (colour.skin_chroma) is off throughout: it would lift them all.
+    skin's chroma floors (colour.skin_chroma, colour.feature_chroma) are off throughout: they
+    would lift them all.
     Measured: C* 9.9 and 6.4 kept, 5.0 and 4.2 greyed, 2.9 and 2.7 with the shift free too;
     hue 40.2 and 21 degrees, 38.3 and 10, 33 and 9 (the photo's 43.3 and 48). The frontal-flat
     sitter's shadowed neck, skin below his beard (docs/faces.md), holds his greyed and free
@@ -122,11 +123,11 @@ def test_the_shadowed_skin_is_painted_cooler_flesh_not_blue_grey(name):
         return float(np.hypot(*ab)), float(np.degrees(np.arctan2(ab[1], ab[0])))
 
     photo_hue = colour(a.rgb)[1]
-    greyed = kbpaint.annotate(a, set={"colour.strong_shadow_chroma": 0.35, "colour.shadow_colour_kept": 0,
-                                      "colour.skin_chroma": 0})
+    floors = {"colour.skin_chroma": 0, "colour.feature_chroma": 0}
+    greyed = kbpaint.annotate(a, set={"colour.strong_shadow_chroma": 0.35, "colour.shadow_colour_kept": 0, **floors})
     (c, h), (c_grey, h_grey), (c_free, h_free) = (
         colour(p.image[..., :3].astype(np.float32) / 255)
-        for p in (default_painting(a, **{"colour.skin_chroma": 0}), kbpaint.render(greyed),
+        for p in (default_painting(a, **floors), kbpaint.render(greyed),
                   kbpaint.render(replace(greyed, parameters={**greyed.parameters, "colour.shift_reach": 10}))))
     assert c > 1.2 * c_grey and abs(h - photo_hue) < abs(h_grey - photo_hue) - 1, (c, h, c_grey, h_grey)
     assert c_grey > 1.2 * c_free and abs(h_grey - photo_hue) < abs(h_free - photo_hue) - 1, (c_grey, h_grey, c_free, h_free)
