@@ -180,7 +180,8 @@ def test_the_skins_shadows_are_greyed_not_dirtied():
     greyed by the rules, cooled and given the ground's colour, kept 0.66 of the photo's
     chroma (C*, both seen at 0.6% of the long side) and read as grey stubble by his mouth;
     bounded (0.75) it keeps 0.77, and stays greyer than his light (the critique's C*
-    difference -12.3, against the photo's -4.4)."""
+    difference -12.3, against the photo's -4.4). With the drawn features' own floor
+    (colour.feature_chroma) the figures are 0.69 free and 0.79 bounded."""
     a = shared_analysis("studio-official-portrait")
     s = 0.006 * max(a.rgb.shape[:2])
     shade = (a.percepts["skin"] > 0.5) & (a.percepts["tone_shadow"] > 0.5)
