@@ -49,13 +49,12 @@ def measure(photos: list[str], seeds: int) -> list[dict]:
         ours = face_mesh.detect(photo8, max_faces=1)
         record = {"photo": Path(path).stem, "found": 0, "median": None, **dict.fromkeys(GROUPS)}
         if ours:
-            iod = max(float(np.hypot(*np.subtract(*ours[0].eyes[:2]))), 1e-6)
             per_seed = []
             for seed in range(seeds):
                 image = np.ascontiguousarray(kbpaint.render(annotations, seed=seed).image[..., :3])
                 theirs = face_mesh.detect(image, max_faces=1)
                 if theirs:
-                    error = 100 * np.hypot(*(ours[0].landmarks[:, :2] - theirs[0].landmarks[:, :2]).T) / iod
+                    error = 100 * face_mesh.landmark_errors(ours[0], theirs[0])
                     per_seed.append({"median": float(np.median(error[features])),
                                      **{g: float(np.median(error[idx])) for g, idx in groups.items()}})
             record["found"] = len(per_seed)

@@ -95,6 +95,18 @@ def feature_landmarks() -> np.ndarray:
     return np.array(sorted({i for name in FEATURES for e in getattr(fm, name) for i in e}))
 
 
+def inter_ocular(face: Face) -> float:
+    """The distance between a face's irises, pixels."""
+    return max(float(np.hypot(*np.subtract(*face.eyes[:2]))), 1e-6)
+
+
+def landmark_errors(photo_face: Face, painting_face: Face, offset=(0, 0)) -> np.ndarray:
+    """Each landmark's distance between a photo's face (moved by ``offset`` pixels) and its
+    painting's, over the photo's :func:`inter_ocular` distance."""
+    return (np.hypot(*(photo_face.landmarks[:, :2] + offset - painting_face.landmarks[:, :2]).T)
+            / inter_ocular(photo_face))
+
+
 def likeness(photo8: np.ndarray, painting8: np.ndarray) -> dict:
     """The face mesh run on a photo and on its painting (same size): whether the painting's
     face is found where the photo's is, and how far its feature landmarks lie from the
@@ -107,16 +119,15 @@ def likeness(photo8: np.ndarray, painting8: np.ndarray) -> dict:
     if not ours:
         return {"photo_face": False}
     idx = feature_landmarks()
-    iod = max(float(np.hypot(*np.subtract(*ours[0].eyes[:2]))), 1e-6)
 
     def errors(face, offset=(0, 0)):
-        return np.hypot(*(ours[0].landmarks[idx, :2] + offset - face.landmarks[idx, :2]).T) / iod
+        return landmark_errors(ours[0], face, offset)[idx]
 
     spread: float | None = 0.0
     for dx, dy in ((1, 0), (0, 1), (-1, 0), (0, -1)):
         again = detect(moved(photo8, dx, dy), max_faces=1)
         spread = None if not again or spread is None else max(spread, float(np.median(errors(again[0], (dx, dy)))))
-    found = {"photo_face": True, "inter_ocular": round(iod, 2), "photo_spread": spread and round(spread, 4)}
+    found = {"photo_face": True, "inter_ocular": round(inter_ocular(ours[0]), 2), "photo_spread": spread and round(spread, 4)}
     if not theirs:
         return {**found, "painting_face": False}
     err = errors(theirs[0])
