@@ -31,7 +31,7 @@ PALETTES = ("overall", "shadow", "halftone", "light")
 class Annotations:
     rgb: np.ndarray                                 # the working-size photo, float32 sRGB
     values: dict[str, np.ndarray]                   # every annotation (the rules' outputs and painted_value)
-    percepts: dict[str, np.ndarray]                 # RENDERER_PERCEPTS that perception provided
+    percepts: dict[str, np.ndarray]                 # RENDERER_PERCEPTS that perception provided, and hair (0/1)
     dominant: dict[str, tuple[np.ndarray, list[str]]]  # per output: index map of its dominating rule, rule ids
     palettes: dict[str, list[tuple[float, float, float]]]  # PALETTES, sRGB 0..1
     borrow: tuple[float, float] | None              # CIELAB a*, b* that shadows turning down borrow
@@ -137,6 +137,10 @@ def annotate(analysis, inference, *, style: str | None = None) -> Annotations:
         ranges["painted_value"] = [0.0, 1.0]
     dominant = {k: (d.index, d.ids) for k, d in inference.dominant_rules().items()}
     percepts = {k: analysis.percepts[k] for k in RENDERER_PERCEPTS if k in analysis.percepts}
+    if "object" in analysis.percepts:  # the renderer knows the hair by this map, not by the object codes
+        from .perception.objects import HAIR
+
+        percepts["hair"] = (np.round(analysis.percepts["object"]) == HAIR).astype(np.float32)
     from .perception.plan import palette_rgb
 
     palettes = {name: palette_rgb(analysis.plan, name) for name in PALETTES}

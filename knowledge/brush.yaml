@@ -281,6 +281,11 @@ parameters:
     range: [0, 1.3]
     unit: times the photo's chroma
     doc: On the features to be drawn (the percept feature, the eyes and lids, brows, nose and mouth), a stroke keeps at least this share of the photo's own chroma seen at its size, whatever the lit skin's (colour.skin_chroma elsewhere on the skin); a lid's colour, the eye's make-up and the nostril's warm dark are local colours drawn as they are, not a shadow plane greyed (§2, §3 the shadows' colour; §6 the features drawn). 0 leaves them to colour.skin_chroma.
+  colour.hair_chroma:
+    default: 0.75
+    range: [0, 1.3]
+    unit: times the photo's chroma
+    doc: On the hair (the object map's hair), however the rules grey a colour in shadow and the temperature and a receding background move it, a stroke keeps at least this share of the photo's own chroma seen at its size, its hue kept; blonde, red or grey hair is part of the likeness, and a shadow greys it with its complement rather than dirtying it to a brown-black (§2 greying with the complement, §3 no strong colour in shadows). 0 leaves the greying unbounded.
   colour.borrowing:
     default: 0.5
     range: [0, 1]

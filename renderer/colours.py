@@ -91,24 +91,30 @@ class Targets:
     hue kept: a shadow is greyed, not dirtied, and no stronger than the light. On the
     features to be drawn (``feature``, a 0..1 map) the share is at least ``colour.feature_chroma``
     of the photo's own chroma, whatever the lit skin's: a lid's colour is drawn, not greyed.
+    On the ``hair`` (a 0..1 map) the share is ``colour.hair_chroma`` of the photo's own
+    chroma: the hair's shadow is greyed, its colour kept.
     """
 
     def __init__(self, rgb: np.ndarray, ann: Mapping[str, np.ndarray], b: Brush, borrow: np.ndarray | None,
                  broad: _Blurred, skin: np.ndarray | None = None, light: np.ndarray | None = None,
-                 feature: np.ndarray | None = None):
+                 feature: np.ndarray | None = None, hair: np.ndarray | None = None):
         self.rgb, self.ann, self.b, self.broad = rgb, ann, b, broad
         self.value = np.ascontiguousarray(ann["painted_value"], np.float32)
         self.borrow = None if borrow is None else np.asarray(borrow, np.float32)
-        self.least = None  # the skin's share (a map), where it is the features', and the lit skin's chroma
-        floors = b.skin_chroma > 0 or (b.feature_chroma > 0 and feature is not None)
-        on = np.zeros(rgb.shape[:2], bool) if skin is None or not floors else np.asarray(skin) > IN_MASK
-        if on.any():
+        # the least chroma: a share of the photo's (a map), where it is of the photo's own
+        # chroma (the features, the hair), and the lit skin's chroma that caps it elsewhere
+        self.least = None
+        none = np.zeros(rgb.shape[:2], bool)
+        on = none if skin is None else np.asarray(skin) > IN_MASK
+        drawn = on & (np.asarray(feature) > IN_MASK) if feature is not None and b.feature_chroma > 0 else none
+        locks = (np.asarray(hair) > IN_MASK) & ~on if hair is not None and b.hair_chroma > 0 else none
+        share = np.where(drawn, max(b.feature_chroma, b.skin_chroma), b.skin_chroma * on)
+        share = np.where(locks, b.hair_chroma, share).astype(np.float32)
+        if share.any():
             lit = on & (np.asarray(light) > IN_MASK) if light is not None else on
             lab = _lab_at(rgb, *np.nonzero(lit if lit.any() else on))
-            drawn = (on & (np.asarray(feature) > IN_MASK) if feature is not None and b.feature_chroma > 0
-                     else np.zeros_like(on))
-            share = np.where(drawn, max(b.feature_chroma, b.skin_chroma), b.skin_chroma * on).astype(np.float32)
-            self.least = (share, drawn, float(np.median(np.hypot(lab[:, 1], lab[:, 2]))))
+            capped = float(np.median(np.hypot(lab[:, 1], lab[:, 2]))) if len(lab) else np.inf
+            self.least = (share, drawn | locks, capped)
         self._last: tuple[float, _Blurred, np.ndarray] | None = None
 
     def at(self, sigma: float, *, borrowing: bool = True) -> "Colours":
@@ -146,9 +152,9 @@ class Targets:
         broad = self.broad[iy, ix][:, 1:] * b.broad_chroma
         for c in (1, 2):
             lab[:, c] = (1 - t) * ab[c - 1] + t * broad[:, c - 1]
-        if seen is not None:  # the skin keeps its flesh
-            share, drawn, lit = self.least  # a drawn feature keeps its share of the photo's own chroma
-            least = share[iy, ix] * np.where(drawn[iy, ix], seen, np.minimum(seen, lit))
+        if seen is not None:  # the skin keeps its flesh, the hair its colour
+            share, own, lit = self.least  # a drawn feature and the hair keep their share of the photo's own chroma
+            least = share[iy, ix] * np.where(own[iy, ix], seen, np.minimum(seen, lit))
             raised = np.maximum(1, least / np.maximum(np.hypot(lab[:, 1], lab[:, 2]), 1e-3))
             lab[:, 1] *= raised
             lab[:, 2] *= raised

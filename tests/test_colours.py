@@ -195,3 +195,27 @@ def test_the_skins_shadows_are_greyed_not_dirtied():
     kept_share, free_share = (chroma(i[..., :3].astype(np.float32) / 255) / photo for i in (kept, free))
     assert kept_share > 0.72 and kept_share > free_share + 0.07, (kept_share, free_share)
     assert grey_the_shadows(a, kept) < -6
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+@pytest.mark.parametrize("name", ["smiling-outdoor-daylight", "high-key-fair-skin"])
+def test_the_hairs_shadows_keep_its_colour(name):
+    """colour.hair_chroma: the two blonde sitters' hair in shadow (the object map's hair and
+    the percept tone_shadow), greyed and cooled by the rules, kept 0.57 and 0.62 of the
+    photo's chroma (C*, both seen at 0.6% of the long side) and read as a brown-black; bounded
+    (0.75) it keeps 0.71 and 0.73, at the same value (L* within 1)."""
+    a = shared_analysis(name)
+    s = 0.006 * max(a.rgb.shape[:2])
+    from kbpaint.engine.perception.objects import HAIR
+
+    shade = (np.round(a.percepts["object"]) == HAIR) & (a.percepts["tone_shadow"] > 0.5)
+
+    def seen(rgb):
+        lab = cv2.GaussianBlur(_lab(rgb), (0, 0), s)
+        return float(np.hypot(lab[..., 1], lab[..., 2])[shade].mean()), float(lab[..., 0][shade].mean())
+
+    photo = seen(a.rgb)[0]
+    (kept, l_kept), (free, l_free) = (seen(default_painting(a, **values).image[..., :3].astype(np.float32) / 255)
+                                      for values in ({}, {"colour.hair_chroma": 0}))
+    assert shade.mean() > 0.004 and kept / photo > 0.68 and kept > free + 0.08 * photo, (kept, free, photo)
+    assert abs(l_kept - l_free) < 1.5, (l_kept, l_free)
