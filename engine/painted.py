@@ -23,7 +23,8 @@ PARAMETERS = tuple(f"value_plan.{name}" for name in (
     "clothes_reach", "contrast", "dark_centre", "dark_range", "dominance", "drawn_gradation", "feature_reach", "ground_dark_reach",
     "hair_dark_reach", "hair_light_reach", "hair_reach", "importance_cost", "kept_importance", "key_bias",
     "key_dark_shift", "key_fallback", "key_follow", "key_reach", "massing_coherence", "massing_reach",
-    "neck_light_reach", "neck_shadow_length", "skin_cost", "skin_reach", "skin_shadow_reach", "steps"))
+    "neck_light_reach", "neck_shadow_length", "skin_cost", "skin_reach", "skin_shadow_reach", "steps", "turn",
+    "turn_width"))
 
 
 @dataclass(frozen=True)
@@ -167,7 +168,8 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
                   gradation: np.ndarray | float = 0.0, per_band: int = 3,
                   dark_centre: float = 0.5, dark_reach: float | np.ndarray | None = None,
                   lifted: np.ndarray | None = None, fallback: float = 0.0,
-                  light_reach: float | np.ndarray | None = None) -> tuple[np.ndarray, Dominance]:
+                  light_reach: float | np.ndarray | None = None, turning: np.ndarray | None = None,
+                  turn: float = 0.0, turn_width: float = 0.0) -> tuple[np.ndarray, Dominance]:
     """The value to paint (0..1): the percept ``value`` times ``value_scale``, spread
     away from the middle of the halftone band by ``contrast`` (0 as seen, 0.3 a third
     wider, negative narrower), with one dominant group (:func:`unequal_dominance`, its reach
@@ -185,11 +187,33 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
     for whole in (background, hair):  # the background and the hair are massed whole
         if coherence > 0 and whole is not None and np.any(whole):
             regions = _seen_alone(v if regions is None else regions, whole, coherence * max(v.shape))
-    v, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band, dark_reach,
-                                  fallback, lifted, light_reach)
+    moved, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band, dark_reach,
+                                      fallback, lifted, light_reach)
+    if turn > 0 and turning is not None and np.any(turning):
+        moved = soft_turns(v, moved, turning, thresholds, turn, turn_width * max(v.shape))
+    v = moved
     lo, hi = painted_range
     stepped = snap_to_steps(v, thresholds, dark_range, gradation, per_band, dark_centre)
     return (lo + (hi - lo) * stepped).astype(np.float32), report
+
+
+def soft_turns(before: np.ndarray, after: np.ndarray, turning: np.ndarray, thresholds: tuple[float, float],
+               share: float, sigma: float) -> np.ndarray:
+    """``after`` (the values once massed, :func:`unequal_dominance`), with the values the
+    massing left alone on ``turning`` (a mask: the skin) moved ``share`` of the way their
+    neighbours on it were moved, seen at ``sigma`` pixels, and kept inside their own band: a
+    halftone beside a light lifted into the dominant light is lifted with it, so the form
+    still turns through the halftone's steps rather than stepping from the lifted light
+    to the halftone left where it was (a soft turn read as a blotch)."""
+    t1, t2 = thresholds
+    inside = turning.astype(np.float32)
+    shift = blur((after - before) * inside, sigma) / np.maximum(blur(inside, sigma), 1e-6)
+    left = turning & (after == before)
+    band = np.digitize(before, [t1, t2])
+    lo = np.array([0.0, t1, t2], np.float32)[band]
+    hi = np.array([t1, t2, 1.0], np.float32)[band] - 1e-4
+    moved = np.clip(before + share * shift, lo, hi)
+    return np.where(left, moved, after).astype(np.float32)
 
 
 def _seen_alone(v: np.ndarray, region: np.ndarray, sigma: float) -> np.ndarray:
@@ -303,7 +327,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          * np.asarray(percepts.get("feature", 0.0), np.float32),
                          per_band=steps_per_band(parameters), dark_reach=dark_reach,
                          lifted=None if photo_value is None else np.where(skin, photo_value, np.nan),
-                         fallback=parameters["value_plan.key_fallback"], light_reach=light_reach)
+                         fallback=parameters["value_plan.key_fallback"], light_reach=light_reach,
+                         turning=skin, turn=parameters["value_plan.turn"],
+                         turn_width=parameters["value_plan.turn_width"])
 
 
 def _under_jaw(skin: np.ndarray, reach: np.ndarray, jaw: float, height: float, nearest: float,

@@ -110,6 +110,16 @@ parameters:
     range: [0, 1]
     unit: share of the gradation within a step
     doc: On the features to be drawn (the percept feature, the eyes and lids, brows, nose and mouth) the painted value keeps this share of the photo's gradations within its step instead of snapping to one of the nine values, so the lid, the nostril and the line between the lips keep their modelling; the value stays in its mass (§1, finer gradations sit inside the masses and know which mass they belong to; §6). 0 snaps them like the rest.
+  value_plan.turn:
+    default: 1
+    range: [0, 1]
+    unit: share of the neighbours' move
+    doc: On the skin, a value the dominant value's massing left where it was moves this share of the way its neighbours were moved (seen over value_plan.turn_width), staying in its own band; a halftone beside a light lifted into the dominant light is lifted with it, so the form still turns from the light through the halftone's steps, softly, rather than stepping from the lifted light to the halftone left behind (§1 finer gradations sit inside the masses; §3 the more gradually a form turns, the softer its edge). 0 leaves them where they were.
+  value_plan.turn_width:
+    default: 0.04
+    range: [0.002, 0.1]
+    unit: fraction of the long side
+    doc: How far around a value the massing's moves are seen when its neighbours carry it with them (value_plan.turn); about the width of a soft turn on a forehead or a cheek.
   value_plan.kept_importance:
     default: 0.5
     range: [0, 1]
