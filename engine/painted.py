@@ -176,7 +176,9 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
     (``dark_reach`` when the dark dominates, ``light_reach`` when the light does; the other
     end of the scale below ``fallback``)
     judged on the ``background`` and the ``hair`` (masks) each seen alone at ``coherence``, a
-    fraction of the long side; a lightening move on ``lifted`` where it is given), in ``per_band``
+    fraction of the long side; a lightening move on ``lifted`` where it is given; on ``turning``
+    what it left alone moved ``turn`` of the way of its neighbours, seen at ``turn_width`` of the
+    long side, :func:`soft_turns`), in ``per_band``
     steps a band keeping ``gradation`` of the values within them, the dark ones drawn
     together around ``dark_centre`` of the way up their band (:func:`snap_to_steps`), on the
     plan's painted range."""
@@ -187,11 +189,11 @@ def painted_value(value: np.ndarray, value_scale: np.ndarray, thresholds: tuple[
     for whole in (background, hair):  # the background and the hair are massed whole
         if coherence > 0 and whole is not None and np.any(whole):
             regions = _seen_alone(v if regions is None else regions, whole, coherence * max(v.shape))
-    moved, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band, dark_reach,
-                                      fallback, lifted, light_reach)
+    massed, report = unequal_dominance(v, thresholds, dominance, weight, key_bias, reach, regions, per_band,
+                                       dark_reach, fallback, lifted, light_reach)
     if turn > 0 and turning is not None and np.any(turning):
-        moved = soft_turns(v, moved, turning, thresholds, turn, turn_width * max(v.shape))
-    v = moved
+        massed = soft_turns(v, massed, turning, thresholds, turn, turn_width * max(v.shape))
+    v = massed
     lo, hi = painted_range
     stepped = snap_to_steps(v, thresholds, dark_range, gradation, per_band, dark_centre)
     return (lo + (hi - lo) * stepped).astype(np.float32), report
@@ -278,6 +280,10 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
     make a light wall dominate. When the leading end of the scale can then cover less than
     ``value_plan.key_fallback`` of the picture and the other end more, the other end
     dominates (:func:`unequal_dominance`).
+    On the skin off the features, a value the massing left alone moves
+    ``value_plan.turn`` of the way its neighbours were moved, seen over
+    ``value_plan.turn_width`` of the long side (:func:`soft_turns`): a soft turn beside a
+    lifted light keeps its steps.
     The values are laid in ``value_plan.steps`` steps a band (the dark ones drawn together
     to ``value_plan.dark_range`` around :func:`dark_centre` of the photo's key); on the features to be drawn
     (the percept ``feature``) they keep ``value_plan.drawn_gradation`` of their gradations
@@ -297,9 +303,9 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
         hair = obj == HAIR
         for code, name in ((HAIR, "value_plan.hair_reach"), (CLOTHES, "value_plan.clothes_reach")):
             reach = np.where(obj == code, np.minimum(reach, parameters[name]), reach)
-    if "feature" in percepts:  # the drawn features keep their values: the sitter's likeness
-        reach = np.where(np.asarray(percepts["feature"]) > IN_MASK,
-                         np.minimum(reach, parameters["value_plan.feature_reach"]), reach)
+    drawn = np.asarray(percepts.get("feature", 0.0)) > IN_MASK
+    if np.any(drawn):  # the drawn features keep their values: the sitter's likeness
+        reach = np.where(drawn, np.minimum(reach, parameters["value_plan.feature_reach"]), reach)
     dark_reach = np.where(skin, np.minimum(reach, parameters["value_plan.skin_shadow_reach"]), reach)
     if hair is not None:  # light hair in half shadow is not painted in a dark ground's value
         dark_reach = np.where(hair, np.minimum(dark_reach, parameters["value_plan.hair_dark_reach"]), dark_reach)
@@ -328,7 +334,7 @@ def painted_value_of(percepts: dict[str, np.ndarray], value_scale: np.ndarray, p
                          per_band=steps_per_band(parameters), dark_reach=dark_reach,
                          lifted=None if photo_value is None else np.where(skin, photo_value, np.nan),
                          fallback=parameters["value_plan.key_fallback"], light_reach=light_reach,
-                         turning=skin, turn=parameters["value_plan.turn"],
+                         turning=skin & ~drawn, turn=parameters["value_plan.turn"],
                          turn_width=parameters["value_plan.turn_width"])
 
 

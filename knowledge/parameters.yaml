@@ -114,7 +114,7 @@ parameters:
     default: 1
     range: [0, 1]
     unit: share of the neighbours' move
-    doc: On the skin, a value the dominant value's massing left where it was moves this share of the way its neighbours were moved (seen over value_plan.turn_width), staying in its own band; a halftone beside a light lifted into the dominant light is lifted with it, so the form still turns from the light through the halftone's steps, softly, rather than stepping from the lifted light to the halftone left behind (§1 finer gradations sit inside the masses; §3 the more gradually a form turns, the softer its edge). 0 leaves them where they were.
+    doc: On the skin away from the features to be drawn (which keep their values, value_plan.feature_reach), a value the dominant value's massing left where it was moves this share of the way its neighbours were moved (seen over value_plan.turn_width), staying in its own band; a halftone beside a light lifted into the dominant light is lifted with it, so the form still turns from the light through the halftone's steps, softly, rather than stepping from the lifted light to the halftone left behind (§1 finer gradations sit inside the masses; §3 the more gradually a form turns, the softer its edge). 0 leaves them where they were.
   value_plan.turn_width:
     default: 0.04
     range: [0.002, 0.1]

@@ -319,3 +319,24 @@ def test_the_skin_is_lightened_only_towards_its_photographed_value():
     assert (judged[left] > 0.6).all() and (judged[right] < 0.6).all()
     seen, _ = painted_value_of(percepts, np.ones_like(value), plan, params)
     assert (seen[left] > 0.6).mean() > 0.4 and (seen[right] > 0.6).mean() > 0.4
+
+
+def test_a_halftone_beside_a_lifted_light_is_lifted_with_it_inside_its_band():
+    """soft_turns: a halftone (0.5) beside a light lifted by the massing from 0.6 into the
+    light band (0.66) is lifted with it, most at their border and less farther off, and
+    stays in its band; the halftone far off, what the massing moved and what is off the
+    turning mask (the skin) stay where they were."""
+    from kbpaint.engine.painted import soft_turns
+
+    before = np.full((40, 200), 0.5, np.float32)
+    before[:, :100] = 0.6
+    after = before.copy()
+    after[:, :100] = 0.66
+    turning = np.ones_like(before, bool)
+    turning[:5] = False
+    out = soft_turns(before, after, turning, T, 1.0, 10.0)
+    row = out[20]
+    assert np.array_equal(out[:, :100], after[:, :100]) and np.array_equal(out[:5], after[:5])
+    assert row[100] - 0.5 > 0.02 and np.all(np.diff(row[100:140]) <= 0) and row[100:].max() < T[1]
+    assert abs(row[199] - 0.5) < 1e-4
+    assert np.array_equal(soft_turns(before, after, turning, T, 0.0, 10.0), after)

@@ -213,3 +213,32 @@ def test_the_sitters_own_values_are_kept_before_a_light_ground():
                                             - _lab(a.rgb)[..., 0][skin]))
     p = default_painting(a)
     assert p.annotations.meta["value_plan"]["dominant"] == "light" and lighter(p.image) < 10
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+@pytest.mark.parametrize("name", ["elderly-overcast-soft", "smiling-outdoor-daylight"])
+def test_a_soft_turn_beside_a_lifted_light_keeps_its_steps(name):
+    """value_plan.turn: where the light dominates, the massing lifts the lit skin into it and
+    leaves the halftone beside it where it was, so a forehead's soft turn reads as a dark
+    blotch: of the pairs of points 1.2% of the long side apart on the face's planes (skin
+    off the features), seen at 0.4%, 1.08% and 1.88% are a step more than 10 L* steeper in
+    the painting than in the photo (seed 1: 1.43% and 1.75%); with the halftones carried
+    along (1), 0.67% and 1.45% (1.09% and 1.08%)."""
+    a = shared_analysis(name)
+    long = max(a.rgb.shape[:2])
+    planes = cv2.erode(((a.percepts["skin"] > 0.5) & (a.percepts["feature"] < 0.5)).astype(np.uint8),
+                       np.ones((9, 9), np.uint8)).astype(bool)
+    d, s = int(0.012 * long), 0.004 * long
+    photo = cv2.GaussianBlur(_lab(a.rgb)[..., 0], (0, 0), s)
+
+    def steeper(painting):
+        paint = cv2.GaussianBlur(_lab(painting.image[..., :3].astype(np.float32) / 255)[..., 0], (0, 0), s)
+        h, w = paint.shape
+        out = []
+        for dy, dx in ((0, d), (d, 0)):
+            pair = planes[:h - dy, :w - dx] & planes[dy:, dx:]
+            step = lambda v: np.abs(v[dy:, dx:] - v[:h - dy, :w - dx])[pair]  # noqa: E731
+            out.append(step(paint) - step(photo) > 10)
+        return float(np.concatenate(out).mean())
+
+    assert steeper(default_painting(a)) < 0.85 * steeper(kbpaint.paint(a, set={"value_plan.turn": 0}))
