@@ -22,7 +22,7 @@ BUNDLE, BUNDLE_VERSION = "kbpaint-annotations", 1
 IN_MASK = 0.5
 #: Percepts the renderer reads besides the annotations (where strokes go and where they stop).
 RENDERER_PERCEPTS = ("orientation", "edge_strength", "plane_orientation", "face_plane", "gross_tone", "background",
-                     "feature", "skin", "tone_light", "tone_shadow")
+                     "feature", "skin", "teeth", "tone_light", "tone_shadow")
 #: The plan's palettes: the overall one, then one per gross mass (0 shadow, 1 halftone, 2 light).
 PALETTES = ("overall", "shadow", "halftone", "light")
 

@@ -286,6 +286,11 @@ parameters:
     range: [0, 1.3]
     unit: times the photo's chroma
     doc: On the hair (the object map's hair), however the rules grey a colour in shadow and the temperature and a receding background move it, a stroke keeps at least this share of the photo's own chroma seen at its size, its hue kept; blonde, red or grey hair is part of the likeness, and a shadow greys it with its complement rather than dirtying it to a brown-black (§2 greying with the complement, §3 no strong colour in shadows). 0 leaves the greying unbounded.
+  colour.teeth_mass:
+    default: 0.01
+    range: [0, 0.05]
+    unit: fraction of the long side
+    doc: The teeth showing between parted lips (the percept teeth) are painted as one light shape, not tooth by tooth; a stroke on them takes the photo's colour and the painted value seen over the teeth alone within this distance, so the dark gaps between them are not painted and a smile does not read as braces (simplify and leave out what is irrelevant; §6 the features drawn, elsewhere suggested). 0 paints them as the photo shows them.
   colour.borrowing:
     default: 0.5
     range: [0, 1]

@@ -39,7 +39,7 @@ PARAMETERS = {
     "lost_reach": "edges.lost_reach", "melt": "edges.melt", "most_melt": "edges.most_melt",
     "temperature_shift": "colour.temperature_shift", "shift_reach": "colour.shift_reach",
     "core_chroma": "colour.core_chroma",
-    "borrowing": "colour.borrowing", "pulled_chroma": "colour.pulled_chroma", "most_chroma": "colour.most_chroma", "skin_chroma": "colour.skin_chroma", "feature_chroma": "colour.feature_chroma", "hair_chroma": "colour.hair_chroma", "palette_pull": "colour.palette_pull", "palette_window": "colour.palette_window",
+    "borrowing": "colour.borrowing", "pulled_chroma": "colour.pulled_chroma", "most_chroma": "colour.most_chroma", "skin_chroma": "colour.skin_chroma", "feature_chroma": "colour.feature_chroma", "hair_chroma": "colour.hair_chroma", "teeth_mass": "colour.teeth_mass", "palette_pull": "colour.palette_pull", "palette_window": "colour.palette_window",
     "palette_reach": "colour.palette_reach",
     "merge": "background.merge", "merge_sees": "background.merge_sees", "broad_chroma": "background.broad_chroma", "texture_loss": "background.texture_loss",
     "background_melt": "background.melt",
@@ -134,6 +134,7 @@ class Brush:
     skin_chroma: float
     feature_chroma: float
     hair_chroma: float
+    teeth_mass: float
     palette_pull: float
     palette_window: float
     palette_reach: float

@@ -92,12 +92,15 @@ class Targets:
     features to be drawn (``feature``, a 0..1 map) the share is at least ``colour.feature_chroma``
     of the photo's own chroma, whatever the lit skin's: a lid's colour is drawn, not greyed.
     On the ``hair`` (a 0..1 map) the share is ``colour.hair_chroma`` of the photo's own
-    chroma: the hair's shadow is greyed, its colour kept.
+    chroma: the hair's shadow is greyed, its colour kept. On the ``teeth`` (a 0..1 map) the
+    photo and the painted value are those seen over the teeth alone within
+    ``colour.teeth_mass`` of the long side: they are painted as one light shape.
     """
 
     def __init__(self, rgb: np.ndarray, ann: Mapping[str, np.ndarray], b: Brush, borrow: np.ndarray | None,
                  broad: _Blurred, skin: np.ndarray | None = None, light: np.ndarray | None = None,
-                 feature: np.ndarray | None = None, hair: np.ndarray | None = None):
+                 feature: np.ndarray | None = None, hair: np.ndarray | None = None,
+                 teeth: np.ndarray | None = None):
         self.rgb, self.ann, self.b, self.broad = rgb, ann, b, broad
         self.value = np.ascontiguousarray(ann["painted_value"], np.float32)
         self.borrow = None if borrow is None else np.asarray(borrow, np.float32)
@@ -116,6 +119,13 @@ class Targets:
             capped = float(np.median(np.hypot(lab[:, 1], lab[:, 2]))) if len(lab) else np.inf
             self.least = (share, drawn | locks, capped)
         self._last: tuple[float, _Blurred, np.ndarray] | None = None
+        # the teeth as one shape: the photo and the painted value seen over the teeth alone
+        self.teeth = None
+        on = none if teeth is None or b.teeth_mass <= 0 else np.asarray(teeth) > IN_MASK
+        if on.any():
+            s, inside = b.teeth_mass * max(rgb.shape[:2]), on.astype(np.float32)
+            weight = np.maximum(blur(inside, s), 1e-6)
+            self.teeth = (on, blur(rgb * inside[..., None], s) / weight[..., None], blur(self.value * inside, s) / weight)
 
     def at(self, sigma: float, *, borrowing: bool = True) -> "Colours":
         """The CIELAB colours to paint with a brush that sees the photo blurred by ``sigma``
@@ -136,7 +146,15 @@ class Targets:
         b, ann = self.b, self.ann
         chroma = np.minimum(ann["chroma_scale"][iy, ix] * (1 + b.core_chroma * ann["core_emphasis"][iy, ix]),
                             b.most_chroma)
-        own = _lab_at(self.rgb, iy, ix)[:, 1:] * chroma[:, None]  # the bound is judged on each pixel's own colour
+        own = _lab_at(self.rgb, iy, ix)
+        if self.teeth is not None:  # on the teeth, their shape's colour and value, not each tooth's
+            on, rgb, value_seen = self.teeth
+            at = on[iy, ix]
+            if at.any():
+                photo, value = np.array(photo, np.float32), np.array(value, np.float32)
+                photo[at] = own[at] = _lab_at(rgb, iy[at], ix[at])
+                value[at] = value_seen[iy[at], ix[at]]
+        own = own[:, 1:] * chroma[:, None]  # the bound is judged on each pixel's own colour
         shift = shifted(own, b.temperature_shift * ann["temperature"][iy, ix][:, None] * WARM_AXIS, b.shift_reach) - own
         lab = np.array(photo, np.float32)
         lab[:, 0] = value * 100

@@ -83,7 +83,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
     borrow = None if annotations.borrow is None else np.asarray(annotations.borrow, np.float32)
     broad = broad_colours(rgb, b)
     targets = Targets(rgb, ann, b, borrow, broad, percepts.get("skin"), percepts.get("tone_light"),
-                      percepts.get("feature"), percepts.get("hair"))
+                      percepts.get("feature"), percepts.get("hair"), percepts.get("teeth"))
     if b.follow_planes and "plane_orientation" in percepts and "face_plane" in percepts:
         orient = along_planes(orient, percepts["plane_orientation"], percepts["face_plane"])
     edge = percepts["edge_strength"]

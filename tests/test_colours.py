@@ -219,3 +219,21 @@ def test_the_hairs_shadows_keep_its_colour(name):
                                       for values in ({}, {"colour.hair_chroma": 0}))
     assert shade.mean() > 0.004 and kept / photo > 0.68 and kept > free + 0.08 * photo, (kept, free, photo)
     assert abs(l_kept - l_free) < 1.5, (l_kept, l_free)
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_the_teeth_are_painted_as_one_light_shape():
+    """colour.teeth_mass: the smiling sitter's teeth (the percept teeth), painted tooth by
+    tooth (0), have their gaps drawn as dark beads: 2.8% of them painted more than 12 L*
+    below the photo's median there (seeds 1 and 2: 2.7%, 4.5%); seen as one shape (0.01 of the
+    long side), 0.8% (1.1%, 2.1%), at the photo's value (the median within 0.3 L*)."""
+    a = shared_analysis("smiling-outdoor-daylight")
+    teeth = cv2.erode((a.percepts["teeth"] > 0.5).astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+    photo = float(np.median(_lab(a.rgb)[..., 0][teeth]))
+
+    def painted(image):
+        return _lab(image[..., :3].astype(np.float32) / 255)[..., 0][teeth]
+
+    shape, each = (painted(default_painting(a, **v).image) for v in ({}, {"colour.teeth_mass": 0}))
+    assert teeth.sum() > 1000 and abs(np.median(shape) - photo) < 2
+    assert (shape < photo - 12).mean() < 0.6 * (each < photo - 12).mean(), ((shape < photo - 12).mean(), (each < photo - 12).mean())

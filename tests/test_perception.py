@@ -330,3 +330,35 @@ def test_settings_given_as_a_function_are_asked_for_once_the_objects_are_found()
     assert list(lazy.timings).index("knowledge") == list(lazy.timings).index("objects") + 1
     assert all(np.array_equal(lazy.percepts[k], given.percepts[k]) for k in given.percepts)
     assert not np.array_equal(lazy.percepts["squinted_value"], analyze(photo).percepts["squinted_value"])
+
+
+def _mouth(teeth_lab=(82.0, 1.0, 12.0)):
+    """A face box (50, 20, 200, 240) on a 300 px square of skin, its mouth parted: an upper and a
+    lower lip (object LIPS) with ``teeth_lab`` between them, a dark gap every 12 px, and a pale
+    pink highlight on the lower lip the object map took for skin. CIELAB and the object map."""
+    lab = np.empty((300, 300, 3), np.float32)
+    lab[:] = (70, 15, 18)
+    obj = np.full((300, 300), objects.SKIN, np.int32)
+    for rows in (slice(188, 200), slice(214, 228)):
+        lab[rows, 110:190] = (50, 35, 20)
+        obj[rows, 110:190] = objects.LIPS
+    lab[200:214, 112:188] = teeth_lab
+    for gap in range(118, 188, 12):  # the gaps between the teeth
+        lab[200:214, gap:gap + 2] = (45, 8, 12)
+    lab[219:223, 135:165] = (78, 14, 6)
+    obj[219:223, 135:165] = objects.SKIN
+    return np.clip(cv2.cvtColor(lab, cv2.COLOR_Lab2RGB), 0, 1), obj
+
+
+def test_the_teeth_between_parted_lips_are_found_with_their_gaps():
+    from kbpaint.engine.perception.face import Face
+
+    rgb, obj = _mouth()
+    face = Face((50, 20, 200, 240))
+    found = objects.teeth(rgb, obj, face)
+    assert found[200:214, 114:186].mean() > 0.95  # the teeth and the narrow gaps between them
+    assert not found[219:223].any() and not found[:185].any() and not found[230:].any()  # not the lip's highlight nor the skin
+    assert not objects.teeth(rgb, obj, None).any()
+    assert not objects.teeth(rgb, np.where(obj == objects.LIPS, objects.SKIN, obj), face).any()  # no lips, no teeth
+    pink, _ = _mouth(teeth_lab=(80.0, 14.0, 6.0))  # a light pink between the lips is no tooth
+    assert not objects.teeth(pink, obj, face).any()
