@@ -410,38 +410,40 @@ def teeth(rgb: np.ndarray, objects: np.ndarray, face: Face | None) -> np.ndarray
     box), pixels lighter and greyer than the lips (:data:`TEETH_LIGHTER`, :data:`TEETH_GREYER`)
     and yellower than red (b* above a*: a lip's pink highlight is not a tooth), seeded where the
     lips lie both above and below them (:data:`TEETH_REACH`) and grown, between the lips,
-    across the narrow gaps between the teeth, which they take in. All False without a face, without lips or on a greyscale photo (whose
-    lips are not found)."""
+    across the narrow gaps between the teeth, which they take in. All False without a face,
+    without lips or on a greyscale photo (whose lips are not found)."""
     h, w = objects.shape
     out = np.zeros((h, w), bool)
     if face is None:
         return out
     x, y, fw, fh = face.box
     (bx0, bx1), (by0, by1) = MOUTH_BOX
-    box = np.zeros((h, w), bool)
-    box[max(0, y + int(by0 * fh)):max(0, y + int(by1 * fh)), max(0, x + int(bx0 * fw)):max(0, x + int(bx1 * fw))] = True
-    lips = box & (objects == LIPS)
+    mouth = np.s_[max(0, y + int(by0 * fh)):max(0, y + int(by1 * fh)), max(0, x + int(bx0 * fw)):max(0, x + int(bx1 * fw))]
+    lips = objects[mouth] == LIPS
     if lips.sum() < 50:
         return out
-    lab = cv2.cvtColor(np.ascontiguousarray(rgb, np.float32), cv2.COLOR_RGB2Lab)
+    lab = cv2.cvtColor(np.ascontiguousarray(rgb[mouth], np.float32), cv2.COLOR_RGB2Lab)
     lightness, chroma = lab[..., 0], np.hypot(lab[..., 1], lab[..., 2])
-    light = np.zeros((h, w), bool)
+    light = np.zeros(lips.shape, bool)
     for _ in range(2):  # the mesh's lips take in the mouth between them: judged again on the lips alone
         lips &= ~light
         lips_l, lips_c = float(np.median(lightness[lips])), float(np.median(chroma[lips]))
-        light = box & (lightness > lips_l + TEETH_LIGHTER)
+        light = lightness > lips_l + TEETH_LIGHTER
     seen = light & (chroma < TEETH_GREYER * lips_c) & (lab[..., 2] > lab[..., 1])
     lips &= ~light
-    rows = np.broadcast_to(np.arange(h)[:, None], (h, w))
-    above = np.maximum.accumulate(np.where(lips, rows, -h), axis=0)  # the nearest lips row above, at each pixel
-    below = np.flip(np.minimum.accumulate(np.flip(np.where(lips, rows, 2 * h), 0), axis=0), 0)
+    n = lips.shape[0]
+    rows = np.broadcast_to(np.arange(n)[:, None], lips.shape)
+    above = np.maximum.accumulate(np.where(lips, rows, -n), axis=0)  # the nearest lips row above, at each pixel
+    below = np.flip(np.minimum.accumulate(np.flip(np.where(lips, rows, 2 * n), 0), axis=0), 0)
     reach = TEETH_REACH * fh
-    between = box & ~lips & (rows - above < reach) & (below - rows < reach)
+    between = ~lips & (rows - above < reach) & (below - rows < reach)
     seeds = cv2.morphologyEx((seen & between).astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)).astype(bool)
     k = max(3, int(0.02 * fw) | 1)  # across the gaps between the teeth
     joined = cv2.morphologyEx(seen.astype(np.uint8), cv2.MORPH_CLOSE, np.ones((k, k), np.uint8)).astype(bool)
-    out = _joined(joined & between, seeds) & joined & between  # the teeth and the narrow gaps between them
-    return out if out.sum() >= TEETH_LEAST * fw * fh else np.zeros((h, w), bool)
+    found = _joined(joined & between, seeds) & joined & between  # the teeth and the narrow gaps between them
+    if found.sum() >= TEETH_LEAST * fw * fh:
+        out[mouth] = found
+    return out
 
 
 def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index: int = 0,
