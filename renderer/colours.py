@@ -110,22 +110,23 @@ class Targets:
         none = np.zeros(rgb.shape[:2], bool)
         on = none if skin is None else np.asarray(skin) > IN_MASK
         drawn = on & (np.asarray(feature) > IN_MASK) if feature is not None and b.feature_chroma > 0 else none
-        locks = (np.asarray(hair) > IN_MASK) & ~on if hair is not None and b.hair_chroma > 0 else none
+        on_hair = (np.asarray(hair) > IN_MASK) & ~on if hair is not None and b.hair_chroma > 0 else none
         share = np.where(drawn, max(b.feature_chroma, b.skin_chroma), b.skin_chroma * on)
-        share = np.where(locks, b.hair_chroma, share).astype(np.float32)
+        share = np.where(on_hair, b.hair_chroma, share).astype(np.float32)
         if share.any():
             lit = on & (np.asarray(light) > IN_MASK) if light is not None else on
             lab = _lab_at(rgb, *np.nonzero(lit if lit.any() else on))
             capped = float(np.median(np.hypot(lab[:, 1], lab[:, 2]))) if len(lab) else np.inf
-            self.least = (share, drawn | locks, capped)
+            self.least = (share, drawn | on_hair, capped)
         self._last: tuple[float, _Blurred, np.ndarray] | None = None
         # the teeth as one shape: the photo and the painted value seen over the teeth alone
         self.teeth = None
-        on = none if teeth is None or b.teeth_mass <= 0 else np.asarray(teeth) > IN_MASK
-        if on.any():
-            s, inside = b.teeth_mass * max(rgb.shape[:2]), on.astype(np.float32)
+        on_teeth = none if teeth is None or b.teeth_mass <= 0 else np.asarray(teeth) > IN_MASK
+        if on_teeth.any():
+            s, inside = b.teeth_mass * max(rgb.shape[:2]), on_teeth.astype(np.float32)
             weight = np.maximum(blur(inside, s), 1e-6)
-            self.teeth = (on, blur(rgb * inside[..., None], s) / weight[..., None], blur(self.value * inside, s) / weight)
+            self.teeth = (on_teeth, blur(rgb * inside[..., None], s) / weight[..., None],
+                          blur(self.value * inside, s) / weight)
 
     def at(self, sigma: float, *, borrowing: bool = True) -> "Colours":
         """The CIELAB colours to paint with a brush that sees the photo blurred by ``sigma``
