@@ -25,3 +25,14 @@ def blur(img: np.ndarray, sigma: float) -> np.ndarray:
     rest = np.sqrt(max(DIRECT**2 - 1 / 12, 0.25))
     small = cv2.GaussianBlur(small, (0, 0), rest)
     return cv2.resize(small, (w, h), interpolation=cv2.INTER_LINEAR)
+
+
+def blur_within(img: np.ndarray, mask: np.ndarray, sigma: float) -> np.ndarray:
+    """:func:`blur` of ``img`` (one channel or several) over the pixels where ``mask`` holds
+    alone, the rest left out (a normalised convolution): each pixel sees the mask's own
+    values around it."""
+    inside = np.asarray(mask, np.float32)
+    weight = np.maximum(blur(inside, sigma), 1e-6)
+    img = np.asarray(img, np.float32)
+    seen = blur(img * (inside[..., None] if img.ndim == 3 else inside), sigma)
+    return seen / (weight[..., None] if img.ndim == 3 else weight)

@@ -13,7 +13,7 @@ import numpy as np
 
 from .annotations import IN_MASK
 from .errors import require_parameters
-from .filters import blur
+from .filters import blur_within
 from .perception.objects import CLOTHES, HAIR
 
 GROUPS = ("dark", "middle", "light")
@@ -208,8 +208,7 @@ def soft_turns(before: np.ndarray, after: np.ndarray, turning: np.ndarray, thres
     still turns through the halftone's steps rather than stepping from the lifted light
     to the halftone left where it was (a soft turn read as a blotch)."""
     t1, t2 = thresholds
-    inside = turning.astype(np.float32)
-    shift = blur((after - before) * inside, sigma) / np.maximum(blur(inside, sigma), 1e-6)
+    shift = blur_within(after - before, turning, sigma)
     left = turning & (after == before)
     band = np.digitize(before, [t1, t2])
     lo = np.array([0.0, t1, t2], np.float32)[band]
@@ -221,9 +220,7 @@ def soft_turns(before: np.ndarray, after: np.ndarray, turning: np.ndarray, thres
 def _seen_alone(v: np.ndarray, region: np.ndarray, sigma: float) -> np.ndarray:
     """``v``, with the ``region`` (a mask) seen at ``sigma`` pixels (a Gaussian of the
     region's own values, the rest left out)."""
-    inside = region.astype(np.float32)
-    seen = blur(v * inside, sigma) / np.maximum(blur(inside, sigma), 1e-6)
-    return np.where(region, seen, v).astype(np.float32)
+    return np.where(region, blur_within(v, region, sigma), v).astype(np.float32)
 
 
 #: The photo's key as a direction on ``value_plan.key_bias``'s scale.

@@ -13,7 +13,7 @@ import numpy as np
 
 from kbpaint.engine.annotations import IN_MASK
 from kbpaint.engine.colour import WARM_AXIS
-from kbpaint.engine.filters import blur
+from kbpaint.engine.filters import blur, blur_within
 
 from .brush import Brush
 
@@ -123,10 +123,8 @@ class Targets:
         self.teeth = None
         on_teeth = none if teeth is None or b.teeth_mass <= 0 else np.asarray(teeth) > IN_MASK
         if on_teeth.any():
-            s, inside = b.teeth_mass * max(rgb.shape[:2]), on_teeth.astype(np.float32)
-            weight = np.maximum(blur(inside, s), 1e-6)
-            self.teeth = (on_teeth, blur(rgb * inside[..., None], s) / weight[..., None],
-                          blur(self.value * inside, s) / weight)
+            s = b.teeth_mass * max(rgb.shape[:2])
+            self.teeth = (on_teeth, blur_within(rgb, on_teeth, s), blur_within(self.value, on_teeth, s))
 
     def at(self, sigma: float, *, borrowing: bool = True) -> "Colours":
         """The CIELAB colours to paint with a brush that sees the photo blurred by ``sigma``
@@ -172,8 +170,8 @@ class Targets:
         for c in (1, 2):
             lab[:, c] = (1 - t) * ab[c - 1] + t * broad[:, c - 1]
         if seen is not None:  # the skin keeps its flesh, the hair its colour
-            share, own, lit = self.least  # a drawn feature and the hair keep their share of the photo's own chroma
-            least = share[iy, ix] * np.where(own[iy, ix], seen, np.minimum(seen, lit))
+            share, of_own, lit = self.least  # a drawn feature and the hair keep their share of the photo's own chroma
+            least = share[iy, ix] * np.where(of_own[iy, ix], seen, np.minimum(seen, lit))
             raised = np.maximum(1, least / np.maximum(np.hypot(lab[:, 1], lab[:, 2]), 1e-3))
             lab[:, 1] *= raised
             lab[:, 2] *= raised
