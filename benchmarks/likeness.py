@@ -2,10 +2,15 @@
 landmarks on the photos. Per photo, on how many seeds it finds the painting's face, and
 its feature landmarks' distance from the photo's (the median over the landmarks, in % of
 the inter-ocular distance), overall and per feature group: the median of the seeds'
-figures. With --baseline, the same for git revision BASELINE's package, run beside this one
-(as benchmarks/command.py unpacks it), photo by photo.
+figures, and their mean over the photos. With --baseline, the same for git revision
+BASELINE's package, run beside this one (as benchmarks/command.py unpacks it), photo by
+photo. With --set (a knowledge parameter, as ``kbpaint paint --set``), this code runs with
+those values and, without --baseline, is set against its own shipped values: what a
+parameter costs or buys in likeness. The mesh's figure moves by a few tenths of a per
+cent per photo with any change to the strokes; judge a change on the mean over the
+photos, and on more seeds.
 
-Run: python benchmarks/likeness.py [PHOTO ...] [--seeds N] [--baseline REV]
+Run: python benchmarks/likeness.py [PHOTO ...] [--seeds N] [--baseline REV] [--set NAME=VALUE ...]
      (default: every shared photo on which the mesh finds a face; seeds 0-2)
 """
 from __future__ import annotations
@@ -19,6 +24,9 @@ import sys
 import tempfile
 from pathlib import Path
 
+from kbpaint.cli.options import setting
+from kbpaint.engine.errors import KbpaintError
+
 HERE = Path(__file__).resolve().parent
 PHOTOS = HERE.parents[1] / "shared" / "photos"
 #: Feature groups, by the mesh's region names.
@@ -26,10 +34,11 @@ GROUPS = {"brows": ("left_brow", "right_brow"), "eyes": ("left_eye", "right_eye"
           "lips": ("lips",), "oval": ("oval",)}
 
 
-def measure(photos: list[str], seeds: int) -> list[dict]:
+def measure(photos: list[str], seeds: int, settings: dict[str, float] | None = None) -> list[dict]:
     """One record per photo: ``found`` (seeds on which the painting's face is found),
     ``median`` and each group's figure (% of the inter-ocular distance; None when the
-    mesh finds no face on the photo or on any painting)."""
+    mesh finds no face on the photo or on any painting), the knowledge's parameters moved
+    by ``settings``."""
     import numpy as np
 
     import kbpaint
@@ -40,7 +49,7 @@ def measure(photos: list[str], seeds: int) -> list[dict]:
     regions = face_mesh._regions()
     groups = {g: np.unique(np.concatenate([regions[r] for r in names])) for g, names in GROUPS.items()}
     features = face_mesh.feature_landmarks()
-    kb = kbpaint.knowledge_base()
+    kb = kbpaint.knowledge_base(set=settings)
     out = []
     for path in photos:
         analysis = kbpaint.analyze(path, knowledge=kb, faces="mesh")
@@ -88,16 +97,26 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--baseline")
     ap.add_argument("--json", action="store_true", help=argparse.SUPPRESS)  # the baseline's run, read back
+    ap.add_argument("--set", metavar="NAME=VALUE", action="append", type=setting, default=[])
     args = ap.parse_args()
     photos = args.photos or [str(p) for p in sorted(PHOTOS.glob("*.jpg"))]
     if not photos:
         raise SystemExit(f"no photos given, and none in {PHOTOS}")
-    if args.json:
-        print(json.dumps(measure(photos, args.seeds)))
-        return
-    ours = measure(photos, args.seeds)
+    settings = dict(args.set)
+    try:
+        if args.json:
+            print(json.dumps(measure(photos, args.seeds)))
+            return
+        ours = measure(photos, args.seeds, settings)
+    except KbpaintError as exc:
+        raise SystemExit("\n".join(problem.format() for problem in exc.problems)) from None
     seeds = "seed 0" if args.seeds == 1 else f"seeds 0-{args.seeds - 1}"
-    print(f"this code, {seeds} (% of the inter-ocular distance)\n{table(ours, args.seeds)}")
+    moved = "".join(f", {k}={v:g}" for k, v in settings.items())
+    print(f"this code{moved}, {seeds} (% of the inter-ocular distance)\n{table(ours, args.seeds)}")
+    theirs = None
+    if settings and not args.baseline:
+        theirs = measure(photos, args.seeds)
+        print(f"\nthis code, its shipped values\n{table(theirs, args.seeds)}")
     if args.baseline:
         sys.path.insert(0, str(HERE))
         from command import baseline_package
@@ -111,10 +130,15 @@ def main() -> None:
                                  env=env, stdout=subprocess.PIPE, check=True, text=True)
         theirs = json.loads(run.stdout)
         print(f"\nbaseline {args.baseline}\n{table(theirs, args.seeds)}")
-        both = [(a["median"], b["median"]) for a, b in zip(ours, theirs) if a["median"] and b["median"]]
-        if both:
-            print(f"\nmean of the photos' medians: {statistics.mean(a for a, _ in both):.2f} against "
-                  f"{statistics.mean(b for _, b in both):.2f} ({len(both)} photos)")
+    if theirs is None:
+        found = [a["median"] for a in ours if a["median"] is not None]
+        if found:
+            print(f"\nmean of the photos' medians: {statistics.mean(found):.2f} ({len(found)} photos)")
+        return
+    both = [(a["median"], b["median"]) for a, b in zip(ours, theirs) if a["median"] and b["median"]]
+    if both:
+        print(f"\nmean of the photos' medians: {statistics.mean(a for a, _ in both):.2f} against "
+              f"{statistics.mean(b for _, b in both):.2f} ({len(both)} photos)")
 
 
 if __name__ == "__main__":
