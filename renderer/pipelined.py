@@ -1,7 +1,8 @@
 """Rasterising while the strokes are planned: the planner hands each layer's strokes to a
 forked process (:class:`PipelinedRaster`), which draws them (:class:`.raster.Canvas`) while
-the planner works out the next layer; the finished painting comes back through shared
-memory. A thread writes the batches into the pipe, so that the planner never waits for the
+the planner works out the next layer; the finished painting comes back through an
+anonymous shared mapping (inherited over the fork: no named segment, and no resource
+tracker process to clean one up). A thread writes the batches into the pipe, so that the planner never waits for the
 drawing process to read a layer while it still draws an earlier one. The same strokes are
 drawn in the same order as :func:`.raster.render` draws them, so the pixels are the same.
 Where no process can be forked (a platform without ``fork``, or inside a daemonic worker
@@ -9,10 +10,10 @@ such as a ``multiprocessing.Pool``'s) the strokes are drawn here, as they come.
 """
 from __future__ import annotations
 
+import mmap
 import multiprocessing as mp
 import queue
 import threading
-from multiprocessing import shared_memory
 from multiprocessing.reduction import ForkingPickler
 
 import numpy as np
@@ -54,7 +55,7 @@ class PipelinedRaster:
         pickup.kernel()
         aw, ah = canvas.aspect
         self._shape = (max(1, round(ah * long_side)), max(1, round(aw * long_side)), 4)
-        self._shm = shared_memory.SharedMemory(create=True, size=int(np.prod(self._shape)))
+        self._shm = mmap.mmap(-1, int(np.prod(self._shape)))  # MAP_SHARED: the drawing process writes here
         ctx = mp.get_context("fork")
         self._conn, child = ctx.Pipe()
         self._proc = ctx.Process(target=_draw_all, args=(canvas, long_side, child, self._shm, self._shape),
@@ -81,7 +82,7 @@ class PipelinedRaster:
             self._send(None)
             self._stop_sending(timeout=None)
             self._reply()
-            return np.ndarray(self._shape, np.uint8, buffer=self._shm.buf).copy()
+            return np.ndarray(self._shape, np.uint8, buffer=self._shm).copy()
         finally:
             self.close()
 
@@ -133,7 +134,6 @@ class PipelinedRaster:
             self._proc.kill()
             self._proc.join()
         self._shm.close()
-        self._shm.unlink()
         self._shm = None
 
     def __enter__(self):
@@ -150,7 +150,7 @@ def _draw_all(canvas: StrokeList, long_side: int, conn, shm, shape) -> None:
         raster = Canvas(canvas, long_side, relief=True)
         while (batch := conn.recv()) is not None:
             raster.add(batch)
-        np.ndarray(shape, np.uint8, buffer=shm.buf)[:] = raster.image()
+        np.ndarray(shape, np.uint8, buffer=shm)[:] = raster.image()
         conn.send(("ok", None))
     except EOFError:  # the planner gave up: nothing to draw
         pass
