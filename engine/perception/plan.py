@@ -26,7 +26,8 @@ def palette(rgb: np.ndarray, mask: np.ndarray, k: int, *, seed: int = 0, max_sam
     if len(pix) > max_samples:
         pix = pix[rng.choice(len(pix), max_samples, replace=False)]
     lab = cv2.cvtColor(pix.reshape(-1, 1, 3).astype(np.float32), cv2.COLOR_RGB2Lab).reshape(-1, 3)
-    k = int(min(k, len(np.unique(np.round(lab), axis=0))))
+    q = np.round(lab).astype(np.int64)  # the distinct colours (to 1 unit), each packed into one integer
+    k = int(min(k, len(np.unique((q[:, 0] << 20) | ((q[:, 1] + 512) << 10) | (q[:, 2] + 512)))))
     cv2.setRNGSeed(seed)
     crit = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 30, 0.1)
     _, labels, centres = cv2.kmeans(lab, k, None, crit, 3, cv2.KMEANS_PP_CENTERS)
