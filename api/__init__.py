@@ -70,7 +70,7 @@ def analyze(photo, *, knowledge: Any = None, extend: Sequence = (), style: str |
     kb = knowledge_base(knowledge, extend=extend, style=style, set=set)
     if workers:
         cv2.setNumThreads(workers)
-    p = read_photo(photo) if isinstance(photo, (str, os.PathLike)) else photo_from_array(photo)
+    p = read_photo(photo, long_side=long_side) if isinstance(photo, (str, os.PathLike)) else photo_from_array(photo)
     return perceive(p, options=Options(long_side=long_side, face_index=face, faces=faces),
                     settings=Perception.from_parameters(kb.parameters), coi=coi)
 

@@ -152,7 +152,7 @@ def perceive_task(task: PerceptionTask) -> dict:
     _threads_one()
     start = time.perf_counter()
     try:
-        photo = read_photo(task.photo)
+        photo = read_photo(task.photo, long_side=task.options.long_side)
         o = task.options
         analysis = analyze(photo, options=PerceptionOptions(long_side=o.long_side, face_index=o.face, faces=o.faces),
                            settings=Perception.from_parameters(task.knowledge_base.parameters))

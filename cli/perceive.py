@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 from typing import Callable
@@ -91,7 +92,8 @@ def perceive(args, parameters: dict[str, float] | Callable[[], dict[str, float]]
     from kbpaint.engine.perception import coi as coi_mod
     from kbpaint.engine.perception.analysis import Options, analyze
     from kbpaint.engine.perception.objects import read_object_map
-    from kbpaint.engine.perception.photo import crop, distort, fuse_bracket, photo_from_array, read_photo
+    from kbpaint.engine.perception.photo import (crop, cropped_size, distort, file_size, fuse_bracket,
+                                                 photo_from_array, read_photo)
     from kbpaint.engine.perception.plan import read_plan
     from kbpaint.engine.perception.settings import Perception
 
@@ -108,14 +110,16 @@ def perceive(args, parameters: dict[str, float] | Callable[[], dict[str, float]]
         photo = photo_from_array(data.astronaut(), "astronaut (scikit-image)")
     elif args.bracket:
         photo = fuse_bracket([read_photo(p) for p in args.bracket])
-    else:
-        photo = read_photo(args.photo)
+    else:  # decoded no larger than the working copy needs (a crop: its share of the photo at that size)
+        share = min(args.crop[2] - args.crop[0], args.crop[3] - args.crop[1]) if args.crop else 1.0
+        photo = read_photo(args.photo, long_side=math.ceil(long_side / share) if share > 0 else None)
+    full = file_size(photo)  # what pixel positions given by the user refer to
     if args.crop:
         photo.rgb = crop(photo.rgb, args.crop)
+        full = cropped_size(full, args.crop)
     if args.distort:
         sx, sy, sh = args.distort
         photo.rgb = distort(photo.rgb, scale_x=sx, scale_y=sy, shear=sh)
-    full = photo.rgb.shape[:2]
     objs = read_object_map(args.objects, full) if args.objects else None
     opts = Options(long_side=long_side, face_index=args.face or 0, faces=args.faces or "auto")
     scale = min(1.0, long_side / max(full))

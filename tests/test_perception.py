@@ -75,6 +75,57 @@ def test_bad_photos_are_refused_clearly(case, tmp_path):
         read_photo(path)
 
 
+@pytest.mark.parametrize("orientation", [1, 6])
+def test_a_large_jpeg_is_decoded_no_larger_than_its_working_copy_needs(orientation, tmp_path):
+    """libjpeg's scaled decoding: 1/4 of a 2400 x 1600 JPEG for a 540 px working copy, 1/2 for
+    1024 px, all of it without a working size; upright in each case, with the file's own
+    size kept for the positions a user gives; the pixels those of the whole decode reduced."""
+    from kbpaint.engine.perception.analysis import working_copy
+    from kbpaint.engine.perception.photo import file_size
+
+    yy, xx = np.mgrid[0:1600, 0:2400]
+    a = np.stack([xx * 255 // 2399, yy * 255 // 1599, (xx + yy) % 256], axis=-1).astype(np.uint8)
+    im = Image.fromarray(a)
+    exif = im.getexif()
+    exif[0x0112] = orientation
+    path = tmp_path / "big.jpg"
+    im.save(path, quality=95, exif=exif.tobytes())
+    upright = (2400, 1600) if orientation == 6 else (1600, 2400)
+    whole = read_photo(path)
+    assert whole.rgb.shape[:2] == upright and file_size(whole) == upright
+    for side, decoded in ((540, 600), (1024, 1200), (2400, 2400), (4000, 2400)):
+        p = read_photo(path, long_side=side)
+        assert max(p.rgb.shape[:2]) == decoded and file_size(p) == upright, side
+        assert (p.rgb.shape[0] > p.rgb.shape[1]) == (orientation == 6)
+    w_whole, w_reduced = working_copy(whole.rgb, 540), working_copy(read_photo(path, long_side=540).rgb, 540)
+    assert w_whole.shape == w_reduced.shape
+    assert np.abs(w_whole - w_reduced).mean() * 255 < 1.5
+
+
+def test_an_object_map_and_a_point_refer_to_the_file_however_it_is_decoded(tmp_path, capsys):
+    """A hand-made object map is drawn at the photo's full size, a --coi point in its pixels,
+    also when the photo is decoded at a quarter of its size for the working copy."""
+    big = cv2.resize(data.astronaut(), (2048, 2048), interpolation=cv2.INTER_CUBIC)
+    Image.fromarray(big).save(tmp_path / "a.jpg", quality=90)
+    om = np.full((2048, 2048), objects.BACKGROUND, np.uint8)
+    om[400:1600, 600:1400] = objects.SKIN
+    cv2.imwrite(str(tmp_path / "m.png"), objects.encode_object_map(om))
+    out = tmp_path / "p"
+    assert main(["analyze", str(tmp_path / "a.jpg"), "--long-side", "256", "--objects", str(tmp_path / "m.png"),
+                 "--coi", "1024,700", "-o", str(out)]) == 0
+    from kbpaint.engine.perception.analysis import Analysis
+
+    a = Analysis.load(out / "percepts.npz")
+    assert a.percepts["object"].shape == (256, 256)
+    assert a.percepts["skin"][50:200, 75:175].mean() == 1.0 and a.percepts["skin"][:40].max() == 0.0
+    assert abs(a.plan["centre_of_interest"]["x"] - 0.5) < 0.01 and abs(a.plan["centre_of_interest"]["y"] - 700 / 2047) < 0.01
+    small = tmp_path / "small.png"
+    cv2.imwrite(str(small), objects.encode_object_map(om[::4, ::4]))
+    assert main(["analyze", str(tmp_path / "a.jpg"), "--long-side", "256", "--objects", str(small),
+                 "-o", str(tmp_path / "q")]) == 2
+    assert "object map is 512x512, the photo 2048x2048" in capsys.readouterr().err
+
+
 def test_object_map_round_trip_and_wrong_size(tmp_path):
     om = np.zeros((30, 40), np.uint8)
     om[5:20, 10:30] = objects.SKIN

@@ -46,10 +46,23 @@ class Photo:
     had_alpha: bool
     icc_converted: bool
     notes: list[str] = field(default_factory=list)   # what reading did to it
+    size: tuple[int, int] | None = None  # (H, W) upright in the file's own pixels; None: rgb's own
 
 
-def read_photo(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> Photo:
-    """Read a JPEG, PNG or TIFF (8- or 16-bit; grey, RGB or with alpha)."""
+def file_size(photo: Photo) -> tuple[int, int]:
+    """(H, W) of the photo in the file's own pixels, which pixel positions given by the user
+    (an object map, a point of interest) refer to, however reduced its pixels were decoded."""
+    return photo.size or photo.rgb.shape[:2]
+
+
+def read_photo(path: str | Path, *, max_pixels: int = MAX_PIXELS, long_side: int | None = None) -> Photo:
+    """Read a JPEG, PNG or TIFF (8- or 16-bit; grey, RGB or with alpha).
+
+    ``long_side``: the largest copy of the photo that will be made (a working size). A JPEG
+    is then decoded at the smallest of 1/2, 1/4 and 1/8 of its size whose long side is
+    still at least that (libjpeg's scaled decoding, which averages over the 8 x 8 blocks the
+    file is coded in): a camera's 24-megapixel photo painted at 540 px is decoded at 750 px,
+    in a fiftieth of the time and memory. :func:`file_size` keeps the file's own size."""
     from PIL import Image, UnidentifiedImageError
 
     from ..files import read_bytes
@@ -77,9 +90,10 @@ def read_photo(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> Photo:
         raise KbpaintError(f"{path}: cannot read the image header ({exc})") from None
     if fmt not in ("JPEG", "PNG", "TIFF", "MPO"):
         raise KbpaintError(f"{path}: {fmt} images are not supported", hint="use JPEG, PNG or TIFF")
-    pixels = _decode(data, path, mode)
+    reduce = _reduction(max(w, h), long_side) if fmt in ("JPEG", "MPO") else 1
+    pixels = _decode(data, path, mode, reduce)
     note = None
-    if w * h > DECODE_BUDGET:
+    if pixels.shape[0] * pixels.shape[1] > DECODE_BUDGET:
         import cv2
 
         f = (DECODE_BUDGET / (w * h)) ** 0.5
@@ -89,9 +103,18 @@ def read_photo(path: str | Path, *, max_pixels: int = MAX_PIXELS) -> Photo:
                 f"on reading (at most {DECODE_BUDGET / 1e6:.0f} megapixels are held)")
     pixels = _orient(pixels, orientation)
     photo = _to_rgb(pixels, path, icc)
+    if reduce > 1:
+        photo.size = (w, h) if orientation in (5, 6, 7, 8) else (h, w)
     if note:
         photo.notes.append(note)
     return photo
+
+
+def _reduction(long: int, long_side: int | None) -> int:
+    """The largest of 8, 4, 2 (else 1) that leaves ``long`` pixels at least ``long_side``."""
+    if not long_side:
+        return 1
+    return next((f for f in (8, 4, 2) if -(-long // f) >= long_side), 1)
 
 
 def photo_from_array(array, source: str = "array", *, max_pixels: int = MAX_PIXELS) -> Photo:
@@ -113,10 +136,18 @@ def photo_from_array(array, source: str = "array", *, max_pixels: int = MAX_PIXE
     return _to_rgb(a, source, None)
 
 
-def _decode(data: bytes, path: Path, mode: str) -> np.ndarray:
+#: OpenCV's flags that decode a JPEG at 1/2, 1/4, 1/8 of its size: (grey, colour).
+_REDUCED = {2: ("IMREAD_REDUCED_GRAYSCALE_2", "IMREAD_REDUCED_COLOR_2"),
+            4: ("IMREAD_REDUCED_GRAYSCALE_4", "IMREAD_REDUCED_COLOR_4"),
+            8: ("IMREAD_REDUCED_GRAYSCALE_8", "IMREAD_REDUCED_COLOR_8")}
+
+
+def _decode(data: bytes, path: Path, mode: str, reduce: int = 1) -> np.ndarray:
     import cv2
 
-    if mode == "CMYK":  # OpenCV decodes CMYK JPEGs to BGR itself
+    if reduce > 1:  # an 8-bit JPEG, grey or colour (CMYK and YCCK decoded to BGR)
+        flags = getattr(cv2, _REDUCED[reduce][mode != "L"]) | cv2.IMREAD_IGNORE_ORIENTATION
+    elif mode == "CMYK":  # OpenCV decodes CMYK JPEGs to BGR itself
         flags = cv2.IMREAD_COLOR | cv2.IMREAD_IGNORE_ORIENTATION
     else:
         flags = cv2.IMREAD_UNCHANGED | cv2.IMREAD_IGNORE_ORIENTATION
@@ -229,14 +260,25 @@ def clipped_share(rgb: np.ndarray) -> float:
 
 def crop(rgb: np.ndarray, box: tuple[float, float, float, float]) -> np.ndarray:
     """The part of the photo inside ``box`` = (left, top, right, bottom) as fractions 0..1."""
-    x0, y0, x1, y1 = box
-    if not (0 <= x0 < x1 <= 1 and 0 <= y0 < y1 <= 1):
-        raise KbpaintError(f"crop {box}: need 0 <= left < right <= 1 and 0 <= top < bottom <= 1")
-    h, w = rgb.shape[:2]
-    out = rgb[int(round(y0 * h)):int(round(y1 * h)), int(round(x0 * w)):int(round(x1 * w))]
+    (top, bottom), (left, right) = _crop_bounds(rgb.shape[:2], box)
+    out = rgb[top:bottom, left:right]
     if min(out.shape[:2]) < 16:
         raise KbpaintError(f"crop {box} leaves only {out.shape[1]}x{out.shape[0]} pixels")
     return np.ascontiguousarray(out)
+
+
+def cropped_size(size: tuple[int, int], box: tuple[float, float, float, float]) -> tuple[int, int]:
+    """(H, W) of what :func:`crop` keeps of a picture of ``size`` (H, W)."""
+    (top, bottom), (left, right) = _crop_bounds(size, box)
+    return bottom - top, right - left
+
+
+def _crop_bounds(size, box) -> tuple[tuple[int, int], tuple[int, int]]:
+    x0, y0, x1, y1 = box
+    if not (0 <= x0 < x1 <= 1 and 0 <= y0 < y1 <= 1):
+        raise KbpaintError(f"crop {box}: need 0 <= left < right <= 1 and 0 <= top < bottom <= 1")
+    h, w = size
+    return (int(round(y0 * h)), int(round(y1 * h))), (int(round(x0 * w)), int(round(x1 * w)))
 
 
 def distort(rgb: np.ndarray, *, scale_x: float = 1.0, scale_y: float = 1.0, shear: float = 0.0) -> np.ndarray:
