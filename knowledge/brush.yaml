@@ -225,6 +225,11 @@ parameters:
     range: [0, 1]
     unit: edge_strength (0..1)
     doc: A photo edge this strong or stronger counts as an edge a stroke can stop at.
+  edges.along_found:
+    default: 1
+    range: [0, 1]
+    unit: switch (1 along it, 0 a dab)
+    doc: "A stroke that starts on a found edge runs along it while the photo there keeps its colour, drawing the edge (the lids, the line between the lips, a silhouette) as a line (1), or stops at once and is laid as a dab (0); a stroke that starts off a found edge stops against it either way (§4, found edges; §6, the features drawn). On the greyscale print and the warm-key sitter (seed 0, working size) the share of the drawn features' strokes that are dabs (shorter than 0.6 of their width) falls from 44% and 34% at 0 to 22% and 17% at 1, the finest layer's from 80% and 85% to 74% and 77%: a lid is drawn with strokes rather than a string of dots. The face mesh finds the landmarks as near the photo's either way (eight colour portraits, seeds 0-2, mean 1.97% of the inter-ocular distance at both)."
   edges.found_overlap:
     default: 0.15
     range: [0, 4]

@@ -35,7 +35,7 @@ PARAMETERS = {
     "dry_end": "brush.dry_end", "dry_from": "brush.dry_from", "shadow_dry": "brush.shadow_dry",
     "pickup": "brush.pickup", "pickup_length": "brush.pickup_length",
     "found_hardness": "edges.found_hardness", "found_strength": "edges.found_strength",
-    "found_overlap": "edges.found_overlap",
+    "found_overlap": "edges.found_overlap", "along_found": "edges.along_found",
     "lost_reach": "edges.lost_reach", "melt": "edges.melt", "most_melt": "edges.most_melt",
     "temperature_shift": "colour.temperature_shift", "shift_reach": "colour.shift_reach",
     "core_chroma": "colour.core_chroma",
@@ -121,6 +121,7 @@ class Brush:
     found_hardness: float
     found_overlap: float
     found_strength: float
+    along_found: bool
     lost_reach: float
     melt: float
     most_melt: float

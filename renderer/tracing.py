@@ -32,7 +32,8 @@ def draws(rng, n: int) -> np.ndarray:
 def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush, drawn: np.ndarray):
     """Grow all strokes of a layer together, one segment of one radius at a time; a stroke
     stops where ``guide`` (the photo seen sharper) no longer matches its colour — the more
-    tolerantly the more lost the edge there —, at a found edge, or where its level's mass
+    tolerantly the more lost the edge there —, at a found edge (one that started on it runs
+    along it, ``edges.along_found``), or where its level's mass
     (dark, middle, light: ``bands``) changes, at the next node or on the way to it: light and
     shadow do not borrow values. ``drawn``: each stroke's row of :func:`draws`.
     Returns the paths, their node counts and which strokes grew at all (the others are dabs,
@@ -51,6 +52,8 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
     d = np.stack([np.cos(theta), np.sin(theta)], axis=1) * sign[:, None]
     alive = np.ones(n, bool)
     count = np.ones(n, int)
+    # one that starts on a found edge may run along it (it draws the edge); the others stop against it
+    on_found = (hardness[iy, ix] > b.found_hardness) & (edge[iy, ix] > b.found_strength) & b.along_found
     p = paths[:, 0].astype(np.float64)
     for k in range(1, b.segments + 1):
         q = p + d * r
@@ -62,7 +65,7 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
         found = (hard > b.found_hardness) & (edge[qi[:, 1], qi[:, 0]] > b.found_strength)
         mid = _pixels(p + d * (r / 2), w, h)  # nor through an island on the way
         same_band = (bands[qi[:, 1], qi[:, 0]] == bands[iy, ix]) & (bands[mid[:, 1], mid[:, 0]] == bands[iy, ix])
-        go = alive & inside & colour_ok & same_band & ~found & (k <= segs)
+        go = alive & inside & colour_ok & same_band & ~(found & ~on_found) & (k <= segs)
         paths[go, k] = q[go]
         count[go] += 1
         alive = go
