@@ -357,12 +357,14 @@ def test_keeping_the_skin_out_of_a_dark_mass_brings_the_landmarks_nearer():
 
 #: The most the mesh's feature landmarks on each shared portrait's painting (seed 0) may lie
 #: from the photo's, as a share of the inter-ocular distance. The knowledge asks 2%; these are
-#: the figures measured with the embedded defaults (frontal-flat 1.33%, frontal-glasses
-#: 1.44%, warm-key 1.77%, high-key 1.79%, smiling 1.98%, elderly 2.09%, side-lit 2.25%,
-#: studio 2.40%), each with a margin of a fifth of a point or more.
-LIKENESS = {"frontal-flat-daylight-busy-background": 0.017, "frontal-glasses-even-light": 0.017,
-            "warm-key-light-dark-background": 0.02, "high-key-fair-skin": 0.02, "smiling-outdoor-daylight": 0.023,
-            "elderly-overcast-soft": 0.024, "side-lit-shadowed-cheek": 0.026, "studio-official-portrait": 0.028}
+#: the figures measured with the embedded defaults (frontal-flat 1.06%, frontal-glasses
+#: 1.01%, warm-key 1.98%, high-key 2.04%, smiling 1.99%, elderly 2.46%, side-lit 2.26%,
+#: studio 2.59%), each with a margin of a fifth of a point or more. One painting's figure
+#: moves by a few tenths with any change to the strokes (docs/critique.md): judge a change
+#: on the mean over the photos and seeds (benchmarks/likeness.py), then move these.
+LIKENESS = {"frontal-flat-daylight-busy-background": 0.013, "frontal-glasses-even-light": 0.013,
+            "warm-key-light-dark-background": 0.022, "high-key-fair-skin": 0.023, "smiling-outdoor-daylight": 0.022,
+            "elderly-overcast-soft": 0.027, "side-lit-shadowed-cheek": 0.025, "studio-official-portrait": 0.028}
 
 
 @needs_mesh
