@@ -2,11 +2,12 @@
 forked process (:class:`PipelinedRaster`), which draws them (:class:`.raster.Canvas`) while
 the planner works out the next layer; the finished painting comes back through an
 anonymous shared mapping (inherited over the fork: no named segment, and no resource
-tracker process to clean one up). A thread writes the batches into the pipe, so that the planner never waits for the
-drawing process to read a layer while it still draws an earlier one. The same strokes are
-drawn in the same order as :func:`.raster.render` draws them, so the pixels are the same.
-Where no process can be forked (a platform without ``fork``, or inside a daemonic worker
-such as a ``multiprocessing.Pool``'s) the strokes are drawn here, as they come.
+tracker process to clean one up). A thread writes the batches into the pipe, so that the
+planner never waits for the drawing process to read a layer while it still draws an
+earlier one. The same strokes are drawn in the same order as :func:`.raster.render` draws
+them, so the pixels are the same. Where no process can be forked (a platform without
+``fork``, or inside a daemonic worker such as a ``multiprocessing.Pool``'s) the strokes are
+drawn here, as they come.
 """
 from __future__ import annotations
 

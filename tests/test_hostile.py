@@ -342,7 +342,7 @@ def test_plans_load_or_fail_clearly(tmp_path_factory, data):
 
 def test_a_huge_photo_is_reduced_on_reading_and_says_so(tmp_path):
     """A small file of 80 megapixels: reduced before it becomes a float image (memory stays bounded)."""
-    from kbpaint.engine.perception.photo import DECODE_BUDGET, read_photo
+    from kbpaint.engine.perception.photo import DECODE_BUDGET, file_size, read_photo
 
     big = np.zeros((8000, 10000, 3), np.uint8)
     big[::7] = 200
@@ -352,6 +352,7 @@ def test_a_huge_photo_is_reduced_on_reading_and_says_so(tmp_path):
     h, w = photo.rgb.shape[:2]
     assert h * w <= DECODE_BUDGET and abs(w / h - 1.25) < 0.01
     assert "80 megapixels were reduced" in photo.notes[0]
+    assert file_size(photo) == (8000, 10000)  # what an object map drawn on it must match
 
 
 @pytest.mark.parametrize("missing,reader", [("value_plan.ground_dark_reach", "the value plan"),

@@ -96,14 +96,15 @@ def read_photo(path: str | Path, *, max_pixels: int = MAX_PIXELS, long_side: int
     if pixels.shape[0] * pixels.shape[1] > DECODE_BUDGET:
         import cv2
 
-        f = (DECODE_BUDGET / (w * h)) ** 0.5
+        f = (DECODE_BUDGET / (pixels.shape[0] * pixels.shape[1])) ** 0.5
         pixels = cv2.resize(pixels, (max(1, int(pixels.shape[1] * f)), max(1, int(pixels.shape[0] * f))),
                             interpolation=cv2.INTER_AREA)
         note = (f"the photo's {w * h / 1e6:.0f} megapixels were reduced to {pixels.shape[1]}x{pixels.shape[0]} "
                 f"on reading (at most {DECODE_BUDGET / 1e6:.0f} megapixels are held)")
+    reduced = pixels.shape[:2] != (h, w)
     pixels = _orient(pixels, orientation)
     photo = _to_rgb(pixels, path, icc)
-    if reduce > 1:
+    if reduced:
         photo.size = (w, h) if orientation in (5, 6, 7, 8) else (h, w)
     if note:
         photo.notes.append(note)
