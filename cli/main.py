@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-from importlib.metadata import PackageNotFoundError, version
 
 from kbpaint.engine.errors import KbpaintError
 
@@ -17,13 +16,28 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n(see '{self.prog} --help')\n")
 
 
+class _Version(argparse.Action):
+    """``--version``: the installed package's version, looked up only when asked for (the
+    package metadata's import costs every other command a few hundredths of a second)."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS, help=None):
+        super().__init__(option_strings, dest=dest, default=default, nargs=0,
+                         help=help or "show the version and exit")
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from importlib.metadata import PackageNotFoundError, version
+
+        try:
+            v = version("kbpaint")
+        except PackageNotFoundError:
+            v = "unknown"
+        print(f"kbpaint {v}")
+        parser.exit()
+
+
 def parser() -> argparse.ArgumentParser:
     p = _Parser(prog="kbpaint", description="Knowledge-based painterly portraits.")
-    try:
-        v = version("kbpaint")
-    except PackageNotFoundError:
-        v = "unknown"
-    p.add_argument("--version", action="version", version=f"kbpaint {v}")
+    p.add_argument("--version", action=_Version)
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     rules.register(sub)
     analyze.register(sub)

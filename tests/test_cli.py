@@ -24,6 +24,15 @@ def percepts(tmp_path):
     return path
 
 
+def test_version_is_the_installed_packages(capsys):
+    from importlib.metadata import version
+
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0
+    assert capsys.readouterr().out == f"kbpaint {version('kbpaint')}\n"
+
+
 def test_rules_check_shipped_is_clean(capsys):
     assert main(["rules", "check"]) == 0
     assert capsys.readouterr().out.strip().endswith("no problems")
