@@ -86,9 +86,6 @@ def _paint(args, out) -> int:
     from kbpaint.renderer.brush import Brush
     from kbpaint.renderer.pipelined import plan_and_render
     from kbpaint.renderer.raster import encode_png
-    from kbpaint.renderer.svg import to_svg
-    from kbpaint.renderer.timelapse import timelapse
-    from kbpaint.renderer.xml_export import to_xml
 
     melt.warm_up()  # the renderer's compiled code loads while the photo is perceived
     pickup.warm_up()
@@ -104,11 +101,17 @@ def _paint(args, out) -> int:
     out.add(args.output, encode_png(image))
     if args.strokes:
         out.add(args.strokes, strokes.to_json().encode())
-    if args.svg:
+    if args.svg:  # the exports' modules are loaded only when asked for (the SVG's XML escaping takes 0.04 s)
+        from kbpaint.renderer.svg import to_svg
+
         out.add(args.svg, to_svg(strokes, size).encode())
     if args.xml:
+        from kbpaint.renderer.xml_export import to_xml
+
         out.add(args.xml, to_xml(strokes).encode())
     if args.timelapse:
+        from kbpaint.renderer.timelapse import timelapse
+
         files, n = timelapse(strokes, args.timelapse)
         if args.timelapse.suffix.lower() != ".gif":
             out.folder(args.timelapse)
