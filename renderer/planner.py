@@ -51,7 +51,7 @@ from .colours import Targets, broad_colours, gamut_colours, palette_colours, pal
 from .drawing import Drawing, feature_strokes
 from .model import Stroke, StrokeList
 from .raster import Canvas
-from .tracing import along_planes, draws, rules_at, trace
+from .tracing import along_planes, draws, found_edges, rules_at, trace
 
 #: The annotations whose dominating rules a stroke records: its value, colour, size and edges.
 DRIVEN = ("value_scale", "temperature", "chroma_scale", "detail", "stroke_length", "edge_hardness")
@@ -123,7 +123,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
             seen = (mass, bands, reach, level)
         bands, reach, level = seen[1:]
         # and no wider than its distance to a found edge: it is laid against the edge, not across it
-        found = (hardness > b.found_hardness) & (edge > b.found_strength)
+        found = found_edges(hardness, edge, b)
         to_found = cv2.distanceTransform((~found).astype(np.uint8), cv2.DIST_L2, 3) if found.any() else None
         step = max(1.0, b.spacing * r)
         ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]

@@ -53,7 +53,7 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
     alive = np.ones(n, bool)
     count = np.ones(n, int)
     # one that starts on a found edge may run along it (it draws the edge); the others stop against it
-    on_found = (hardness[iy, ix] > b.found_hardness) & (edge[iy, ix] > b.found_strength) & b.along_found
+    on_found = found_edges(hardness[iy, ix], edge[iy, ix], b) & b.along_found
     p = paths[:, 0].astype(np.float64)
     for k in range(1, b.segments + 1):
         q = p + d * r
@@ -62,7 +62,7 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
         hard = hardness[qi[:, 1], qi[:, 0]]
         tolerance = b.stop_delta_e + b.lost_reach * (1 - hard)
         colour_ok = np.linalg.norm(guide[qi[:, 1], qi[:, 0]] - start, axis=1) < tolerance
-        found = (hard > b.found_hardness) & (edge[qi[:, 1], qi[:, 0]] > b.found_strength)
+        found = found_edges(hard, edge[qi[:, 1], qi[:, 0]], b)
         mid = _pixels(p + d * (r / 2), w, h)  # nor through an island on the way
         same_band = (bands[qi[:, 1], qi[:, 0]] == bands[iy, ix]) & (bands[mid[:, 1], mid[:, 0]] == bands[iy, ix])
         go = alive & inside & colour_ok & same_band & ~(found & ~on_found) & (k <= segs)
@@ -89,6 +89,12 @@ def trace(xs, ys, r, target, guide, orient, edge, hardness, bands, ann, b: Brush
     paths[dabs, 1] = np.where(stays[0], ahead, np.where(stays[1], behind, start + step / 4)).astype(np.float32)
     count[dabs] = 2
     return paths, count, grew
+
+
+def found_edges(hardness: np.ndarray, edge: np.ndarray, b: Brush) -> np.ndarray:
+    """Where an edge is found: hard enough (``edges.found_hardness``) on a strong enough photo
+    edge (``edges.found_strength``)."""
+    return (hardness > b.found_hardness) & (edge > b.found_strength)
 
 
 def _pixels(points: np.ndarray, w: int, h: int) -> np.ndarray:
