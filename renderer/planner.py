@@ -348,7 +348,8 @@ def _highlights(ann, b: Brush, long, first_id, drivers, orient, targets: Targets
     for y, x, colour in zip(ys, xs, colours):
         a = float(orient[y, x])
         d = np.array([np.cos(a), np.sin(a)]) * r / 2
-        nodes = np.array([[x - d[0], y - d[1]], [x + d[0], y + d[1]]], np.float32) / long
+        cx, cy = x + 0.5, y + 0.5  # the peak pixel's centre: pixel (x, y) covers [x, x + 1) x [y, y + 1)
+        nodes = np.array([[cx - d[0], cy - d[1]], [cx + d[0], cy + d[1]]], np.float32) / long
         out.append(Stroke(first_id + len(out), b.layers, first_id + len(out), "highlight", nodes,
                           np.array([r, r * b.highlight_taper]) / long,
                           np.array([b.highlight_pressure, b.highlight_end_pressure]),

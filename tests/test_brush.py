@@ -275,6 +275,20 @@ def test_highlights_are_painted_where_the_annotation_peaks():
     assert _lab(with_)[36:45, 36:45, 0].max() > _lab(without)[36:45, 36:45, 0].max() + 3
 
 
+def test_a_highlight_is_centred_on_its_peak_pixel():
+    """Pixel (x, y) covers [x, x + 1) x [y, y + 1) of the canvas: the touch laid on a peak
+    of the highlight annotation is centred at (x + 0.5, y + 0.5), not on the pixel's corner,
+    and its light is spread evenly over the pixels either side."""
+    spot = np.zeros((H, W), np.float32)
+    spot[40, 60] = 1.0
+    image, strokes = paint({"highlight": spot}, parameters={"highlights.size": 0.03, "texture.impasto": 0,
+                                                           "texture.canvas": 0})
+    touch, = [s for s in strokes.strokes if s.brush == "highlight"]
+    assert np.allclose(touch.nodes.mean(axis=0) * max(H, W), (60.5, 40.5), atol=1e-3)
+    light = _lab(image)[..., 0] - _lab(paint({"highlight": 0.0})[0])[..., 0]
+    assert light[40, 60] > 3 and abs(light[40, 58] - light[40, 62]) < 1 and abs(light[38, 60] - light[42, 60]) < 1
+
+
 def test_a_glint_is_one_touch_not_a_cluster_of_dots():
     """Peaks of the highlight annotation within ``highlights.spacing`` of a stronger one are
     left to it: the painting is lighter at the strongest and not at its neighbours."""
