@@ -155,6 +155,39 @@ def test_mesh_object_map_against_hand_drawn_masks(spec):
     _check(spec, "mesh")
 
 
+def test_the_figures_holes_are_filled_with_the_class_around_them():
+    """Ground that reaches neither the frame's top nor its sides is the figure's, of the class
+    nearest it (skin beside an eye); ground open to a side is left the ground's."""
+    from kbpaint.engine.perception.objects import BACKGROUND, CLOTHES, EYES, SKIN, _holes_filled
+
+    om = np.full((60, 80), BACKGROUND, np.uint8)
+    om[10:, 10:70] = CLOTHES
+    om[20:30, 20:30] = BACKGROUND    # a hole in the shirt
+    om[40:, 35:45] = BACKGROUND      # a print cut by the bottom edge
+    om[15:25, 55:] = BACKGROUND      # a bay open to the right side
+    om[10:20, 40:50] = SKIN
+    om[12:16, 43:47] = EYES
+    om[16:19, 43:47] = BACKGROUND    # ground under an eye, in the skin
+    filled = _holes_filled(om)
+    assert (filled[20:30, 20:30] == CLOTHES).all() and (filled[40:, 35:45] == CLOTHES).all()
+    assert (filled[15:25, 72:] == BACKGROUND).all() and (filled[:10] == BACKGROUND).all()
+    assert (filled[16:19, 43:47] == SKIN).all()
+    assert (filled[om != BACKGROUND] == om[om != BACKGROUND]).all()
+
+
+@needs_photos
+def test_a_shirts_print_as_light_as_the_wall_is_the_figures():
+    """The greyscale sitter's shirt print is as white as the wall behind him: GrabCut gives it
+    to the ground, but it lies between the shirt and the frame's bottom edge, so it is clothes
+    (and painted with the shirt, not receding with the wall)."""
+    from kbpaint.engine.perception.objects import BACKGROUND, CLOTHES
+
+    a = analyze(read_photo(SHARED_PHOTOS / "grayscale-black-and-white.jpg"), options=Options(faces="opencv"))
+    h, w = a.percepts["object"].shape
+    print_ = np.round(a.percepts["object"][int(0.88 * h):, int(0.5 * w):int(0.7 * w)])
+    assert (print_ == BACKGROUND).mean() < 0.01 and (print_ == CLOTHES).mean() > 0.9
+
+
 @needs_photos
 def test_the_skin_beside_the_face_box_is_painted_in_its_own_value():
     """OpenCV's skin model takes the face's darker, redder sides beside its box for skin, not

@@ -446,11 +446,35 @@ def teeth(rgb: np.ndarray, objects: np.ndarray, face: Face | None) -> np.ndarray
     return out
 
 
+def _holes_filled(out: np.ndarray) -> np.ndarray:
+    """The object map with the figure's holes filled: ground that reaches neither the frame's
+    top nor its sides lies within the figure, or between it and the bottom edge that cuts it
+    (a shirt's print as light as the wall, hair as dark as the ground, a cheek in shadow),
+    and takes the class of the figure nearest it (skin for the eyes and lips: a feature is
+    its own outline)."""
+    ground = (out == BACKGROUND).astype(np.uint8)
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(ground, connectivity=4)
+    x, y, w = stats[:, cv2.CC_STAT_LEFT], stats[:, cv2.CC_STAT_TOP], stats[:, cv2.CC_STAT_WIDTH]
+    hole = (x > 0) & (y > 0) & (x + w < out.shape[1])
+    hole[0] = False  # the figure itself
+    hole = hole[labels] & ground.astype(bool)
+    if not hole.any():
+        return out
+    _, nearest = cv2.distanceTransformWithLabels(ground, cv2.DIST_L2, 3, labelType=cv2.DIST_LABEL_PIXEL)
+    figure = ~ground.astype(bool)
+    classes = np.zeros(int(nearest.max()) + 1, np.uint8)
+    classes[nearest[figure]] = np.where(np.isin(out[figure], (EYES, LIPS)), SKIN, out[figure])
+    filled = out.copy()
+    filled[hole] = classes[nearest[hole]]
+    return filled
+
+
 def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index: int = 0,
                          backend: str = "opencv") -> tuple[np.ndarray, list[Face]]:
     """Object map of a portrait, and the faces found (largest first).
 
-    ``backend`` ``opencv``: Haar cascades, GrabCut and a skin-colour model (above).
+    ``backend`` ``opencv``: Haar cascades, GrabCut and a skin-colour model (above), the
+    figure's holes filled (:func:`_holes_filled`).
     ``mesh``: mediapipe's face mesh and selfie segmentation (:mod:`.face_mesh`): the person
     mask is the figure, the face oval seeds the skin model, and the eyes and lips are the
     mesh's own outlines.
@@ -506,4 +530,4 @@ def automatic_object_map(rgb: np.ndarray, *, greyscale: bool = False, face_index
             out[my0:my1, mx0:mx1][lips & (out[my0:my1, mx0:mx1] == SKIN)] = LIPS
     else:
         out[skin] = SKIN
-    return out, faces
+    return _holes_filled(out), faces
