@@ -2,6 +2,8 @@
 masks, and the hard cases (no face, several faces, profile, glasses, hat, greyscale)."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from skimage import data
@@ -243,6 +245,28 @@ def test_profile_with_a_hat_gets_a_face_and_planes():
     a = analyze(read_photo(SHARED_PHOTOS / "profile-hat-directional-daylight.jpg"), options=Options(faces="opencv"))
     assert a.faces and a.plan["face"]["planes"] == "head model"
     assert a.percepts["face_plane"].mean() > 0.01
+
+
+@needs_photos
+@pytest.mark.parametrize("name", ["grayscale-black-and-white", "profile-hat-directional-daylight"])
+def test_a_profiles_head_model_lies_on_its_face(name):
+    """Where the cascades find the face only in profile (the hat's true profile; the greyscale
+    sitter's head leaning and looking down), the head model's face lies on the face drawn by
+    hand (tests/fixtures/face_outlines.yaml), not over the hat's brim or the chest: IoU 0.69
+    and 0.66, a 0.29 and 0.06 share of it off the face (0.30 and 0.49 IoU, 0.70 and 0.49 off
+    it, with a frontal face's proportions)."""
+    import cv2
+    import yaml
+
+    poly = yaml.safe_load((Path(__file__).parent / "fixtures" / "face_outlines.yaml").read_text())[f"{name}.jpg"]
+    a = analyze(read_photo(SHARED_PHOTOS / f"{name}.jpg"), options=Options(faces="opencv"))
+    assert a.faces and a.faces[0].profile and a.plan["face"]["planes"] == "head model"
+    h, w = a.rgb.shape[:2]
+    hand = np.zeros((h, w), np.uint8)
+    cv2.fillPoly(hand, [np.round(np.array(poly, float) / 100 * [w - 1, h - 1]).astype(np.int32)], 1)
+    model, hand = a.percepts["face_plane"] > 0.5, hand.astype(bool)
+    iou, off = (model & hand).sum() / (model | hand).sum(), (model & ~hand).sum() / model.sum()
+    assert iou >= 0.6 and off <= 0.35, (iou, off)
 
 
 @needs_photos

@@ -16,6 +16,16 @@ import numpy as np
 
 from .face import Face
 
+#: A profile's head in its Haar box, which spans the ear to the nose and the brow to the chin:
+#: the inter-ocular unit, as a share of the box's width, and the eyes' offset from the box's
+#: centre towards the side the face looks to (a share of its width) and up (of its height).
+#: With these the head model's face on the profile and on the greyscale sitter's leaning head
+#: overlaps the face drawn by hand (tests/fixtures/face_outlines.yaml) at IoU 0.66-0.69,
+#: against 0.30-0.49 with a frontal face's unit (0.42), which laid its oval over the hat's
+#: brim, the neck and the chest.
+PROFILE_UNIT, PROFILE_FORWARD, PROFILE_UP = 0.27, 0.05, 0.05
+
+
 @dataclass
 class FacePlanes:
     normals: np.ndarray       # (H, W, 3) unit normals, (0, 0, 1) off the face
@@ -94,10 +104,11 @@ def _under_chin(u, v, weight) -> np.ndarray:
 
 def from_head_model(shape: tuple[int, int], face: Face) -> FacePlanes:
     mid, unit, roll, yaw = _frame(face)
-    if face.profile:  # the eyes of a profile are not found: centre the head on its box (turned by its lean)
+    if face.profile:  # the eyes of a profile are not found: place the head in its box (turned by its lean)
         x, y, w, h = face.box
-        du, dv, c, s = 0.15 * w * (face.facing or 1), -0.1 * h, np.cos(roll), np.sin(roll)
-        mid, unit = np.array([x + w / 2 + c * du - s * dv, y + h / 2 + s * du + c * dv]), 0.42 * w
+        du, dv = PROFILE_FORWARD * w * (face.facing or 1), -PROFILE_UP * h
+        c, s = np.cos(roll), np.sin(roll)
+        mid, unit = np.array([x + w / 2 + c * du - s * dv, y + h / 2 + s * du + c * dv]), PROFILE_UNIT * w
     u, v = _local(shape, mid, unit, roll)
     z, weight = head_depth(u, v)
     n = _turn(_normals_from_depth(z, unit), yaw)
