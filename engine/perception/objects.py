@@ -453,7 +453,7 @@ def _holes_filled(out: np.ndarray) -> np.ndarray:
     and takes the class of the figure nearest it (skin for the eyes and lips: a feature is
     its own outline)."""
     ground = (out == BACKGROUND).astype(np.uint8)
-    n, labels, stats, _ = cv2.connectedComponentsWithStats(ground, connectivity=4)
+    _, labels, stats, _ = cv2.connectedComponentsWithStats(ground, connectivity=4)
     x, y, w = stats[:, cv2.CC_STAT_LEFT], stats[:, cv2.CC_STAT_TOP], stats[:, cv2.CC_STAT_WIDTH]
     hole = (x > 0) & (y > 0) & (x + w < out.shape[1])
     hole[0] = False  # the figure itself
