@@ -2,8 +2,6 @@
 masks, and the hard cases (no face, several faces, profile, glasses, hat, greyscale)."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 from skimage import data
@@ -15,8 +13,8 @@ from kbpaint.engine.perception.face import Face
 from kbpaint.engine.perception.photo import Photo, read_photo
 from kbpaint.renderer.tracing import along_planes
 
-from conftest import SHARED_PHOTOS, default_painting, shared_analysis
-from face_masks import measure, specs
+from conftest import FIXTURES, SHARED_PHOTOS, default_painting, shared_analysis
+from face_masks import hand_map, measure, specs
 
 needs_photos = pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
 needs_mesh = pytest.mark.skipif(not face_mesh.available(), reason="mediapipe is not installed (pip install 'kbpaint[mesh]')")
@@ -255,16 +253,12 @@ def test_a_profiles_head_model_lies_on_its_face(name):
     hand (tests/fixtures/face_outlines.yaml), not over the hat's brim or the chest: IoU 0.69
     and 0.66, a 0.29 and 0.06 share of it off the face (0.30 and 0.49 IoU, 0.70 and 0.49 off
     it, with a frontal face's proportions)."""
-    import cv2
     import yaml
 
-    poly = yaml.safe_load((Path(__file__).parent / "fixtures" / "face_outlines.yaml").read_text())[f"{name}.jpg"]
+    poly = yaml.safe_load((FIXTURES / "face_outlines.yaml").read_text())[f"{name}.jpg"]
     a = analyze(read_photo(SHARED_PHOTOS / f"{name}.jpg"), options=Options(faces="opencv"))
     assert a.faces and a.faces[0].profile and a.plan["face"]["planes"] == "head model"
-    h, w = a.rgb.shape[:2]
-    hand = np.zeros((h, w), np.uint8)
-    cv2.fillPoly(hand, [np.round(np.array(poly, float) / 100 * [w - 1, h - 1]).astype(np.int32)], 1)
-    model, hand = a.percepts["face_plane"] > 0.5, hand.astype(bool)
+    model, hand = a.percepts["face_plane"] > 0.5, hand_map({"skin": [poly]}, a.rgb.shape[:2]) == 1
     iou, off = (model & hand).sum() / (model | hand).sum(), (model & ~hand).sum() / model.sum()
     assert iou >= 0.6 and off <= 0.35, (iou, off)
 

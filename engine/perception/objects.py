@@ -452,16 +452,17 @@ def _holes_filled(out: np.ndarray) -> np.ndarray:
     (a shirt's print as light as the wall, hair as dark as the ground, a cheek in shadow),
     and takes the class of the figure nearest it (skin for the eyes and lips: a feature is
     its own outline)."""
-    ground = (out == BACKGROUND).astype(np.uint8)
-    _, labels, stats, _ = cv2.connectedComponentsWithStats(ground, connectivity=4)
+    ground = out == BACKGROUND
+    _, labels, stats, _ = cv2.connectedComponentsWithStats(ground.astype(np.uint8), connectivity=4)
     x, y, w = stats[:, cv2.CC_STAT_LEFT], stats[:, cv2.CC_STAT_TOP], stats[:, cv2.CC_STAT_WIDTH]
     hole = (x > 0) & (y > 0) & (x + w < out.shape[1])
     hole[0] = False  # the figure itself
-    hole = hole[labels] & ground.astype(bool)
+    hole = hole[labels] & ground
     if not hole.any():
         return out
-    _, nearest = cv2.distanceTransformWithLabels(ground, cv2.DIST_L2, 3, labelType=cv2.DIST_LABEL_PIXEL)
-    figure = ~ground.astype(bool)
+    _, nearest = cv2.distanceTransformWithLabels(ground.astype(np.uint8), cv2.DIST_L2, 3,
+                                                 labelType=cv2.DIST_LABEL_PIXEL)
+    figure = ~ground
     classes = np.zeros(int(nearest.max()) + 1, np.uint8)
     classes[nearest[figure]] = np.where(np.isin(out[figure], (EYES, LIPS)), SKIN, out[figure])
     filled = out.copy()
