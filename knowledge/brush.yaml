@@ -449,6 +449,62 @@ parameters:
     range: [0, 1]
     unit: opacity
     doc: A drawn stroke's opacity.
+  # -- the hair's strands ---------------------------------------------------
+  strands.draw:
+    default: 1
+    range: [0, 1]
+    unit: switch (0 off, 1 on)
+    doc: After the layers, draw the light strands the photo shows on the hair with a few thin strokes along them (§1 simplify, the hair a mass with its strands suggested; §6 detail at the centre of interest). White or fair hair over the scalp is laid in by the masses in its mean colour, the scalp's warmth mixed in, and reads as skin; its strands say hair. 0 leaves the hair to the layers.
+  strands.least_detail:
+    default: 0.5
+    range: [0, 1]
+    unit: detail (0..1)
+    doc: Only where the detail annotation asks for at least this are strands drawn; elsewhere the hair stays a simplified mass (§6, detail at the centre of interest).
+  strands.shadow_from:
+    default: 0.5
+    range: [0, 1]
+    unit: tone_shadow (0..1)
+    doc: No strand is drawn where the hair is this much in the shadow tone or more (§3, no texture and no detail in shadows).
+  strands.size:
+    default: 0.0012
+    range: [0.0003, 0.01]
+    unit: fraction of the long side
+    doc: A strand's brush radius; it sees the photo at this size.
+  strands.spacing:
+    default: 2
+    range: [1, 20]
+    unit: strands.size radii
+    doc: Distance between the places a strand may start; larger draws fewer, the hair more simplified.
+  strands.contrast:
+    default: 2
+    range: [0, 50]
+    unit: CIELAB L*
+    doc: A strand starts where the photo seen at its size is at least this much lighter than the hair on both sides of it (strands.surround), and only where the painting so far is darker than the strand by as much.
+  strands.surround:
+    default: 4
+    range: [1.5, 20]
+    unit: strands.size radii
+    doc: A strand is a line of light, lighter than the hair on both sides of it this many radii away across the way it runs (the image structure), not the light side of an edge; strands start and run at least as far inside the hair (the object map's hair).
+  strands.lift:
+    default: 2
+    range: [0, 6]
+    unit: times the strand's contrast
+    doc: A strand is painted in the hair's painted value at its size (the layers' value) lifted by this many times its contrast in the photo, in the photo's own hue and chroma there; a strand of light is stated a little more clearly than the photo shows it, as a painter draws it with one loaded touch (§1 simplify, state the important).
+  strands.segments:
+    default: 24
+    range: [1, 32]
+    unit: strands.size radii
+    doc: The most segments (each one radius long) a strand follows the hair's structure for; it stops sooner where the photo leaves its colour (brush.stop_delta_e) or the hair ends.
+  strands.straightness:
+    default: 0.85
+    range: [0, 1]
+    unit: share
+    doc: How much of its direction a strand keeps at each segment (brush.curvature_memory for the layers); the rest turns to the hair's structure, which curls at the strand's fine size; a strand sweeps in a gentle curve rather than following every kink.
+  strands.opacity:
+    default: 0.7
+    range: [0, 1]
+    unit: opacity
+    doc: A strand's opacity; the mass beneath shows through.
   # -- marks and canvas -----------------------------------------------------
   texture.bristles:
     default: 4

@@ -36,7 +36,9 @@ drawn, strokes are quiet: no bristle marks, melted outlines, fewer dry ends
 their marks show more (``texture.light_gain``). Off the skin a stroke melts at most
 ``edges.most_melt`` half-widths, however its reasons add up: a mark, not a blur. Then, value first, a stroke's hue and
 chroma move towards the nearest colour of its mass's palette (the plan's, decided before
-painting), the less the farther that colour is. Highlights come last, few and small.
+painting), the less the farther that colour is. After the layers the hair's light strands
+(:mod:`.strands`) and the features (:mod:`.drawing`) are drawn; highlights come last, few
+and small.
 """
 from __future__ import annotations
 
@@ -49,6 +51,7 @@ from kbpaint.engine.masses import gross_masses, squint
 from .brush import Brush
 from .colours import Targets, broad_colours, gamut_colours, palette_colours, palette_lab, to_lab
 from .drawing import Drawing, feature_strokes
+from .strands import Strands, strand_strokes
 from .model import Stroke, StrokeList
 from .raster import Canvas
 from .tracing import along_planes, draws, found_edges, rules_at, trace
@@ -212,6 +215,8 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         view.add(strokes[view.count:])
         return _looked(view, b.ground)[0]
 
+    strokes += strand_strokes(ann, percepts, look, b, Strands.from_parameters(annotations.parameters),
+                              long, len(strokes), np.random.default_rng([seed, 2]), drivers, targets)  # its own draws
     strokes += feature_strokes(ann, percepts, look, b, Drawing.from_parameters(annotations.parameters),
                                long, len(strokes), np.random.default_rng([seed, 1]), drivers, targets)  # its own draws
     strokes += _highlights(ann, b, long, len(strokes), drivers, orient, targets)

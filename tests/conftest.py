@@ -96,7 +96,8 @@ def default_painting(analysis, seed: int = 0, **brush: float):
     """``kbpaint.paint(analysis, seed=seed, set=brush)``, made once per test process for an
     analysis nothing changes, and once per run for :func:`shared_analysis`'s. The rules run
     once per analysis and process with the embedded defaults: ``brush`` may only name the
-    renderer's own parameters (``renderer.brush.PARAMETERS``, ``renderer.drawing.PARAMETERS``),
+    renderer's own parameters (``renderer.brush.PARAMETERS``, ``renderer.drawing.PARAMETERS``,
+    ``renderer.strands.PARAMETERS``),
     which the rules do not read."""
     import kbpaint
 
@@ -140,8 +141,9 @@ def _asked(analysis, seed: int, brush: dict):
     import kbpaint
     from kbpaint.renderer.brush import PARAMETERS
     from kbpaint.renderer.drawing import PARAMETERS as DRAWING
+    from kbpaint.renderer.strands import PARAMETERS as STRANDS
 
-    own = {*PARAMETERS.values(), *DRAWING.values()}
+    own = {*PARAMETERS.values(), *DRAWING.values(), *STRANDS.values()}
     assert set(brush) <= own, f"not the renderer's own: {set(brush) - own}"
     if id(analysis) not in _ANNOTATIONS:
         ann = kbpaint.annotate(analysis)

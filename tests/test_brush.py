@@ -480,7 +480,61 @@ def test_features_are_drawn_where_the_feature_percept_and_detail_ask(astronaut):
     on, off = (p.image[..., :3].astype(np.int16) for p in (drawn, left))
     assert np.abs(on - off)[far].max() == 0
     last = max(s.layer for s in drawn.strokes.strokes)
-    assert sum(s.layer == last and s.brush == "round" for s in drawn.strokes.strokes) > 50
+    finest = lambda p: sum(s.layer == last and s.brush == "round" for s in p.strokes.strokes)  # noqa: E731
+    assert finest(drawn) - finest(left) > 50  # the features' own strokes, beside the hair's strands
+
+
+def _hair(analysis) -> np.ndarray:
+    from kbpaint.engine.perception.objects import HAIR
+
+    return np.round(analysis.percepts["object"]) == HAIR
+
+
+def _hair_detail(image: np.ndarray, hair: np.ndarray) -> float:
+    """The fine marks' energy (the critique's detail) on the hair, of an RGB image (uint8 or 0..1)."""
+    rgb = image[..., :3].astype(np.float32) / (255 if image.dtype == np.uint8 else 1)
+    return float(detail(_lab(rgb)[..., 0])[hair].mean())
+
+
+def _strands(analysis, drawn, left):
+    """What strands.draw changes: the painted hair's detail against the photo's (without,
+    with the strands), and the largest change off the hair (9 px from it)."""
+    hair = _hair(analysis)
+    off = cv2.dilate(hair.astype(np.uint8), np.ones((9, 9), np.uint8)) == 0
+    change = np.abs(drawn.image[..., :3].astype(np.int16) - left.image[..., :3])[off].max()
+    return [_hair_detail(im, hair) for im in (analysis.rgb, left.image, drawn.image)], int(change)
+
+
+def test_the_hairs_strands_are_drawn_along_the_photos_light_strands(astronaut):
+    """strands.*: the photo's fine light strands on the hair are drawn with thin strokes along
+    them, inside the hair; the painted hair's fine detail comes near the photo's (measured
+    1.61 -> 2.00 against the photo's 2.04, with 409 strands); off the hair nothing changes."""
+    drawn, left = default_painting(astronaut), default_painting(astronaut, **{"strands.draw": 0})
+    (photo, without, with_), change = _strands(astronaut, drawn, left)
+    assert change == 0
+    assert abs(photo - with_) < abs(photo - without) - 0.2
+    ours, theirs = drawn.strokes.strokes, left.strokes.strokes
+    first = next(k for k, (a, b) in enumerate(zip(ours, theirs)) if not np.array_equal(a.nodes, b.nodes))
+    strands = ours[first:first + len(ours) - len(theirs)]
+    assert len(strands) > 200
+    long, hair = max(astronaut.rgb.shape[:2]), _hair(astronaut)
+    assert {s.brush for s in strands} == {"round"}
+    assert np.median([len(s.nodes) for s in strands]) >= 4  # lines along the hair, not dabs
+    for s in strands:
+        x, y = (s.nodes * long).astype(int).T
+        assert hair[y, x].all()
+    assert max(float(s.widths.max()) for s in strands) * long < 3  # thin: a strand, not a lock
+
+
+@pytest.mark.skipif(not SHARED_PHOTOS.is_dir(), reason="../shared/photos is not beside the repository")
+def test_white_hair_over_the_scalp_is_painted_with_its_strands():
+    """The studio sitter's thin white hair over the scalp: laid in by the masses in its mean
+    colour it reads as a bald, pink scalp; with its strands the painted crown's fine detail
+    is near the photo's (measured 0.67 -> 1.04 against the photo's 1.06)."""
+    a = shared_analysis("studio-official-portrait")
+    (photo, without, with_), change = _strands(a, default_painting(a), default_painting(a, **{"strands.draw": 0}))
+    assert change == 0
+    assert abs(photo - with_) < abs(photo - without) - 0.2
 
 
 def test_drawn_features_keep_the_photos_gradations_inside_their_steps(astronaut):
