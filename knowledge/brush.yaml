@@ -465,6 +465,16 @@ parameters:
     range: [0, 1]
     unit: tone_shadow (0..1)
     doc: No strand is drawn where the hair is this much in the shadow tone or more (§3, no texture and no detail in shadows).
+  strands.fair_from:
+    default: 40
+    range: [0, 100]
+    unit: CIELAB L*
+    doc: Strands are drawn on fair hair, where the hair beside a strand (the photo at its size, the lighter side) is at least this light; there the masses paint the hair in the scalp's value and its strands say hair. A light line in dark hair (the parting, a lock's sheen) is left to the masses and the highlights (§1, simplify). 0 draws on any hair.
+  strands.skin_margin:
+    default: 0
+    range: [-100, 100]
+    unit: CIELAB ΔE
+    doc: Strands are drawn where the photo around a strand (seen at strands.surround radii) is nearer the hair's colour (its median on the object map's hair) than the lit skin's by at least this much; where the object map's hair reaches over the forehead, the forehead's lines are not drawn as strands. -100 draws on any hair.
   strands.size:
     default: 0.0012
     range: [0.0003, 0.01]

@@ -1,11 +1,12 @@
 """The hair's strands: after the masses are laid in, where the photo shows light strands on
-the hair (a fine line of lightness above the hair around it: white or fair hair over the
-scalp, a lock catching the light), a few thin strokes are drawn along them, in the hair's
-painted colour lifted by the strand's own contrast. The mass alone paints white hair in
-its mean colour, the scalp's warmth mixed in, and it reads as skin; its strands say hair.
-Only where the ``detail`` annotation asks for it (near the centre of interest; elsewhere
-the hair stays a simplified mass, KNOWLEDGE §1, §6) and out of the shadow (§3, no detail in
-shadows). Every choice is a ``strands.*`` parameter (knowledge/brush.yaml).
+fair hair (a fine line of lightness above the hair on both sides of it: white or fair hair
+over the scalp, a lock catching the light), a few thin strokes are drawn along them, in the
+hair's painted colour lifted by the strand's own contrast. The mass alone paints white
+hair in its mean colour, the scalp's warmth mixed in, and it reads as skin; its strands say
+hair. Only where the ``detail`` annotation asks for it (near the centre of interest;
+elsewhere the hair stays a simplified mass, KNOWLEDGE §1, §6), out of the shadow (§3, no
+detail in shadows) and where the hair looks like hair, not like the skin. Every choice is a
+``strands.*`` parameter (knowledge/brush.yaml).
 """
 from __future__ import annotations
 
@@ -19,7 +20,7 @@ from kbpaint.engine.annotations import IN_MASK
 from kbpaint.engine.errors import require_parameters
 
 from .brush import Brush
-from .colours import Targets, gamut_colours
+from .colours import Targets, gamut_colours, to_lab
 from .model import Stroke
 from .tracing import draws, rules_at, trace
 
@@ -27,7 +28,8 @@ from .tracing import draws, rules_at, trace
 PARAMETERS = {"draw": "strands.draw", "least_detail": "strands.least_detail", "size": "strands.size",
               "spacing": "strands.spacing", "contrast": "strands.contrast", "surround": "strands.surround",
               "lift": "strands.lift", "segments": "strands.segments", "straightness": "strands.straightness",
-              "opacity": "strands.opacity", "shadow_from": "strands.shadow_from"}
+              "opacity": "strands.opacity", "shadow_from": "strands.shadow_from", "fair_from": "strands.fair_from",
+              "skin_margin": "strands.skin_margin"}
 
 
 @dataclass(frozen=True)
@@ -43,6 +45,8 @@ class Strands:
     straightness: float
     opacity: float
     shadow_from: float
+    fair_from: float
+    skin_margin: float
 
     @classmethod
     def from_parameters(cls, values: Mapping[str, float]) -> "Strands":
@@ -51,26 +55,48 @@ class Strands:
         return cls(**{**v, "draw": v["draw"] >= 0.5, "segments": int(round(v["segments"]))})
 
 
-def strand_lift(targets: Targets, r: float, s: Strands, orientation: np.ndarray, iy, ix) -> np.ndarray:
+def _kept(which, *arrays):
+    """Each of ``arrays`` at ``which`` (a mask or an order)."""
+    return tuple(a[which] for a in arrays)
+
+
+def strand_lift(targets: Targets, r: float, s: Strands, orientation: np.ndarray, iy, ix) -> tuple[np.ndarray, np.ndarray]:
     """How much lighter (L*) the photo is at pixels ``iy``, ``ix`` seen by a brush of radius
     ``r`` than on both sides of it, ``strands.surround`` radii away across the image structure
-    (``orientation``, the way a strand runs): a line of light, not the light side of an edge."""
+    (``orientation``, the way a strand runs): a line of light, not the light side of an edge;
+    and the L* of the lighter side, the hair beside it."""
     h, w = orientation.shape
     th = orientation[iy, ix].astype(np.float64) + np.pi / 2
     dx, dy = np.cos(th) * s.surround * r, np.sin(th) * s.surround * r
-    sides = [targets.photo_lightness(r, np.clip(np.round(iy + k * dy), 0, h - 1).astype(int),
-                                     np.clip(np.round(ix + k * dx), 0, w - 1).astype(int)) for k in (-1, 1)]
-    return targets.photo_lightness(r, iy, ix) - np.maximum(*sides)
+    sides = np.maximum(*[targets.photo_lightness(r, np.clip(np.round(iy + k * dy), 0, h - 1).astype(int),
+                                                 np.clip(np.round(ix + k * dx), 0, w - 1).astype(int)) for k in (-1, 1)])
+    return targets.photo_lightness(r, iy, ix) - sides, sides
+
+
+def hair_not_skin(rgb: np.ndarray, hair: np.ndarray, skin: np.ndarray | None, light: np.ndarray | None,
+                  beside: np.ndarray, margin: float) -> np.ndarray:
+    """Whether each CIELAB colour in ``beside`` (n, 3) is nearer the hair's colour (the median
+    of float sRGB ``rgb`` on the ``hair`` mask) than the lit skin's (on ``skin`` where
+    ``light`` holds, else all the skin) by ``margin`` or more: the object map's hair reaching
+    over the forehead is not drawn as hair. All True without skin."""
+    on_skin = np.zeros(hair.shape, bool) if skin is None else np.asarray(skin) > IN_MASK
+    lit = on_skin & (np.asarray(light) > IN_MASK) if light is not None else on_skin
+    lit = lit if lit.any() else on_skin
+    if not lit.any():
+        return np.ones(len(beside), bool)
+    hair_lab, skin_lab = (np.median(to_lab(rgb[m][:, None])[:, 0], axis=0) for m in (hair, lit))
+    return np.linalg.norm(beside - skin_lab, axis=1) - np.linalg.norm(beside - hair_lab, axis=1) >= margin
 
 
 def strand_strokes(ann, percepts, look, b: Brush, s: Strands, long: int,
                    first_id: int, rng, drivers, targets: Targets) -> list[Stroke]:
     """The strands (layer ``b.layers``, round brush of radius ``strands.size``), given how to
     look at the painting so far (``look()``: CIELAB) and the layers' colours (``targets``).
-    A strand starts where the photo stands ``strands.contrast`` L* or more above the hair
-    on both sides of it (:func:`strand_lift`) and the painting so far is darker than the strand; it grows along the image
-    structure (:func:`.tracing.trace`) for at most ``strands.segments`` radii while the photo
-    keeps the strand's colour, and stays inside the hair."""
+    A strand starts where the photo stands ``strands.contrast`` L* or more above the fair
+    hair on both sides of it (:func:`strand_lift`), the hair there looks like hair
+    (:func:`hair_not_skin`) and the painting so far is darker than the strand; it grows
+    along the image structure (:func:`.tracing.trace`) for at most ``strands.segments``
+    radii while the photo keeps the strand's colour, and stays inside the hair."""
     hair = percepts.get("hair")
     if not s.draw or hair is None:
         return []
@@ -90,11 +116,12 @@ def strand_strokes(ann, percepts, look, b: Brush, s: Strands, long: int,
     ys = (ys + rng.uniform(-b.jitter, b.jitter, ys.shape) * step).clip(0, h - 1).ravel()
     ix, iy = xs.astype(int), ys.astype(int)
     chance = draws(rng, xs.size)
-    keep = where[iy, ix]
-    xs, ys, ix, iy, chance = xs[keep], ys[keep], ix[keep], iy[keep], chance[keep]
-    lift = strand_lift(targets, r, s, percepts["orientation"], iy, ix)
-    light = lift >= s.contrast
-    xs, ys, ix, iy, chance, lift = xs[light], ys[light], ix[light], iy[light], chance[light], lift[light]
+    xs, ys, ix, iy, chance = _kept(where[iy, ix], xs, ys, ix, iy, chance)
+    lift, beside = strand_lift(targets, r, s, percepts["orientation"], iy, ix)
+    xs, ys, ix, iy, chance, lift = _kept((lift >= s.contrast) & (beside >= s.fair_from), xs, ys, ix, iy, chance, lift)
+    hairy = hair_not_skin(targets.rgb, on, percepts.get("skin"), percepts.get("tone_light"),
+                          targets.at(s.surround * r, borrowing=False).photo[iy, ix], s.skin_margin)
+    xs, ys, ix, iy, chance, lift = _kept(hairy, xs, ys, ix, iy, chance, lift)
     if xs.size == 0:
         return []
     # the hair's painted colour at the strand, lifted by the strand's own contrast
@@ -105,12 +132,10 @@ def strand_strokes(ann, percepts, look, b: Brush, s: Strands, long: int,
     painted = look()
     ph, pw = painted.shape[:2]
     py, px = np.minimum((iy * ph) // h, ph - 1), np.minimum((ix * pw) // w, pw - 1)
-    misses = painted[py, px, 0] < lab[:, 0] - s.contrast
-    xs, ys, chance, lab = xs[misses], ys[misses], chance[misses], lab[misses]
+    xs, ys, chance, lab = _kept(painted[py, px, 0] < lab[:, 0] - s.contrast, xs, ys, chance, lab)
     if xs.size == 0:
         return []
-    order = np.argsort(chance[:, 0], kind="stable")
-    xs, ys, chance, lab = xs[order], ys[order], chance[order], lab[order]
+    xs, ys, chance, lab = _kept(np.argsort(chance[:, 0], kind="stable"), xs, ys, chance, lab)
     along = {"stroke_length": np.ones((h, w), np.float32), "opposing_strokes": np.zeros((h, w), np.float32)}
     grown = replace(b, segments=s.segments, curvature_memory=s.straightness)
     paths, counts, grew = trace(xs, ys, r, colours, colours, percepts["orientation"], percepts["edge_strength"],
