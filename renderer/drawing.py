@@ -31,7 +31,7 @@ from kbpaint.engine.errors import require_parameters
 from .brush import Brush
 from .model import Stroke
 from .colours import Targets, gamut_colours
-from .tracing import draws, rules_at, trace
+from .tracing import draws, jittered_grid, rules_at, trace
 
 #: Field -> knowledge parameter.
 PARAMETERS = {"draw": "features.draw", "threshold": "features.threshold", "least_detail": "features.least_detail",
@@ -78,10 +78,7 @@ def feature_strokes(ann, percepts, look, b: Brush, d: Drawing, long: int,
         return []
     r = max(0.5, d.size * long)
     step = max(1.0, d.spacing * r)
-    ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]
-    xs = (xs + rng.uniform(-b.jitter, b.jitter, xs.shape) * step).clip(0, w - 1).ravel()
-    ys = (ys + rng.uniform(-b.jitter, b.jitter, ys.shape) * step).clip(0, h - 1).ravel()
-    ix, iy = xs.astype(int), ys.astype(int)
+    xs, ys, ix, iy = jittered_grid(h, w, step, b.jitter, rng)
     chance = draws(rng, xs.size)
     inside = where[iy, ix] | lit[iy, ix]
     xs, ys, ix, iy, chance = xs[inside], ys[inside], ix[inside], iy[inside], chance[inside]

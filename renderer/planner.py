@@ -54,7 +54,7 @@ from .drawing import Drawing, feature_strokes
 from .strands import Strands, strand_strokes
 from .model import Stroke, StrokeList
 from .raster import Canvas
-from .tracing import along_planes, draws, found_edges, rules_at, trace
+from .tracing import along_planes, draws, found_edges, jittered_grid, rules_at, trace
 
 #: The annotations whose dominating rules a stroke records: its value, colour, size and edges.
 DRIVEN = ("value_scale", "temperature", "chroma_scale", "detail", "stroke_length", "edge_hardness")
@@ -129,10 +129,7 @@ def plan_strokes(annotations: Annotations, *, seed: int = 0, brush: Brush | None
         found = found_edges(hardness, edge, b)
         to_found = cv2.distanceTransform((~found).astype(np.uint8), cv2.DIST_L2, 3) if found.any() else None
         step = max(1.0, b.spacing * r)
-        ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]
-        xs = (xs + rng.uniform(-b.jitter, b.jitter, xs.shape) * step).clip(0, w - 1).ravel()
-        ys = (ys + rng.uniform(-b.jitter, b.jitter, ys.shape) * step).clip(0, h - 1).ravel()
-        ix, iy = xs.astype(int), ys.astype(int)
+        xs, ys, ix, iy = jittered_grid(h, w, step, b.jitter, rng)
         drawn = draws(rng, xs.size)
         laying = np.zeros(xs.size, bool)  # strokes that lay in a mass rather than add detail
         bare = np.zeros(xs.size, bool)    # strokes that cover ground the layers before left bare

@@ -22,7 +22,7 @@ from kbpaint.engine.errors import require_parameters
 from .brush import Brush
 from .colours import Targets, gamut_colours, to_lab
 from .model import Stroke
-from .tracing import draws, rules_at, trace
+from .tracing import draws, jittered_grid, rules_at, trace
 
 #: Field -> knowledge parameter.
 PARAMETERS = {"draw": "strands.draw", "least_detail": "strands.least_detail", "size": "strands.size",
@@ -111,10 +111,7 @@ def strand_strokes(ann, percepts, look, b: Brush, s: Strands, long: int,
     if not where.any():
         return []
     step = max(1.0, s.spacing * r)
-    ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]
-    xs = (xs + rng.uniform(-b.jitter, b.jitter, xs.shape) * step).clip(0, w - 1).ravel()
-    ys = (ys + rng.uniform(-b.jitter, b.jitter, ys.shape) * step).clip(0, h - 1).ravel()
-    ix, iy = xs.astype(int), ys.astype(int)
+    xs, ys, ix, iy = jittered_grid(h, w, step, b.jitter, rng)
     chance = draws(rng, xs.size)
     xs, ys, ix, iy, chance = _kept(where[iy, ix], xs, ys, ix, iy, chance)
     lift, beside = strand_lift(targets, r, s, percepts["orientation"], iy, ix)

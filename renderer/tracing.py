@@ -19,6 +19,16 @@ def along_planes(orientation: np.ndarray, plane_orientation: np.ndarray, weight:
     return (0.5 * np.arctan2(s, c)).astype(np.float32)
 
 
+def jittered_grid(h: int, w: int, step: float, jitter: float, rng) -> tuple[np.ndarray, ...]:
+    """The places strokes may start on an ``h`` x ``w`` image: a grid ``step`` pixels apart,
+    each point moved by up to ``jitter`` steps (x first, then y, from ``rng``), clamped to
+    the image; x, y (floats) and their pixels ix, iy, flattened."""
+    ys, xs = np.mgrid[step / 2:h:step, step / 2:w:step]
+    xs = (xs + rng.uniform(-jitter, jitter, xs.shape) * step).clip(0, w - 1).ravel()
+    ys = (ys + rng.uniform(-jitter, jitter, ys.shape) * step).clip(0, h - 1).ravel()
+    return xs, ys, xs.astype(int), ys.astype(int)
+
+
 def draws(rng, n: int) -> np.ndarray:
     """The random numbers of ``n`` candidate strokes, one row each (its place in the painting
     order, whether it opposes, by how much, which way it pulls), drawn before any is
