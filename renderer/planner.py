@@ -51,9 +51,9 @@ from kbpaint.engine.masses import gross_masses, squint
 from .brush import Brush
 from .colours import Targets, broad_colours, gamut_colours, palette_colours, palette_lab, to_lab
 from .drawing import Drawing, feature_strokes
-from .strands import Strands, strand_strokes
 from .model import Stroke, StrokeList
 from .raster import Canvas
+from .strands import Strands, strand_strokes
 from .tracing import along_planes, draws, found_edges, jittered_grid, rules_at, trace
 
 #: The annotations whose dominating rules a stroke records: its value, colour, size and edges.

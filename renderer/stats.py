@@ -32,7 +32,7 @@ def stroke_stats(strokes: StrokeList, percepts: dict[str, np.ndarray],
     the features, where the percept ``feature`` is below :data:`PLANE_BELOW`; None without it)
     and ``crossing`` (share of strokes whose path passes more than one gross tone mass: of its
     own level's masses where ``levels`` gives them, one map per layer, coarse to fine (the
-    planner's :func:`~.planner.level_masses`; the drawn features and highlights, after the
+    planner's :func:`~.planner.level_masses`; the strands, drawn features and highlights, after the
     layers, against the finest), else of the photo's ``gross_tone``)."""
     gross = np.round(np.asarray(percepts["gross_tone"])).astype(int)
     h, w = gross.shape
