@@ -194,3 +194,12 @@ class Brush:
 
     def marks(self) -> dict[str, float]:
         return {k: float(getattr(self, k)) for k in MARKS}
+
+
+def pass_fields(values: Mapping[str, float], parameters: Mapping[str, str], reader: str) -> dict:
+    """The fields of a pass drawn after the layers (the features, the strands) from the
+    knowledge's ``values`` (``parameters``: field -> parameter name): floats, ``draw`` a
+    switch and ``segments`` a whole number."""
+    require_parameters(values, parameters.values(), reader=reader, keep="knowledge/brush.yaml")
+    v = {k: float(values[p]) for k, p in parameters.items()}
+    return {**v, "draw": v["draw"] >= 0.5, "segments": int(round(v["segments"]))}

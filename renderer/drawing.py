@@ -26,9 +26,8 @@ from typing import Mapping
 import numpy as np
 
 from kbpaint.engine.annotations import IN_MASK
-from kbpaint.engine.errors import require_parameters
 
-from .brush import Brush
+from .brush import Brush, pass_fields
 from .model import Stroke
 from .colours import Targets, gamut_colours
 from .tracing import draws, jittered_grid, rules_at, trace
@@ -56,9 +55,7 @@ class Drawing:
 
     @classmethod
     def from_parameters(cls, values: Mapping[str, float]) -> "Drawing":
-        require_parameters(values, PARAMETERS.values(), reader="the drawing of the features", keep="knowledge/brush.yaml")
-        v = {k: float(values[p]) for k, p in PARAMETERS.items()}
-        return cls(**{**v, "draw": v["draw"] >= 0.5, "segments": int(round(v["segments"]))})
+        return cls(**pass_fields(values, PARAMETERS, "the drawing of the features"))
 
 
 def feature_strokes(ann, percepts, look, b: Brush, d: Drawing, long: int,

@@ -17,9 +17,8 @@ import cv2
 import numpy as np
 
 from kbpaint.engine.annotations import IN_MASK
-from kbpaint.engine.errors import require_parameters
 
-from .brush import Brush
+from .brush import Brush, pass_fields
 from .colours import Targets, gamut_colours, to_lab
 from .model import Stroke
 from .tracing import draws, jittered_grid, rules_at, trace
@@ -50,9 +49,7 @@ class Strands:
 
     @classmethod
     def from_parameters(cls, values: Mapping[str, float]) -> "Strands":
-        require_parameters(values, PARAMETERS.values(), reader="the hair's strands", keep="knowledge/brush.yaml")
-        v = {k: float(values[p]) for k, p in PARAMETERS.items()}
-        return cls(**{**v, "draw": v["draw"] >= 0.5, "segments": int(round(v["segments"]))})
+        return cls(**pass_fields(values, PARAMETERS, "the hair's strands"))
 
 
 def _kept(which, *arrays):
