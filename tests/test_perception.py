@@ -54,6 +54,38 @@ def test_sixteen_bit_grey_and_alpha(tmp_path):
     assert q.had_alpha and q.rgb[0, 0].tolist() == [1, 0, 0] and q.rgb[3, 0].tolist() == [1, 1, 1]
 
 
+def _swapped_profile() -> bytes:
+    """LittleCMS's sRGB profile with its red and blue primaries exchanged (and named
+    'BGRs'): a file's red channel is then the sRGB blue, and its blue the red."""
+    import struct
+
+    from PIL import ImageCms
+
+    icc = bytearray(ImageCms.ImageCmsProfile(ImageCms.createProfile("sRGB")).tobytes())
+    tags = {bytes(icc[132 + 12 * i:136 + 12 * i]): 132 + 12 * i
+            for i in range(struct.unpack(">I", icc[128:132])[0])}
+    r, b = tags[b"rXYZ"], tags[b"bXYZ"]
+    icc[r + 4:r + 12], icc[b + 4:b + 12] = icc[b + 4:b + 12], icc[r + 4:r + 12]
+    name = "sRGB".encode("utf-16-be")
+    at = icc.index(name)
+    icc[at:at + len(name)] = "BGRs".encode("utf-16-be")
+    return bytes(icc)
+
+
+def test_an_embedded_colour_profile_is_converted_to_srgb_and_an_srgb_one_left_alone(tmp_path):
+    from PIL import ImageCms
+
+    a = np.random.default_rng(1).integers(0, 256, (24, 32, 3), np.uint8)
+    srgb = ImageCms.ImageCmsProfile(ImageCms.createProfile("sRGB")).tobytes()
+    Image.fromarray(a).save(tmp_path / "srgb.png", icc_profile=srgb)
+    Image.fromarray(a).save(tmp_path / "bgr.png", icc_profile=_swapped_profile())
+    same = read_photo(tmp_path / "srgb.png")
+    assert not same.icc_converted and np.array_equal(np.round(same.rgb * 255).astype(np.uint8), a)
+    swapped = read_photo(tmp_path / "bgr.png")
+    assert swapped.icc_converted
+    assert np.abs(swapped.rgb * 255 - a[..., ::-1]).mean() < 2  # the channels exchanged, within the table's interpolation
+
+
 @pytest.mark.parametrize("case", ["corrupt", "empty", "truncated", "huge", "missing", "gif"])
 def test_bad_photos_are_refused_clearly(case, tmp_path):
     path = tmp_path / "x.png"

@@ -200,7 +200,6 @@ def _to_rgb(img: np.ndarray, path: Path, icc: bytes | None) -> Photo:
 def _icc_to_srgb(x: np.ndarray, icc: bytes) -> tuple[np.ndarray, bool]:
     """Convert through an embedded profile, via a 33^3 lookup table built with LittleCMS."""
     from PIL import Image, ImageCms
-    from scipy.ndimage import map_coordinates
 
     try:
         src = ImageCms.ImageCmsProfile(io.BytesIO(icc))
@@ -213,6 +212,8 @@ def _icc_to_srgb(x: np.ndarray, icc: bytes) -> tuple[np.ndarray, bool]:
                                         outputMode="RGB")
     except (ImageCms.PyCMSError, OSError, ValueError):
         return x, False  # an unusable profile: the pixels are taken as sRGB
+    from scipy.ndimage import map_coordinates  # imported only for a photo to convert (it takes 0.2 s)
+
     lut = np.asarray(out, np.float32).reshape(n, n, n, 3) / 255.0
     coords = np.moveaxis(x, 2, 0).reshape(3, -1) * (n - 1)
     res = np.stack([map_coordinates(lut[..., c], coords, order=1, mode="nearest") for c in range(3)], axis=-1)
